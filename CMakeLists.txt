@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(pointing_gesture)
+
+find_package(catkin REQUIRED COMPONENTS
+  message_generation
+  std_msgs
+  geometry_msgs
+  sensor_msgs
+)
+
+# The Python library lives in src/pointing_gesture (see setup.py).
+catkin_python_setup()
+
+add_message_files(
+  FILES
+  Detection.msg
+  DetectionArray.msg
+  PointingGesture.msg
+)
+
+generate_messages(
+  DEPENDENCIES
+  std_msgs
+  geometry_msgs
+)
+
+catkin_package(
+  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs
+)
+
+# Installs the node scripts with the interpreter catkin was configured with
+# (PYTHON_EXECUTABLE), and writes devel-space relays that use the same one.
+catkin_install_python(
+  PROGRAMS
+    scripts/pointing_node
+    scripts/behaviour_node
+    scripts/synthetic_camera_node
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+
+install(DIRECTORY launch config
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+)
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_rostest(test/rostest/pointing_node.test)
+  add_rostest(test/rostest/behaviour_node.test)
+endif()

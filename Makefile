@@ -1,0 +1,66 @@
+# Two commands do everything: `make demo` and `make test`. Both set up what they
+# need first (Debian packages, .venv, the catkin workspace .ws) and are idempotent.
+SHELL := /bin/bash
+.SHELLFLAGS := -eo pipefail -c
+.DEFAULT_GOAL := demo
+
+ROOT := $(CURDIR)
+VENV := $(ROOT)/.venv
+WS := $(ROOT)/.ws
+PY := $(VENV)/bin/python3
+# Nodes started by rosrun/roslaunch/rostest run `#!/usr/bin/env python3`: the venv's.
+export PATH := $(VENV)/bin:$(PATH)
+export PYTHONUNBUFFERED := 1
+ROSENV := source $(WS)/devel/setup.bash &&
+
+SOURCES := $(shell git ls-files 2>/dev/null | grep -E '^(CMakeLists.txt|package.xml|setup.py|msg/|srv/|scripts/|src/)')
+
+.PHONY: setup system venv workspace demo test unit rostest lint bench clean
+
+setup: system venv workspace
+
+system:
+	@tools/install-system-packages
+
+$(VENV)/.installed: requirements.txt constraints.txt
+	[ -x $(PY) ] || /usr/bin/python3 -m venv --system-site-packages $(VENV)
+	$(PY) -m pip install -q --disable-pip-version-check -c constraints.txt -r requirements.txt
+	touch $@
+
+venv: system $(VENV)/.installed
+
+$(WS)/.built: $(VENV)/.installed $(SOURCES)
+	mkdir -p $(WS)/src
+	ln -sfn $(ROOT) $(WS)/src/pointing_gesture
+	cd $(WS) && catkin_make -DPYTHON_EXECUTABLE=$(PY) -DCATKIN_ENABLE_TESTING=ON \
+	  -DCMAKE_BUILD_TYPE=Release > $(WS)/build.log 2>&1 || { tail -40 $(WS)/build.log; exit 1; }
+	touch $@
+
+workspace: venv $(WS)/.built
+
+demo: setup
+	$(ROSENV) $(PY) scripts/run_demo
+
+lint: venv
+	$(VENV)/bin/vermin -q -t=3.8- --no-tips --violations --eval-annotations \
+	  --backport dataclasses src scripts test bench tools/*.py
+	@echo "vermin: code is Python 3.8 compatible"
+
+unit: setup
+	$(ROSENV) $(PY) -m pytest -q test/unit
+
+rostest: setup
+	rm -rf $(WS)/build/test_results
+	$(ROSENV) cd $(WS) && catkin_make run_tests > $(WS)/run_tests.log 2>&1 \
+	  || { tail -60 $(WS)/run_tests.log; exit 1; }
+	grep -E '^\[ROSTEST\]|SUMMARY|RESULT|FAILURE|ERROR' $(WS)/run_tests.log || true
+	catkin_test_results --verbose $(WS)/build/test_results
+
+# Fails when any unit test, rostest or the 3.8 check fails.
+test: lint unit rostest
+
+bench: setup
+	$(ROSENV) $(PY) bench/bench_pointing.py
+
+clean:
+	rm -rf $(WS) $(VENV)

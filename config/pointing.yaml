@@ -1,0 +1,31 @@
+# pointing_node parameters (private: ~name). Loaded by launch/pointing.launch.
+
+# Keypoints from the depth inside each box (pointing_gesture.keypoints)
+outlier_rejection: cobb     # cobb | dbscan
+depth_statistic: mean       # mean | median | closest (the paper found mean best)
+cobb_radius: 0.35           # CoBB circle radius, fraction of min(box w, h)
+dbscan_eps: 0.05            # metres: DBSCAN neighbourhood on depth
+dbscan_min_samples: 10      # pixels to make a DBSCAN core point
+dbscan_cluster: largest     # largest | closest: which DBSCAN cluster is the hand/face
+min_points: 5               # fewer inlier depth pixels: no keypoint
+min_depth: 0.2              # metres; depth outside [min_depth, max_depth] is no data
+max_depth: 10.0
+
+# People and gestures (pointing_gesture.gesture)
+hand_selection: topmost     # topmost (paper) | highest | farthest
+max_hand_face_distance: 1.2 # metres: a hand farther from every face belongs to nobody
+min_extension: 0.45         # metres face-to-hand for is_pointing
+min_reach: 0.28             # metres of horizontal face-to-hand offset for is_pointing
+max_depression_deg: 55.0    # a ray steeper than this below the horizontal is a resting arm
+
+# The floor
+ground: tf                  # tf: z = 0 of ground_frame via tf2 | fixed: level camera
+ground_frame: base_footprint
+camera_height: 1.0          # metres, ground: fixed only
+camera_pitch_deg: 0.0       # downward tilt, ground: fixed only
+max_range: 10.0             # metres from the ground frame's origin
+tf_timeout: 0.05            # seconds to wait for the camera's transform
+
+# Time synchronisation of RGB, camera_info, depth and detections
+sync_slop: 0.05             # seconds
+sync_queue_size: 10

@@ -1,0 +1,10 @@
+# Do not run directly: catkin_python_setup() in CMakeLists.txt uses this.
+from catkin_pkg.python_setup import generate_distutils_setup
+from setuptools import setup
+
+setup_args = generate_distutils_setup(
+    packages=["pointing_gesture", "pointing_gesture.ros"],
+    package_dir={"": "src"},
+)
+
+setup(**setup_args)

@@ -1,0 +1,200 @@
+"""From one RGB-D frame's detections to pointing gestures, one per person.
+
+Who is who: every face with a keypoint is a person; each hand belongs to the face it
+is nearest in 3D (within arm's reach). Of a person's hands, a selector picks the
+pointing one (by default the paper's: the hand nearest the top of the image). The
+ray runs from the face keypoint through the hand keypoint and is met with the floor.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Callable, Dict, List, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from .camera import PinholeCamera
+from .detections import FACE, HAND, Box, Detection
+from .geometry import RigidTransform, intersect_ground
+from .keypoints import DepthImage, Keypoint, KeypointOptions, NoKeypoint, estimate_keypoint
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """A detection and the keypoint found behind it."""
+
+    detection: Detection
+    box: Box            # in depth-image pixels
+    keypoint: Keypoint
+
+
+# A hand selector picks the pointing hand of one person: (face, hands, up) -> index,
+# `up` being the unit vector against gravity in the camera frame.
+HandSelector = Callable[[Candidate, Sequence[Candidate], np.ndarray], int]
+
+
+def select_topmost(face: Candidate, hands: Sequence[Candidate], up: np.ndarray) -> int:
+    """The paper's rule: the hand whose box is closest to the top of the image."""
+    return int(np.argmin([h.box.top for h in hands]))
+
+
+def select_highest(face: Candidate, hands: Sequence[Candidate], up: np.ndarray) -> int:
+    """The hand highest above the floor in 3D (robust to a rolled camera)."""
+    return int(np.argmax([float(np.dot(h.keypoint.position, up)) for h in hands]))
+
+
+def select_farthest(face: Candidate, hands: Sequence[Candidate], up: np.ndarray) -> int:
+    """The hand farthest from the face in 3D: the most extended arm."""
+    f = face.keypoint.position
+    return int(np.argmax([float(np.linalg.norm(h.keypoint.position - f)) for h in hands]))
+
+
+HAND_SELECTORS: Dict[str, HandSelector] = {
+    "topmost": select_topmost,
+    "highest": select_highest,
+    "farthest": select_farthest,
+}
+
+
+@dataclass(frozen=True)
+class ArmPose:
+    """The face-to-hand offset split against gravity."""
+
+    extension: float   # |hand - face|, metres
+    reach: float       # horizontal part, metres
+    depression: float  # angle of the offset below the horizontal, radians
+
+    @classmethod
+    def of(cls, face: np.ndarray, hand: np.ndarray, up: np.ndarray) -> "ArmPose":
+        offset = hand - face
+        rise = float(np.dot(offset, up))
+        extension = float(np.linalg.norm(offset))
+        reach = math.sqrt(max(extension * extension - rise * rise, 0.0))
+        return cls(extension, reach, math.atan2(-rise, reach))
+
+
+@dataclass(frozen=True)
+class PointingOptions:
+    keypoints: KeypointOptions = field(default_factory=KeypointOptions)
+    hand_selection: str = "topmost"
+    max_hand_face_distance: float = 1.2  # metres: farther hands are nobody's here
+    # An arm points when the hand is far from the face, well out from the body, and
+    # not hanging down. Measured on d435_pointing (seated, 2.1 m): hands on the knees
+    # hang 58-84 deg below the face, hands at the chest are 0.27-0.44 m from it, and
+    # pointing hands are 0.43-0.79 m out at 20-52 deg (test/unit/test_real_frames.py).
+    min_extension: float = 0.45          # metres
+    min_reach: float = 0.28              # metres, horizontal
+    max_depression: float = math.radians(55.0)
+    max_range: float = 10.0              # metres from the ground frame's origin
+
+    def __post_init__(self):
+        if self.hand_selection not in HAND_SELECTORS:
+            raise ValueError("hand_selection must be one of %s, not %r"
+                             % (sorted(HAND_SELECTORS), self.hand_selection))
+        if self.max_hand_face_distance <= 0 or self.max_range <= 0:
+            raise ValueError("max_hand_face_distance and max_range must be positive")
+
+
+@dataclass(frozen=True)
+class Gesture:
+    """One person's pointing gesture; positions in the camera optical frame, the
+    target in the ground frame."""
+
+    face: Candidate
+    hand: Candidate
+    direction: np.ndarray
+    arm: ArmPose
+    method: str
+    is_pointing: bool
+    target: Optional[np.ndarray]
+    target_valid: bool
+    target_reason: str
+
+    @property
+    def face_position(self) -> np.ndarray:
+        return self.face.keypoint.position
+
+    @property
+    def hand_position(self) -> np.ndarray:
+        return self.hand.keypoint.position
+
+
+@dataclass
+class FrameResult:
+    gestures: List[Gesture]
+    candidates: List[Candidate]          # every detection that got a keypoint
+    problems: List[str]                  # why the others did not
+
+
+class GestureEstimator:
+    def __init__(self, options: PointingOptions = PointingOptions(),
+                 hand_selector: Union[str, HandSelector, None] = None):
+        self.options = options
+        selector = hand_selector if hand_selector is not None else options.hand_selection
+        self.select_hand: HandSelector = (HAND_SELECTORS[selector] if isinstance(selector, str)
+                                          else selector)
+
+    def candidates(self, depth: DepthImage, camera: PinholeCamera,
+                   detections: Sequence[Detection]) -> Tuple[List[Candidate], List[str]]:
+        """Keypoints of every usable detection. `camera` belongs to the image the
+        boxes are in (the RGB image); the depth image may have another size."""
+        sx = depth.width / float(camera.width)
+        sy = depth.height / float(camera.height)
+        depth_camera = camera if (sx, sy) == (1.0, 1.0) else camera.scaled_to(depth.width,
+                                                                              depth.height)
+        found: List[Candidate] = []
+        problems: List[str] = []
+        for index, det in enumerate(detections):
+            if det.label not in (HAND, FACE):
+                problems.append("detection %d: unknown label %r" % (index, det.label))
+                continue
+            box = det.box if (sx, sy) == (1.0, 1.0) else det.box.scaled(sx, sy)
+            try:
+                keypoint = estimate_keypoint(depth, box, depth_camera, self.options.keypoints)
+            except NoKeypoint as why:
+                problems.append("detection %d (%s): %s"
+                                % (index, "face" if det.label == FACE else "hand", why))
+                continue
+            found.append(Candidate(det, box, keypoint))
+        return found, problems
+
+    def estimate(self, depth: DepthImage, camera: PinholeCamera,
+                 detections: Sequence[Detection],
+                 camera_to_ground: RigidTransform) -> FrameResult:
+        candidates, problems = self.candidates(depth, camera, detections)
+        faces = [c for c in candidates if c.detection.label == FACE]
+        hands = [c for c in candidates if c.detection.label == HAND]
+        up = camera_to_ground.rotation.T @ np.array([0.0, 0.0, 1.0])
+        gestures = []
+        for face, its_hands in self.assign_hands(faces, hands):
+            if its_hands:
+                hand = its_hands[self.select_hand(face, its_hands, up)]
+                gestures.append(self.gesture(face, hand, up, camera_to_ground))
+        if hands and not faces:
+            problems.append("%d hand(s) but no face with depth: no gesture" % len(hands))
+        return FrameResult(gestures, candidates, problems)
+
+    def assign_hands(self, faces: Sequence[Candidate], hands: Sequence[Candidate]
+                     ) -> List[Tuple[Candidate, List[Candidate]]]:
+        """Each hand goes to the face nearest it in 3D, if within reach."""
+        owned: List[List[Candidate]] = [[] for _ in faces]
+        if faces:
+            face_xyz = np.array([f.keypoint.position for f in faces])
+            for hand in hands:
+                distances = np.linalg.norm(face_xyz - hand.keypoint.position, axis=1)
+                nearest = int(np.argmin(distances))
+                if distances[nearest] <= self.options.max_hand_face_distance:
+                    owned[nearest].append(hand)
+        return list(zip(faces, owned))
+
+    def gesture(self, face: Candidate, hand: Candidate, up: np.ndarray,
+                camera_to_ground: RigidTransform) -> Gesture:
+        o = self.options
+        f, h = face.keypoint.position, hand.keypoint.position
+        arm = ArmPose.of(f, h, up)
+        direction = (h - f) / arm.extension if arm.extension > 1e-9 else np.zeros(3)
+        is_pointing = (arm.extension >= o.min_extension and arm.reach >= o.min_reach
+                       and arm.depression <= o.max_depression)
+        hit = intersect_ground(camera_to_ground.apply(f), camera_to_ground.apply(h), o.max_range)
+        return Gesture(face, hand, direction, arm, o.keypoints.method, is_pointing,
+                       hit.point, hit.valid, hit.reason)

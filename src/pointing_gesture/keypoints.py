@@ -1,0 +1,195 @@
+"""3D keypoints from the registered depth inside a detection box.
+
+The paper's two outlier filters: CoBB keeps the pixels in a circle of radius
+``cobb_radius * min(w, h)`` at the box centre; DBSCAN clusters the ROI's depths and
+keeps one cluster. The keypoint is the inliers' mean pixel with their mean, median or
+closest depth, deprojected through the camera.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Tuple
+
+import numpy as np
+from sklearn.cluster import DBSCAN
+
+from .camera import PinholeCamera
+from .detections import Box
+
+OUTLIER_METHODS = ("cobb", "dbscan")
+DEPTH_STATISTICS = ("mean", "median", "closest")
+CLUSTER_CHOICES = ("largest", "closest")
+
+# Depth encodings of sensor_msgs/Image a registered depth image comes in, and the
+# metres per stored unit. 0 (and NaN for floats) means no data.
+DEPTH_SCALES = {"16UC1": 0.001, "mono16": 0.001, "32FC1": 1.0}
+
+
+class UnsupportedEncoding(ValueError):
+    pass
+
+
+class NoKeypoint(Exception):
+    """No keypoint could be found in a box; the message says why."""
+
+
+@dataclass(frozen=True)
+class DepthImage:
+    """A registered depth image in its sensor units (uint16 mm or float32 m)."""
+
+    data: np.ndarray
+    scale: float  # metres per unit
+
+    @classmethod
+    def from_array(cls, data: np.ndarray, encoding: str) -> "DepthImage":
+        if encoding not in DEPTH_SCALES:
+            raise UnsupportedEncoding(
+                "depth encoding %r is not supported (use one of %s)"
+                % (encoding, ", ".join(sorted(DEPTH_SCALES))))
+        data = np.asarray(data)
+        if data.ndim != 2 or data.size == 0:
+            raise ValueError("depth image must be a non-empty single-channel 2-D array, got shape %s"
+                             % (data.shape,))
+        return cls(data, DEPTH_SCALES[encoding])
+
+    @property
+    def width(self) -> int:
+        return int(self.data.shape[1])
+
+    @property
+    def height(self) -> int:
+        return int(self.data.shape[0])
+
+    def metres(self, u0: int, u1: int, v0: int, v1: int) -> np.ndarray:
+        """The window [v0:v1, u0:u1] in metres, NaN where there is no data."""
+        window = self.data[v0:v1, u0:u1].astype(np.float32) * np.float32(self.scale)
+        window[~(window > 0)] = np.nan  # 0, negative and NaN are all "no data"
+        return window
+
+
+@dataclass(frozen=True)
+class KeypointOptions:
+    outlier_rejection: str = "cobb"
+    depth_statistic: str = "mean"
+    cobb_radius: float = 0.35        # fraction of min(box width, height)
+    dbscan_eps: float = 0.05         # metres
+    dbscan_min_samples: int = 10
+    dbscan_cluster: str = "largest"  # or "closest"
+    min_points: int = 5              # fewer inliers than this: no keypoint
+    min_depth: float = 0.2           # metres; depths outside [min, max] are no data
+    max_depth: float = 10.0
+
+    def __post_init__(self):
+        if self.outlier_rejection not in OUTLIER_METHODS:
+            raise ValueError("outlier_rejection must be one of %s, not %r"
+                             % (OUTLIER_METHODS, self.outlier_rejection))
+        if self.depth_statistic not in DEPTH_STATISTICS:
+            raise ValueError("depth_statistic must be one of %s, not %r"
+                             % (DEPTH_STATISTICS, self.depth_statistic))
+        if self.dbscan_cluster not in CLUSTER_CHOICES:
+            raise ValueError("dbscan_cluster must be one of %s, not %r"
+                             % (CLUSTER_CHOICES, self.dbscan_cluster))
+        if not 0.0 < self.cobb_radius <= 1.0:
+            raise ValueError("cobb_radius must be in (0, 1]")
+        if self.dbscan_eps <= 0 or self.dbscan_min_samples < 1 or self.min_points < 1:
+            raise ValueError("dbscan_eps, dbscan_min_samples and min_points must be positive")
+        if not 0.0 <= self.min_depth < self.max_depth:
+            raise ValueError("need 0 <= min_depth < max_depth")
+
+    @property
+    def method(self) -> str:
+        return "%s/%s" % (self.outlier_rejection, self.depth_statistic)
+
+
+@dataclass(frozen=True)
+class RoiPoints:
+    """The valid depth pixels of one box, and which of them the filter kept."""
+
+    u: np.ndarray        # pixel columns (depth image)
+    v: np.ndarray        # pixel rows
+    z: np.ndarray        # depth, metres
+    inliers: np.ndarray  # bool mask
+
+
+@dataclass(frozen=True)
+class Keypoint:
+    position: np.ndarray  # optical frame, metres
+    pixel: Tuple[float, float]
+    n_inliers: int
+    roi: RoiPoints
+
+
+def roi_points(depth: DepthImage, box: Box, options: KeypointOptions) -> RoiPoints:
+    """Valid depth pixels inside `box` (depth-image pixels), none marked inlier yet."""
+    if not box.is_valid():
+        raise NoKeypoint("box has zero size or non-finite values")
+    bounds = box.pixel_bounds(depth.width, depth.height)
+    if bounds is None:
+        raise NoKeypoint("box lies outside the image")
+    u0, u1, v0, v1 = bounds
+    window = depth.metres(u0, u1, v0, v1)
+    valid = (window >= options.min_depth) & (window <= options.max_depth)  # NaN is False
+    rows, cols = np.nonzero(valid)
+    if rows.size == 0:
+        raise NoKeypoint("no depth data in the box")
+    return RoiPoints(cols + u0, rows + v0, window[rows, cols],
+                     np.zeros(rows.size, dtype=bool))
+
+
+def cobb_inliers(u: np.ndarray, v: np.ndarray, box: Box, radius_fraction: float) -> np.ndarray:
+    """Centre of Bounding Box: pixels within radius_fraction * min(w, h) of the centre."""
+    radius = radius_fraction * min(box.width, box.height)
+    return (u - box.cx) ** 2 + (v - box.cy) ** 2 <= radius * radius
+
+
+def dbscan_inliers(z: np.ndarray, eps: float, min_samples: int, choose: str) -> np.ndarray:
+    """DBSCAN on depth alone; keep the largest (or the closest) cluster.
+
+    Depth sensors quantise to about a millimetre, so the ROI holds few distinct depths:
+    clustering the distinct millimetre values, each weighted by its pixel count, gives
+    the same clusters as clustering every pixel, at a fraction of the cost.
+    """
+    mm = np.rint(z * 1000.0).astype(np.int64)
+    values, inverse, counts = np.unique(mm, return_inverse=True, return_counts=True)
+    labels = DBSCAN(eps=eps * 1000.0, min_samples=min_samples).fit(
+        values.reshape(-1, 1).astype(np.float64), sample_weight=counts).labels_
+    clustered = labels >= 0
+    if not np.any(clustered):
+        return np.zeros(z.shape, dtype=bool)
+    ids = labels[clustered]
+    sizes = np.bincount(ids, weights=counts[clustered])
+    if choose == "largest":
+        best = int(np.argmax(sizes))
+    else:  # closest: the cluster with the smallest mean depth
+        depth_sums = np.bincount(ids, weights=(values * counts)[clustered])
+        best = int(np.argmin(depth_sums / sizes))
+    return (labels == best)[inverse.reshape(-1)]
+
+
+def depth_statistic(z: np.ndarray, statistic: str) -> float:
+    if statistic == "mean":
+        return float(np.mean(z))
+    if statistic == "median":
+        return float(np.median(z))
+    return float(np.min(z))  # closest
+
+
+def estimate_keypoint(depth: DepthImage, box: Box, camera: PinholeCamera,
+                      options: KeypointOptions) -> Keypoint:
+    """The 3D keypoint behind `box` (given in depth-image pixels; `camera` is the
+    depth image's). Raises NoKeypoint with the reason when there is none."""
+    roi = roi_points(depth, box, options)
+    if options.outlier_rejection == "cobb":
+        inliers = cobb_inliers(roi.u, roi.v, box, options.cobb_radius)
+    else:
+        inliers = dbscan_inliers(roi.z, options.dbscan_eps, options.dbscan_min_samples,
+                                 options.dbscan_cluster)
+    roi = RoiPoints(roi.u, roi.v, roi.z, inliers)
+    count = int(np.count_nonzero(inliers))
+    if count < options.min_points:
+        raise NoKeypoint("%d inlier depth points, fewer than min_points=%d"
+                         % (count, options.min_points))
+    p = float(np.mean(roi.u[inliers]))
+    q = float(np.mean(roi.v[inliers]))
+    z = depth_statistic(roi.z[inliers], options.depth_statistic)
+    return Keypoint(camera.deproject(p, q, z), (p, q), count, roi)

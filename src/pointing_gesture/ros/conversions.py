@@ -1,0 +1,111 @@
+"""Messages <-> the plain values of the core. No arithmetic on pixels here."""
+from __future__ import annotations
+
+import math
+from typing import List, Tuple
+
+import numpy as np
+from geometry_msgs.msg import Point, PointStamped, Vector3
+
+from ..camera import InvalidCamera, PinholeCamera
+from ..detections import Box, Detection
+from ..geometry import RigidTransform
+from ..keypoints import DEPTH_SCALES, DepthImage, UnsupportedEncoding
+from ..gesture import Gesture
+
+# numpy dtypes of the depth encodings we accept, as cv_bridge would give them.
+_DEPTH_DTYPES = {"16UC1": np.uint16, "mono16": np.uint16, "32FC1": np.float32}
+
+
+class InputError(ValueError):
+    """A message that cannot be used; the text says why, for the log."""
+
+
+def depth_from_msg(msg) -> DepthImage:
+    """sensor_msgs/Image (16UC1/mono16 millimetres or 32FC1 metres) to a DepthImage,
+    checking the buffer before trusting it."""
+    if msg.encoding not in DEPTH_SCALES:
+        raise InputError("depth image encoding %r is not supported (expected %s)"
+                         % (msg.encoding, ", ".join(sorted(DEPTH_SCALES))))
+    dtype = np.dtype(_DEPTH_DTYPES[msg.encoding])
+    if msg.is_bigendian:
+        dtype = dtype.newbyteorder(">")
+    if msg.width == 0 or msg.height == 0:
+        raise InputError("depth image is empty (%dx%d)" % (msg.width, msg.height))
+    row_bytes = msg.width * dtype.itemsize
+    if msg.step < row_bytes or len(msg.data) < msg.step * msg.height:
+        raise InputError("depth image buffer is too short: %d bytes for %dx%d, step %d"
+                         % (len(msg.data), msg.width, msg.height, msg.step))
+    buffer = np.frombuffer(msg.data, dtype=np.uint8, count=msg.step * msg.height)
+    rows = buffer.reshape(msg.height, msg.step)[:, :row_bytes]
+    data = np.ascontiguousarray(rows).view(dtype).reshape(msg.height, msg.width)
+    try:
+        return DepthImage.from_array(data.astype(dtype.newbyteorder("=")), msg.encoding)
+    except (UnsupportedEncoding, ValueError) as why:
+        raise InputError(str(why))
+
+
+def camera_from_msg(msg) -> PinholeCamera:
+    try:
+        return PinholeCamera.from_matrices(msg.K, msg.P, msg.width, msg.height)
+    except InvalidCamera as why:
+        raise InputError("camera_info unusable: %s" % why)
+
+
+def detections_from_msg(msg) -> Tuple[List[Detection], List[str]]:
+    """DetectionArray to core detections; malformed ones are dropped with a reason."""
+    detections: List[Detection] = []
+    problems: List[str] = []
+    for index, d in enumerate(msg.detections):
+        values = (d.x, d.y, d.width, d.height, d.score)
+        if not all(math.isfinite(v) for v in values):
+            problems.append("detection %d has NaN or infinite values" % index)
+            continue
+        box = Box(d.x, d.y, d.width, d.height)
+        if not box.is_valid():
+            problems.append("detection %d has zero or negative size" % index)
+            continue
+        detections.append(Detection(int(d.label), box, float(d.score), int(d.track_id)))
+    return detections, problems
+
+
+def transform_from_msg(transform) -> RigidTransform:
+    """geometry_msgs/Transform to a RigidTransform."""
+    t, q = transform.translation, transform.rotation
+    return RigidTransform.from_quaternion((t.x, t.y, t.z), (q.x, q.y, q.z, q.w))
+
+
+def point_msg(xyz) -> Point:
+    return Point(float(xyz[0]), float(xyz[1]), float(xyz[2]))
+
+
+def gesture_to_msg(gesture: Gesture, header, ground_frame: str):
+    from pointing_gesture.msg import PointingGesture
+
+    msg = PointingGesture()
+    msg.header = header
+    msg.face = point_msg(gesture.face_position)
+    msg.hand = point_msg(gesture.hand_position)
+    msg.direction = Vector3(*(float(c) for c in gesture.direction))
+    msg.hand_face_distance = float(gesture.arm.extension)
+    msg.method = gesture.method
+    msg.face_points = gesture.face.keypoint.n_inliers
+    msg.hand_points = gesture.hand.keypoint.n_inliers
+    msg.is_pointing = bool(gesture.is_pointing)
+    msg.target = PointStamped()
+    msg.target.header.stamp = header.stamp
+    msg.target.header.frame_id = ground_frame
+    msg.target_valid = bool(gesture.target_valid)
+    if gesture.target_valid:
+        msg.target.point = point_msg(gesture.target)
+    msg.face_track_id = gesture.face.detection.track_id
+    msg.hand_track_id = gesture.hand.detection.track_id
+    return msg
+
+
+def is_finite_msg(msg) -> bool:
+    """No NaN or infinity anywhere in a PointingGesture's numbers."""
+    values = [msg.face.x, msg.face.y, msg.face.z, msg.hand.x, msg.hand.y, msg.hand.z,
+              msg.direction.x, msg.direction.y, msg.direction.z, msg.hand_face_distance,
+              msg.target.point.x, msg.target.point.y, msg.target.point.z]
+    return all(math.isfinite(v) for v in values)

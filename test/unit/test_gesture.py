@@ -1,0 +1,153 @@
+import math
+
+import numpy as np
+import pytest
+
+from pointing_gesture.detections import FACE, HAND, Box, Detection
+from pointing_gesture.geometry import RigidTransform, level_camera_to_ground
+from pointing_gesture.gesture import GestureEstimator, PointingOptions, select_topmost
+from pointing_gesture.keypoints import DepthImage, KeypointOptions
+from pointing_gesture.synthetic import (Disc, disc_detections, in_camera, pointing_pose,
+                                        render_depth_m, to_millimetres)
+
+CAMERA_HEIGHT = 1.0
+
+
+def frame(camera, people, to_ground, noise=0.0):
+    """people: list of (face_ground, [hand_ground, ...], face_track_id)."""
+    discs = []
+    for face, hands, track in people:
+        discs.append(Disc(in_camera(to_ground, face), 0.09, FACE, track))
+        discs += [Disc(in_camera(to_ground, h), 0.05, HAND, track * 10 + i + 1)
+                  for i, h in enumerate(hands)]
+    depth = render_depth_m(camera, discs, background=7.0, noise_std=noise)
+    return DepthImage.from_array(to_millimetres(depth), "16UC1"), disc_detections(camera, discs)
+
+
+@pytest.mark.parametrize("method", ["cobb", "dbscan"])
+def test_target_of_a_pointing_person(camera, method):
+    to_ground = level_camera_to_ground(CAMERA_HEIGHT)
+    target = np.array([1.6, -0.7, 0.0])
+    face, hand = pointing_pose([2.5, 0.2, 1.55], target)
+    depth, dets = frame(camera, [(face, [hand], 1)], to_ground)
+    estimator = GestureEstimator(PointingOptions(keypoints=KeypointOptions(outlier_rejection=method)))
+    result = estimator.estimate(depth, camera, dets, to_ground)
+    assert len(result.gestures) == 1
+    g = result.gestures[0]
+    assert g.target_valid and g.is_pointing
+    assert np.linalg.norm(g.target - target) < 0.03
+    assert np.isclose(np.linalg.norm(g.direction), 1.0)
+    assert g.method == method + "/mean"
+    assert (g.face.detection.track_id, g.hand.detection.track_id) == (1, 11)
+
+
+def test_tilted_camera_through_a_transform(camera):
+    # Camera 1.1 m up, pitched 8 deg down and yawed 10 deg left, as tf would give.
+    pitch, yaw = math.radians(8), math.radians(10)
+    mount = level_camera_to_ground(1.1, pitch)
+    cy, sy = math.cos(yaw), math.sin(yaw)
+    yaw_rot = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
+    to_ground = RigidTransform(yaw_rot @ mount.rotation, np.array([0.2, 0.0, 1.1]))
+    target = np.array([2.0, 0.8, 0.0])
+    face, hand = pointing_pose([3.5, 0.6, 1.6], target)
+    depth, dets = frame(camera, [(face, [hand], 0)], to_ground)
+    g = GestureEstimator().estimate(depth, camera, dets, to_ground).gestures[0]
+    assert np.linalg.norm(g.target - target) < 0.03
+    # Assuming a level camera instead puts the target far off: tf matters.
+    level = GestureEstimator().estimate(depth, camera, dets, level_camera_to_ground(1.1))
+    assert np.linalg.norm(level.gestures[0].target - target) > 0.2
+
+
+def test_two_people_each_get_their_own_hand(camera):
+    to_ground = level_camera_to_ground(CAMERA_HEIGHT)
+    a_face, a_hand = pointing_pose([2.5, 0.8, 1.6], [1.5, 1.5, 0.0])
+    b_face, b_hand = pointing_pose([3.5, -0.6, 1.5], [2.0, -1.6, 0.0])
+    b_rest = b_face + np.array([0.0, -0.2, -0.75])
+    depth, dets = frame(camera, [(a_face, [a_hand], 1), (b_face, [b_hand, b_rest], 2)], to_ground)
+    result = GestureEstimator().estimate(depth, camera, dets, to_ground)
+    by_face = {g.face.detection.track_id: g for g in result.gestures}
+    assert set(by_face) == {1, 2}
+    assert by_face[1].hand.detection.track_id == 11
+    assert by_face[2].hand.detection.track_id == 21  # the raised hand, not the resting one
+    assert np.linalg.norm(by_face[2].target - [2.0, -1.6, 0.0]) < 0.05
+
+
+def test_hand_far_from_every_face_belongs_to_nobody(camera):
+    to_ground = level_camera_to_ground(CAMERA_HEIGHT)
+    face = np.array([2.5, 0.0, 1.6])
+    stray_hand = np.array([2.5, -2.0, 1.2])  # someone else's, 2 m away
+    depth, dets = frame(camera, [(face, [stray_hand], 1)], to_ground)
+    assert GestureEstimator().estimate(depth, camera, dets, to_ground).gestures == []
+
+
+@pytest.mark.parametrize("offset,pointing", [
+    ((0.35, -0.25, -0.35), True),    # arm out toward the floor ahead-right
+    ((0.10, 0.55, -0.05), True),     # arm out sideways at shoulder height
+    ((0.05, -0.22, -0.70), False),   # hanging at the side
+    ((0.30, -0.10, -0.55), False),   # resting on the knee (seated)
+    ((0.25, -0.05, -0.25), False),   # held at the chest
+])
+def test_is_pointing_from_arm_geometry(camera, offset, pointing):
+    to_ground = level_camera_to_ground(CAMERA_HEIGHT)
+    face = np.array([2.5, 0.0, 1.5])
+    # x of the ground frame points away from the camera: "ahead of the person" is -x.
+    hand = face + np.array([-offset[0], offset[1], offset[2]])
+    depth, dets = frame(camera, [(face, [hand], 1)], to_ground)
+    g = GestureEstimator().estimate(depth, camera, dets, to_ground).gestures[0]
+    assert g.is_pointing is pointing
+
+
+def test_topmost_is_default_and_selector_is_pluggable(camera):
+    to_ground = level_camera_to_ground(CAMERA_HEIGHT)
+    face = np.array([2.5, 0.0, 1.5])
+    high = face + np.array([-0.3, 0.4, -0.2])
+    low_far = face + np.array([-0.5, -0.5, -0.45])
+    depth, dets = frame(camera, [(face, [high, low_far], 1)], to_ground)
+    assert GestureEstimator().estimate(depth, camera, dets, to_ground).gestures[0] \
+        .hand.detection.track_id == 11
+    far = GestureEstimator(hand_selector="farthest").estimate(depth, camera, dets, to_ground)
+    assert far.gestures[0].hand.detection.track_id == 12
+    calls = []
+
+    def last_hand(face_c, hands, up):
+        calls.append(len(hands))
+        return len(hands) - 1
+
+    custom = GestureEstimator(hand_selector=last_hand).estimate(depth, camera, dets, to_ground)
+    assert calls == [2] and custom.gestures[0].hand.detection.track_id == 12
+    assert GestureEstimator().select_hand is select_topmost
+
+
+def test_bad_detections_are_reported_not_raised(camera):
+    to_ground = level_camera_to_ground(CAMERA_HEIGHT)
+    face, hand = pointing_pose([2.5, 0.0, 1.55], [1.5, -0.5, 0.0])
+    depth, dets = frame(camera, [(face, [hand], 1)], to_ground)
+    bad = [Detection(7, Box(320.0, 240.0, 30.0, 30.0)),                  # unknown label
+           Detection(HAND, Box(-500.0, 50.0, 30.0, 30.0)),              # off the image
+           Detection(HAND, Box(320.0, 240.0, float("nan"), 30.0))]      # NaN
+    result = GestureEstimator().estimate(depth, camera, dets + bad, to_ground)
+    assert len(result.gestures) == 1
+    assert len(result.problems) == 3
+    assert any("unknown label" in p for p in result.problems)
+
+
+def test_hands_without_a_face_give_no_gesture(camera):
+    to_ground = level_camera_to_ground(CAMERA_HEIGHT)
+    depth, dets = frame(camera, [(np.array([2.5, 0.0, 1.5]), [np.array([2.2, 0.3, 1.3])], 1)],
+                        to_ground)
+    hands_only = [d for d in dets if d.label == HAND]
+    result = GestureEstimator().estimate(depth, camera, hands_only, to_ground)
+    assert result.gestures == [] and "no face" in result.problems[-1]
+
+
+def test_noise_free_and_noisy_target_error(camera):
+    to_ground = level_camera_to_ground(CAMERA_HEIGHT)
+    target = np.array([1.5, 0.5, 0.0])
+    face, hand = pointing_pose([3.0, 0.0, 1.6], target)
+    errors = []
+    for noise in (0.0, 0.03):
+        depth, dets = frame(camera, [(face, [hand], 1)], to_ground, noise=noise)
+        g = GestureEstimator().estimate(depth, camera, dets, to_ground).gestures[0]
+        errors.append(np.linalg.norm(g.target - target))
+    assert errors[0] < 0.03
+    assert errors[1] > errors[0]
