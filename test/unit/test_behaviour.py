@@ -1,0 +1,144 @@
+import math
+
+import numpy as np
+import pytest
+
+from pointing_gesture.behaviour import (ABORTED, NAVIGATING, OBSERVING, SUCCEEDED, Behaviour,
+                                        BehaviourOptions, Goal, Observation, TargetWindow,
+                                        WindowOptions, goal_problem)
+
+
+def stream(n=45, rate=30.0, start=100.0, target=(2.0, 1.0), noise=0.02, drift=(0.0, 0.0),
+           track=1, seed=0, heading=0.3):
+    rng = np.random.default_rng(seed)
+    for i in range(n):
+        t = start + i / rate
+        xy = np.array(target) + np.array(drift) * (i / rate) + rng.normal(0, noise, 2)
+        yield Observation(t, (float(xy[0]), float(xy[1])), heading, track, (0.0, 0.0, 2.5))
+
+
+def feed(behaviour, observations, send=True):
+    goals = []
+    for obs in observations:
+        goal = behaviour.observe(obs, now=obs.stamp)
+        if goal is not None:
+            goals.append(goal)
+            if send:
+                behaviour.goal_sent(goal, obs.stamp)
+    return goals
+
+
+def test_steady_stream_gives_one_goal_at_the_mean():
+    b = Behaviour()
+    goals = feed(b, stream(n=45))
+    assert len(goals) == 1
+    g = goals[0]
+    assert g.count == 30 and math.hypot(g.x - 2.0, g.y - 1.0) < 0.02
+    assert g.yaw == pytest.approx(0.3)
+    assert b.state == NAVIGATING
+
+
+def test_goal_comes_with_the_thirtieth_target_not_before():
+    b = Behaviour()
+    obs = list(stream(n=30))
+    assert feed(b, obs[:29]) == []
+    assert len(feed(b, obs[29:])) == 1
+
+
+@pytest.mark.parametrize("kwargs", [
+    dict(noise=0.2),                    # unsteady: covariance far above threshold
+    dict(drift=(0.6, 0.0), noise=0.0),  # drifting 0.6 m/s: spread over the window too big
+    dict(rate=20.0, n=60),              # 30 targets take 1.5 s: slower than 30 in 1 s
+])
+def test_no_goal_for_unsteady_drifting_or_slow_streams(kwargs):
+    assert feed(Behaviour(), stream(**kwargs)) == []
+
+
+def test_gap_clears_the_window():
+    obs = list(stream(n=40))
+    gapped = obs[:20] + [Observation(o.stamp + 0.5, o.target, o.heading, o.face_track_id,
+                                     o.face_position) for o in obs[20:40]]
+    b = Behaviour()
+    assert feed(b, gapped) == []
+    assert len(b.windows[("track", 1)]) == 20  # only the targets after the gap
+
+
+def test_jump_clears_the_window():
+    w = TargetWindow(WindowOptions())
+    for o in stream(n=20, noise=0.0):
+        w.add(o)
+    w.add(Observation(200.0 + 0.0, (5.0, 5.0), 0.0))  # far: clears (gap too, so re-check)
+    w2 = TargetWindow(WindowOptions())
+    obs = list(stream(n=20, noise=0.0))
+    for o in obs:
+        w2.add(o)
+    w2.add(Observation(obs[-1].stamp + 0.03, (3.0, 1.0), 0.0))
+    assert len(w2) == 1 and w2.last_reason == "target jumped"
+
+
+def test_out_of_order_targets_are_ignored():
+    obs = list(stream(n=45))
+    shuffled = obs[:10] + [obs[12], obs[11]] + obs[13:]  # 11 arrives after 12
+    b = Behaviour()
+    goals = feed(b, shuffled, send=False)
+    assert len(b.windows[("track", 1)]) == 30
+    assert all(np.diff([o.stamp for o in b.windows[("track", 1)].items]) > 0)
+    assert goals  # still becomes steady
+
+
+def test_cooldown_and_return_to_observing():
+    options = BehaviourOptions(cooldown=2.0)
+    b = Behaviour(options)
+    obs = list(stream(n=200))
+    goals = feed(b, obs[:31])
+    assert len(goals) == 1
+    b.goal_done(ABORTED, now=obs[31].stamp)
+    assert b.state == OBSERVING
+    # Within 2 s of the abort no new goal, even though the stream is steady.
+    assert feed(b, obs[31:31 + 59]) == []
+    assert len(feed(b, obs[31 + 59:])) >= 1
+
+
+def test_navigating_ignores_gestures_unless_redirect_allowed():
+    obs = list(stream(n=200))
+    b = Behaviour(BehaviourOptions(cooldown=0.5))
+    assert len(feed(b, obs)) == 1
+    r = Behaviour(BehaviourOptions(cooldown=0.5, allow_redirect=True))
+    assert len(feed(r, obs)) > 1
+
+
+def test_timeout():
+    b = Behaviour(BehaviourOptions(goal_timeout=5.0))
+    feed(b, stream(n=31))
+    assert not b.timed_out(now=104.0)
+    assert b.timed_out(now=106.1)
+
+
+def test_person_selection_and_identity():
+    # Two people both steady: the steadier wins by default, the nearer with "nearest".
+    a = list(stream(n=30, noise=0.01, track=1, target=(1.0, 0.0)))
+    near = [Observation(o.stamp, o.target, o.heading, 1, (0.0, 0.0, 1.5)) for o in a]
+    far = [Observation(o.stamp + 0.001, (o.target[0] + 1.0, o.target[1]), o.heading, 2,
+                       (0.0, 0.0, 4.0)) for o in stream(n=30, noise=0.002, track=2, seed=5)]
+    mixed = [x for pair in zip(near, far) for x in pair]
+    steadiest = feed(Behaviour(), mixed, send=False)
+    nearest = feed(Behaviour(BehaviourOptions(person_selection="nearest")), mixed, send=False)
+    assert steadiest[-1].person == ("track", 2)
+    assert nearest[-1].person == ("track", 1)
+    # Untracked faces: the same position is the same person, another position another.
+    b = Behaviour()
+    p1 = b.person_of(Observation(0.0, (0, 0), 0, 0, (0.0, 0.0, 2.0)))
+    b.last_seen[p1] = (0.0, (0.0, 0.0, 2.0))
+    assert b.person_of(Observation(0.1, (0, 0), 0, 0, (0.1, 0.0, 2.0))) == p1
+    assert b.person_of(Observation(0.1, (0, 0), 0, 0, (1.5, 0.0, 2.0))) != p1
+
+
+def test_goal_checks():
+    good = Goal(2.0, 1.0, 0.0, 0.0, 1, 0.001, 30)
+    assert goal_problem(good, (0.0, 0.0), 10.0) == ""
+    assert "NaN" in goal_problem(Goal(float("nan"), 1.0, 0.0, 0.0, 1, 0.0, 30), (0, 0), 10.0)
+    assert "beyond" in goal_problem(good, (20.0, 0.0), 10.0)
+    assert "unknown" in goal_problem(good, None, 10.0)
+    b = Behaviour()
+    assert b.observe(Observation(1.0, (float("nan"), 0.0), 0.0), 1.0) is None
+    assert b.windows == {}
