@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Any, Dict
+from typing import Any, Dict, Iterable
 
 import rospy
 
@@ -11,27 +11,22 @@ from ..gesture import PointingOptions
 from ..keypoints import KeypointOptions
 
 
-def _fields_from_params(cls, renames: Dict[str, str] = None) -> Dict[str, Any]:
-    """Each field of dataclass `cls` read from ~field (default: the field's default),
-    cast to the default's type so a YAML int where a float is meant still works."""
-    renames = renames or {}
+def fields_from_params(cls, skip: Iterable[str] = ()) -> Dict[str, Any]:
+    """Each field of dataclass `cls` that has a plain default, read from ~field
+    (default: the field's default) and cast to the default's type, so a YAML int
+    where a float is meant still works."""
     values = {}
     for f in dataclasses.fields(cls):
-        if f.default is dataclasses.MISSING:
+        if f.default is dataclasses.MISSING or f.name in skip:
             continue
-        name = renames.get(f.name, f.name)
-        value = rospy.get_param("~" + name, f.default)
-        values[f.name] = type(f.default)(value)
+        values[f.name] = type(f.default)(rospy.get_param("~" + f.name, f.default))
     return values
 
 
-def keypoint_options() -> KeypointOptions:
-    return KeypointOptions(**_fields_from_params(KeypointOptions))
-
-
 def pointing_options() -> PointingOptions:
-    values = _fields_from_params(PointingOptions, {"max_depression": "max_depression_deg"})
-    # Angles are degrees on the parameter server, radians in the core.
-    if rospy.has_param("~max_depression_deg"):
-        values["max_depression"] = math.radians(float(rospy.get_param("~max_depression_deg")))
-    return PointingOptions(keypoints=keypoint_options(), **values)
+    values = fields_from_params(PointingOptions, skip=("max_depression",))
+    # Degrees on the parameter server, radians in the core.
+    default = math.degrees(PointingOptions.max_depression)
+    values["max_depression"] = math.radians(float(rospy.get_param("~max_depression_deg", default)))
+    return PointingOptions(keypoints=KeypointOptions(**fields_from_params(KeypointOptions)),
+                           **values)

@@ -15,16 +15,17 @@ from pointing_gesture.msg import DetectionArray, PointingGesture
 from ..geometry import level_camera_to_ground
 from ..gesture import GestureEstimator
 from . import params
+from .logging import ThrottledLog
 from .conversions import (InputError, camera_from_msg, depth_from_msg, detections_from_msg,
                           gesture_to_msg, is_finite_msg, transform_from_msg)
 from .visualization import cluster_cloud, gesture_markers
 
 INPUTS = ("rgb/image_rect_color", "rgb/camera_info", "depth_registered/image_rect", "detections")
-LOG_PERIOD = 5.0  # seconds between repeats of one throttled log line
 
 
 class PointingNode:
     def __init__(self):
+        self.log = ThrottledLog("pointing_node")
         self.options = params.pointing_options()
         self.estimator = GestureEstimator(self.options)
         self.ground = rospy.get_param("~ground", "tf")
@@ -73,12 +74,11 @@ class PointingNode:
         if len(fresh) == len(INPUTS) and not synced_recently:
             stamps = ", ".join("%s %.3f" % (rospy.resolve_name(t), s.to_sec())
                                for t, s in sorted(fresh.items()))
-            rospy.logwarn_throttle(LOG_PERIOD, "pointing_node: all inputs arrive but their stamps "
-                                   "never agree within sync_slop=%.3f s: %s" % (self.slop, stamps))
+            self.log.warn("all inputs arrive but their stamps never agree within "
+                          "sync_slop=%.3f s: %s" % (self.slop, stamps))
         elif fresh and len(fresh) < len(INPUTS):
             missing = [rospy.resolve_name(t) for t in INPUTS if t not in fresh]
-            rospy.logwarn_throttle(LOG_PERIOD, "pointing_node: no messages on %s"
-                                   % ", ".join(missing))
+            self.log.warn("no messages on %s" % ", ".join(missing))
 
     # --- frames -------------------------------------------------------------------
     def on_frame(self, rgb, info, depth, detections):
@@ -87,10 +87,9 @@ class PointingNode:
         try:
             self.process(rgb, info, depth, detections)
         except InputError as why:
-            rospy.logerr_throttle(LOG_PERIOD, "pointing_node: frame dropped: %s" % why)
+            self.log.error("frame dropped: %s" % why)
         except Exception:  # noqa: BLE001 - keep serving later frames
-            rospy.logerr_throttle(LOG_PERIOD, "pointing_node: frame dropped after an error:\n%s"
-                                  % traceback.format_exc())
+            self.log.error("frame dropped after an error:\n%s" % traceback.format_exc())
 
     def camera_to_ground(self, frame_id, stamp):
         if self.ground == "fixed":
@@ -125,7 +124,7 @@ class PointingNode:
         result = self.estimator.estimate(depth, camera, detections, to_ground)
         problems += result.problems
         if problems:
-            rospy.logwarn_throttle(LOG_PERIOD, "pointing_node: " + "; ".join(problems))
+            self.log.warn("; ".join(problems))
 
         header = rgb.header
         header.frame_id = frame_id
@@ -134,7 +133,7 @@ class PointingNode:
             if is_finite_msg(msg):
                 self.gesture_pub.publish(msg)
             else:
-                rospy.logerr_throttle(LOG_PERIOD, "pointing_node: dropped a gesture with NaN")
+                self.log.error("dropped a gesture with NaN")
         if self.marker_pub.get_num_connections():
             self.marker_pub.publish(gesture_markers(result.gestures, header, self.ground_frame,
                                                     to_ground))

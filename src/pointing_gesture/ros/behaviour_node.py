@@ -1,0 +1,190 @@
+"""behaviour_node: a steady pointing gesture becomes a move_base goal."""
+from __future__ import annotations
+
+import math
+import threading
+
+import actionlib
+import rospy
+import tf2_ros
+from actionlib_msgs.msg import GoalStatus
+from geometry_msgs.msg import PoseStamped, Quaternion
+from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from std_msgs.msg import String
+from std_srvs.srv import Trigger, TriggerResponse
+from visualization_msgs.msg import Marker, MarkerArray
+
+from pointing_gesture.msg import PointingGesture
+
+from ..behaviour import (ABORTED, CANCELLED, NAVIGATING, PREEMPTED, REJECTED, SUCCEEDED,
+                         TIMED_OUT, Behaviour, BehaviourOptions, Goal, Observation,
+                         WindowOptions, goal_problem)
+from .conversions import transform_from_msg
+from .params import fields_from_params
+
+LOG_PERIOD = 5.0
+OUTCOMES = {GoalStatus.SUCCEEDED: SUCCEEDED, GoalStatus.ABORTED: ABORTED,
+            GoalStatus.PREEMPTED: PREEMPTED, GoalStatus.REJECTED: REJECTED,
+            GoalStatus.RECALLED: CANCELLED, GoalStatus.LOST: ABORTED}
+
+
+def yaw_quaternion(yaw: float) -> Quaternion:
+    return Quaternion(0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
+
+
+class BehaviourNode:
+    def __init__(self):
+        window = WindowOptions(**fields_from_params(WindowOptions))
+        self.options = BehaviourOptions(window=window, **fields_from_params(BehaviourOptions))
+        self.behaviour = Behaviour(self.options)
+        self.goal_frame = rospy.get_param("~goal_frame", "map")
+        self.robot_frame = rospy.get_param("~robot_frame", "base_footprint")
+        self.tf_timeout = rospy.Duration(float(rospy.get_param("~tf_timeout", 0.1)))
+        self.lock = threading.RLock()  # gestures, action callbacks and timers share state
+
+        self.tf_buffer = tf2_ros.Buffer()
+        self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.state_pub = rospy.Publisher("~state", String, queue_size=1, latch=True)
+        self.goal_pub = rospy.Publisher("~goal", MarkerArray, queue_size=1, latch=True)
+        self.client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
+        self.action_name = rospy.resolve_name("move_base")
+        self.cancel_srv = rospy.Service("~cancel", Trigger, self.on_cancel)
+        self.publish_state("starting")
+
+        timeout = float(rospy.get_param("~server_timeout", 5.0))
+        if self.client.wait_for_server(rospy.Duration(timeout)):
+            rospy.loginfo("behaviour_node: connected to move_base at %s", self.action_name)
+        else:
+            rospy.logerr("behaviour_node: no move_base action server at %s after %.1f s; "
+                         "gestures will be watched but no goal can be sent until it appears",
+                         self.action_name, timeout)
+        self.publish_state(self.behaviour.state)
+        self.sub = rospy.Subscriber("pointing", PointingGesture, self.on_gesture, queue_size=30)
+        self.timer = rospy.Timer(rospy.Duration(0.1), self.on_timer)
+        rospy.on_shutdown(self.shutdown)
+
+    # --- input --------------------------------------------------------------------
+    def observation(self, msg: PointingGesture):
+        """The gesture's target and heading in the goal frame, or None."""
+        stamp = msg.header.stamp
+        try:
+            to_goal = transform_from_msg(self.tf_buffer.lookup_transform(
+                self.goal_frame, msg.target.header.frame_id, stamp, self.tf_timeout).transform)
+            camera_to_goal = transform_from_msg(self.tf_buffer.lookup_transform(
+                self.goal_frame, msg.header.frame_id, stamp, self.tf_timeout).transform)
+        except (tf2_ros.TransformException, ValueError) as why:
+            rospy.logwarn_throttle(LOG_PERIOD, "behaviour_node: cannot put targets in %s: %s"
+                                   % (self.goal_frame, why))
+            return None
+        p = msg.target.point
+        target = to_goal.apply([p.x, p.y, p.z])
+        d = camera_to_goal.apply_vector([msg.direction.x, msg.direction.y, msg.direction.z])
+        if math.hypot(d[0], d[1]) < 1e-6:
+            return None
+        face = (msg.face.x, msg.face.y, msg.face.z)
+        return Observation(stamp.to_sec(), (float(target[0]), float(target[1])),
+                           math.atan2(d[1], d[0]), int(msg.face_track_id), face)
+
+    def on_gesture(self, msg: PointingGesture):
+        if not (msg.is_pointing and msg.target_valid):
+            return
+        obs = self.observation(msg)
+        if obs is None or not obs.is_finite:
+            if obs is not None:
+                rospy.logwarn_throttle(LOG_PERIOD, "behaviour_node: ignored a gesture with NaN")
+            return
+        with self.lock:
+            goal = self.behaviour.observe(obs, rospy.get_time())
+            if goal is not None:
+                self.send(goal)
+
+    # --- goals --------------------------------------------------------------------
+    def robot_xy(self):
+        try:
+            t = self.tf_buffer.lookup_transform(self.goal_frame, self.robot_frame, rospy.Time(0),
+                                                self.tf_timeout).transform.translation
+        except tf2_ros.TransformException as why:
+            rospy.logwarn_throttle(LOG_PERIOD, "behaviour_node: robot pose unknown: %s" % why)
+            return None
+        return (t.x, t.y)
+
+    def send(self, goal: Goal):
+        problem = goal_problem(goal, self.robot_xy(), self.options.max_goal_distance)
+        if problem:
+            rospy.logwarn_throttle(LOG_PERIOD, "behaviour_node: refused goal (%.2f, %.2f): %s"
+                                   % (goal.x, goal.y, problem))
+            return
+        if not self.client.wait_for_server(rospy.Duration(0.05)):
+            rospy.logerr_throttle(LOG_PERIOD, "behaviour_node: steady gesture at (%.2f, %.2f) "
+                                  "but no move_base server at %s: no goal sent"
+                                  % (goal.x, goal.y, self.action_name))
+            return
+        target = MoveBaseGoal()
+        target.target_pose.header.frame_id = self.goal_frame
+        target.target_pose.header.stamp = rospy.Time.from_sec(goal.stamp)
+        target.target_pose.pose.position.x = goal.x
+        target.target_pose.pose.position.y = goal.y
+        target.target_pose.pose.orientation = yaw_quaternion(goal.yaw)
+        self.behaviour.goal_sent(goal, rospy.get_time())
+        self.client.send_goal(target, done_cb=self.on_done)
+        rospy.loginfo("behaviour_node: goal sent: (%.2f, %.2f) in %s, yaw %.0f deg, from %d "
+                      "targets, spread %.4f m^2", goal.x, goal.y, self.goal_frame,
+                      math.degrees(goal.yaw), goal.count, goal.spread)
+        self.publish_goal_marker(target.target_pose)
+        self.publish_state(NAVIGATING)
+
+    def on_done(self, status, _result):
+        with self.lock:
+            outcome = OUTCOMES.get(status, ABORTED)
+            if self.behaviour.state != NAVIGATING:
+                return
+            rospy.loginfo("behaviour_node: goal ended: %s", outcome)
+            self.behaviour.goal_done(outcome, rospy.get_time())
+            self.publish_state(self.behaviour.state)
+
+    def on_timer(self, _event):
+        with self.lock:
+            if self.behaviour.timed_out(rospy.get_time()):
+                rospy.logwarn("behaviour_node: goal took longer than %.0f s: cancelled",
+                              self.options.goal_timeout)
+                self.behaviour.goal_done(TIMED_OUT, rospy.get_time())
+                self.client.cancel_goal()
+                self.publish_state(self.behaviour.state)
+
+    def on_cancel(self, _req):
+        with self.lock:
+            if self.behaviour.state != NAVIGATING:
+                return TriggerResponse(success=False, message="no goal to cancel")
+            self.behaviour.goal_done(CANCELLED, rospy.get_time())
+            self.client.cancel_goal()
+            self.publish_state(self.behaviour.state)
+            return TriggerResponse(success=True, message="goal cancelled")
+
+    # --- output -------------------------------------------------------------------
+    def publish_state(self, state: str):
+        self.state_pub.publish(String(state))
+
+    def publish_goal_marker(self, pose: PoseStamped):
+        arrow = Marker()
+        arrow.header = pose.header
+        arrow.ns, arrow.id, arrow.type, arrow.action = "goal", 0, Marker.ARROW, Marker.ADD
+        arrow.pose = pose.pose
+        arrow.scale.x, arrow.scale.y, arrow.scale.z = 0.5, 0.08, 0.08
+        arrow.color.r, arrow.color.g, arrow.color.b, arrow.color.a = 0.1, 0.4, 1.0, 1.0
+        self.goal_pub.publish(MarkerArray(markers=[arrow]))
+
+    def shutdown(self):
+        self.timer.shutdown()
+        with self.lock:
+            if self.behaviour.state == NAVIGATING:
+                self.client.cancel_goal()
+
+
+def main():
+    rospy.init_node("behaviour_node")
+    try:
+        BehaviourNode()
+    except (ValueError, TypeError) as why:
+        rospy.logfatal("behaviour_node: bad parameter: %s" % why)
+        raise SystemExit(2)
+    rospy.spin()

@@ -1,0 +1,202 @@
+#!/usr/bin/env python3
+"""rostest: pointing_node under roscore, fed synthetic synced RGB-D frames and
+detections (and unsynced and malformed ones); asserts the published gestures."""
+import math
+import threading
+import unittest
+
+import numpy as np
+import rospy
+import rostest
+import tf2_ros
+from cv_bridge import CvBridge
+from rosgraph_msgs.msg import Log
+from sensor_msgs.msg import CameraInfo, Image, PointCloud2
+from visualization_msgs.msg import MarkerArray
+
+from pointing_gesture.camera import PinholeCamera
+from pointing_gesture.geometry import level_camera_to_ground
+from pointing_gesture.msg import Detection, DetectionArray, PointingGesture
+from pointing_gesture.ros.synthetic_camera_node import camera_info_msg, transform_msg
+from pointing_gesture.synthetic import Scenario, render_frame
+
+CAMERA = PinholeCamera(615.0, 615.0, 319.5, 239.5, 640, 480)
+MOUNT = level_camera_to_ground(1.1, math.radians(10.0))  # tilted: only tf knows
+OPTICAL = "camera_color_optical_frame"
+# Always pointing, no noise: the true target is known exactly.
+SCENE = Scenario(face=(2.5, 0.3, 1.55), target=(1.4, -0.6), rest_before=0.0, point_for=1e9,
+                 depth_noise=0.0)
+
+
+class PointingNodeTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_pointing_node")
+        cls.bridge = CvBridge()
+        cls.rgb = rospy.Publisher("rgb/image_rect_color", Image, queue_size=5)
+        cls.info = rospy.Publisher("rgb/camera_info", CameraInfo, queue_size=5)
+        cls.depth = rospy.Publisher("depth_registered/image_rect", Image, queue_size=5)
+        cls.dets = rospy.Publisher("detections", DetectionArray, queue_size=5)
+        cls.lock = threading.Lock()
+        cls.gestures, cls.logs = [], []
+        rospy.Subscriber("pointing", PointingGesture, cls._on_gesture)
+        rospy.Subscriber("/rosout", Log, cls._on_log)
+        cls.markers, cls.clouds = [], []
+        rospy.Subscriber("pointing_node/markers", MarkerArray, cls.markers.append)
+        rospy.Subscriber("pointing_node/clusters", PointCloud2, cls.clouds.append)
+        cls.static_tf = tf2_ros.StaticTransformBroadcaster()
+        cls.static_tf.sendTransform(transform_msg(MOUNT, "base_footprint", OPTICAL,
+                                                  rospy.Time.now()))
+        deadline = rospy.Time.now() + rospy.Duration(20)
+        while rospy.Time.now() < deadline and not rospy.is_shutdown():
+            if all(p.get_num_connections() > 0 for p in (cls.rgb, cls.info, cls.depth, cls.dets)):
+                break
+            rospy.sleep(0.1)
+        rospy.sleep(1.0)
+
+    @classmethod
+    def _on_gesture(cls, msg):
+        with cls.lock:
+            cls.gestures.append(msg)
+
+    @classmethod
+    def _on_log(cls, msg):
+        if msg.name.endswith("pointing_node"):
+            with cls.lock:
+                cls.logs.append(msg.msg)
+
+    def frame(self, stamp, depth_encoding="16UC1", depth_scale=1, depth_stamp_offset=0.0):
+        depth_mm, rgb, dets = render_frame(CAMERA, MOUNT.inverse(), SCENE, 0.0)
+        msgs = {}
+        header = rospy.Header(stamp=stamp, frame_id=OPTICAL)
+        msgs["rgb"] = self.bridge.cv2_to_imgmsg(rgb, "bgr8")
+        msgs["rgb"].header = header
+        msgs["info"] = camera_info_msg(CAMERA, header)
+        depth = depth_mm[::depth_scale, ::depth_scale]
+        if depth_encoding == "32FC1":
+            depth = depth.astype(np.float32) / 1000.0
+            depth[depth == 0] = np.nan
+        msgs["depth"] = self.bridge.cv2_to_imgmsg(np.ascontiguousarray(depth), depth_encoding)
+        msgs["depth"].header = rospy.Header(stamp=stamp + rospy.Duration(depth_stamp_offset),
+                                            frame_id=OPTICAL)
+        msgs["dets"] = DetectionArray(header=header, detections=[
+            Detection(label=d.label, score=d.score, x=d.box.cx, y=d.box.cy, width=d.box.width,
+                      height=d.box.height, track_id=d.track_id) for d in dets])
+        return msgs
+
+    def publish(self, msgs):
+        self.info.publish(msgs["info"])
+        self.rgb.publish(msgs["rgb"])
+        self.depth.publish(msgs["depth"])
+        self.dets.publish(msgs["dets"])
+
+    def collect(self, make, count=5, wait=1.5):
+        """Publishes `count` frames built by make(stamp) at 10 Hz; the gestures back."""
+        with self.lock:
+            del self.gestures[:]
+        for _ in range(count):
+            self.publish(make(rospy.Time.now()))
+            rospy.sleep(0.1)
+        rospy.sleep(wait)
+        with self.lock:
+            return list(self.gestures)
+
+    def assert_correct(self, gestures):
+        self.assertGreater(len(gestures), 0, "no gesture published")
+        truth = np.array(SCENE.target)
+        for g in gestures:
+            self.assertTrue(g.is_pointing and g.target_valid)
+            self.assertEqual(g.header.frame_id, OPTICAL)
+            self.assertEqual(g.target.header.frame_id, "base_footprint")
+            self.assertEqual(g.method, "cobb/mean")
+            self.assertEqual((g.face_track_id, g.hand_track_id), (1, 2))
+            self.assertGreater(g.face_points, 50)
+            self.assertGreater(g.hand_points, 10)
+            d = np.array([g.direction.x, g.direction.y, g.direction.z])
+            self.assertAlmostEqual(np.linalg.norm(d), 1.0, places=4)
+            err = math.hypot(g.target.point.x - truth[0], g.target.point.y - truth[1])
+            self.assertLess(err, 0.05, "target %.3f m from the truth" % err)
+            self.assertEqual(g.target.point.z, 0.0)
+
+    def test_1_synced_frames_give_the_true_target(self):
+        self.assert_correct(self.collect(self.frame))
+
+    def test_2_float_depth_at_half_resolution(self):
+        self.assert_correct(self.collect(
+            lambda s: self.frame(s, depth_encoding="32FC1", depth_scale=2)))
+
+    def test_3_unsynced_stamps_give_nothing_and_a_warning(self):
+        # Depth stamped 100 s before the rest never falls within sync_slop of it.
+        got = self.collect(lambda s: self.frame(s, depth_stamp_offset=-100.0), count=25,
+                           wait=2.5)
+        self.assertEqual(got, [])
+        with self.lock:
+            self.assertTrue(any("never agree" in m for m in self.logs), self.logs[-5:])
+
+    def test_4_malformed_inputs_then_good_frames(self):
+        def bad_encoding(s):
+            m = self.frame(s)
+            m["depth"].encoding = "rgb8"
+            return m
+
+        def zero_camera(s):
+            m = self.frame(s)
+            m["info"].K = [0.0] * 9
+            m["info"].P = [0.0] * 12
+            return m
+
+        def nan_detections(s):
+            m = self.frame(s)
+            for d in m["dets"].detections:
+                d.x = float("nan")
+            return m
+
+        def short_buffer(s):
+            m = self.frame(s)
+            m["depth"].data = m["depth"].data[:1000]
+            return m
+
+        def wrong_aspect(s):
+            m = self.frame(s)
+            depth = np.zeros((100, 640), np.uint16)
+            m["depth"] = self.bridge.cv2_to_imgmsg(depth, "16UC1")
+            m["depth"].header = m["rgb"].header
+            return m
+
+        def unknown_label_only(s):
+            m = self.frame(s)
+            for d in m["dets"].detections:
+                d.label = 9
+            return m
+
+        def no_depth(s):
+            m = self.frame(s)
+            m["depth"] = self.bridge.cv2_to_imgmsg(np.zeros((480, 640), np.uint16), "16UC1")
+            m["depth"].header = m["rgb"].header
+            return m
+
+        for bad in (bad_encoding, zero_camera, nan_detections, short_buffer, wrong_aspect,
+                    unknown_label_only, no_depth):
+            self.assertEqual(self.collect(bad, count=3, wait=0.5), [], bad.__name__)
+        # The synchronizer is not wedged: good frames still get through.
+        self.assert_correct(self.collect(self.frame))
+        with self.lock:
+            text = "\n".join(self.logs)
+        self.assertIn("not supported", text)
+        self.assertIn("camera_info unusable", text)
+
+    def test_5_markers_and_clusters_for_rviz(self):
+        self.collect(self.frame, count=5)
+        self.assertGreater(len(self.markers), 0)
+        kinds = {m.ns for m in self.markers[-1].markers}
+        self.assertTrue({"arm", "ray", "target"} <= kinds, kinds)
+        cloud = self.clouds[-1]
+        self.assertEqual([f.name for f in cloud.fields], ["x", "y", "z", "rgb"])
+        data = np.frombuffer(cloud.data, dtype=[("x", "<f4"), ("y", "<f4"), ("z", "<f4"),
+                                                ("rgb", "<u4")])
+        colours = set(np.unique(data["rgb"]).tolist())
+        self.assertEqual(colours, {0x0000FF, 0xFF0000})  # blue kept, red rejected
+
+
+if __name__ == "__main__":
+    rostest.rosrun("pointing_gesture", "test_pointing_node", PointingNodeTest)
