@@ -20,9 +20,9 @@ from ..behaviour import (ABORTED, CANCELLED, NAVIGATING, PREEMPTED, REJECTED, SU
                          TIMED_OUT, Behaviour, BehaviourOptions, Goal, Observation,
                          WindowOptions, goal_problem)
 from .conversions import transform_from_msg
+from .logging import ThrottledLog
 from .params import fields_from_params
 
-LOG_PERIOD = 5.0
 OUTCOMES = {GoalStatus.SUCCEEDED: SUCCEEDED, GoalStatus.ABORTED: ABORTED,
             GoalStatus.PREEMPTED: PREEMPTED, GoalStatus.REJECTED: REJECTED,
             GoalStatus.RECALLED: CANCELLED, GoalStatus.LOST: ABORTED}
@@ -37,6 +37,7 @@ class BehaviourNode:
         window = WindowOptions(**fields_from_params(WindowOptions))
         self.options = BehaviourOptions(window=window, **fields_from_params(BehaviourOptions))
         self.behaviour = Behaviour(self.options)
+        self.log = ThrottledLog("behaviour_node")
         self.goal_frame = rospy.get_param("~goal_frame", "map")
         self.robot_frame = rospy.get_param("~robot_frame", "base_footprint")
         self.tf_timeout = rospy.Duration(float(rospy.get_param("~tf_timeout", 0.1)))
@@ -73,8 +74,7 @@ class BehaviourNode:
             camera_to_goal = transform_from_msg(self.tf_buffer.lookup_transform(
                 self.goal_frame, msg.header.frame_id, stamp, self.tf_timeout).transform)
         except (tf2_ros.TransformException, ValueError) as why:
-            rospy.logwarn_throttle(LOG_PERIOD, "behaviour_node: cannot put targets in %s: %s"
-                                   % (self.goal_frame, why))
+            self.log.warn("cannot put targets in %s: %s" % (self.goal_frame, why))
             return None
         p = msg.target.point
         target = to_goal.apply([p.x, p.y, p.z])
@@ -91,7 +91,7 @@ class BehaviourNode:
         obs = self.observation(msg)
         if obs is None or not obs.is_finite:
             if obs is not None:
-                rospy.logwarn_throttle(LOG_PERIOD, "behaviour_node: ignored a gesture with NaN")
+                self.log.warn("ignored a gesture with NaN")
             return
         with self.lock:
             goal = self.behaviour.observe(obs, rospy.get_time())
@@ -104,20 +104,18 @@ class BehaviourNode:
             t = self.tf_buffer.lookup_transform(self.goal_frame, self.robot_frame, rospy.Time(0),
                                                 self.tf_timeout).transform.translation
         except tf2_ros.TransformException as why:
-            rospy.logwarn_throttle(LOG_PERIOD, "behaviour_node: robot pose unknown: %s" % why)
+            self.log.warn("robot pose unknown: %s" % why)
             return None
         return (t.x, t.y)
 
     def send(self, goal: Goal):
         problem = goal_problem(goal, self.robot_xy(), self.options.max_goal_distance)
         if problem:
-            rospy.logwarn_throttle(LOG_PERIOD, "behaviour_node: refused goal (%.2f, %.2f): %s"
-                                   % (goal.x, goal.y, problem))
+            self.log.warn("refused goal (%.2f, %.2f): %s" % (goal.x, goal.y, problem))
             return
         if not self.client.wait_for_server(rospy.Duration(0.05)):
-            rospy.logerr_throttle(LOG_PERIOD, "behaviour_node: steady gesture at (%.2f, %.2f) "
-                                  "but no move_base server at %s: no goal sent"
-                                  % (goal.x, goal.y, self.action_name))
+            self.log.error("steady gesture at (%.2f, %.2f) but no move_base server at %s: "
+                           "no goal sent" % (goal.x, goal.y, self.action_name))
             return
         target = MoveBaseGoal()
         target.target_pose.header.frame_id = self.goal_frame
