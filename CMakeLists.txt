@@ -35,6 +35,8 @@ catkin_install_python(
     scripts/pointing_node
     scripts/behaviour_node
     scripts/synthetic_camera_node
+    scripts/sim_robot_node
+    scripts/run_demo
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 

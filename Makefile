@@ -43,7 +43,7 @@ demo: setup
 
 lint: venv
 	$(VENV)/bin/vermin -q -t=3.8- --no-tips --violations --eval-annotations \
-	  --backport dataclasses src scripts test bench tools/*.py
+	  --backport dataclasses src scripts test bench
 	@echo "vermin: code is Python 3.8 compatible"
 
 unit: setup

@@ -1,0 +1,24 @@
+<launch>
+  <!-- The pointing pipeline on a camera's topics. Defaults fit realsense2_camera (D4xx)
+       with align_depth:=true; for the legacy ZR300 driver (realsense_camera) use
+       rgb_image:=camera/rgb/image_rect_color rgb_info:=camera/rgb/camera_info
+       depth_image:=camera/depth_registered/sw_registered/image_rect -->
+  <arg name="rgb_image" default="camera/color/image_raw"/>
+  <arg name="rgb_info" default="camera/color/camera_info"/>
+  <arg name="depth_image" default="camera/aligned_depth_to_color/image_raw"/>
+  <arg name="detections" default="detections"/>
+  <arg name="ground" default="tf"/>
+  <arg name="ground_frame" default="base_footprint"/>
+  <arg name="outlier_rejection" default="cobb"/>
+
+  <node pkg="pointing_gesture" type="pointing_node" name="pointing_node" output="screen">
+    <rosparam command="load" file="$(find pointing_gesture)/config/pointing.yaml"/>
+    <param name="ground" value="$(arg ground)"/>
+    <param name="ground_frame" value="$(arg ground_frame)"/>
+    <param name="outlier_rejection" value="$(arg outlier_rejection)"/>
+    <remap from="rgb/image_rect_color" to="$(arg rgb_image)"/>
+    <remap from="rgb/camera_info" to="$(arg rgb_info)"/>
+    <remap from="depth_registered/image_rect" to="$(arg depth_image)"/>
+    <remap from="detections" to="$(arg detections)"/>
+  </node>
+</launch>

@@ -1,0 +1,149 @@
+"""run_demo: starts demo.launch on a private ROS master, tells in plain words what
+happens, and exits 0 when the robot arrives within tolerance of the pointed target
+(roslaunch itself always exits 0, so this wrapper reads the outcome)."""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+
+LAUNCH = ("pointing_gesture", "demo.launch")
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Narrator:
+    """Watches the demo's topics and says what happens, once per event."""
+
+    def __init__(self, target, tolerance):
+        import rospy
+        import tf2_ros
+        from move_base_msgs.msg import MoveBaseActionGoal, MoveBaseActionResult
+
+        from pointing_gesture.msg import PointingGesture
+
+        self.rospy = rospy
+        self.target = target
+        self.tolerance = tolerance
+        self.said = set()
+        self.done = threading.Event()
+        self.outcome = None
+        self.tf_buffer = tf2_ros.Buffer()
+        self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.subs = [
+            rospy.Subscriber("/pointing", PointingGesture, self.on_gesture, queue_size=5),
+            rospy.Subscriber("/move_base/goal", MoveBaseActionGoal, self.on_goal),
+            rospy.Subscriber("/move_base/result", MoveBaseActionResult, self.on_result),
+        ]
+
+    def say(self, key, text):
+        if key not in self.said:
+            self.said.add(key)
+            print("[demo %5.1f s] %s" % (time.monotonic() - START, text), flush=True)
+
+    def on_gesture(self, msg):
+        if msg.is_pointing and msg.target_valid:
+            self.say("pointing", "Pointing gesture seen: the person points at (%.2f, %.2f) m "
+                     "on the floor (%s frame, the robot's)."
+                     % (msg.target.point.x, msg.target.point.y, msg.target.header.frame_id))
+        elif not msg.is_pointing and "pointing" not in self.said:
+            self.say("resting", "A person is in view, arm resting: not pointing, nothing sent.")
+
+    def on_goal(self, msg):
+        p = msg.goal.target_pose.pose.position
+        self.say("goal", "The gesture was held steady (30 targets within 1 s): goal sent "
+                 "to move_base at (%.2f, %.2f) in %s." % (p.x, p.y,
+                                                          msg.goal.target_pose.header.frame_id))
+
+    def on_result(self, msg):
+        from actionlib_msgs.msg import GoalStatus
+
+        if msg.status.status != GoalStatus.SUCCEEDED:
+            self.say("failed", "move_base ended the goal without arriving (status %d: %s)."
+                     % (msg.status.status, msg.status.text))
+            self.outcome = False
+            self.done.set()
+            return
+        try:
+            t = self.tf_buffer.lookup_transform("map", "base_footprint", self.rospy.Time(0),
+                                                self.rospy.Duration(1.0)).transform.translation
+        except Exception as why:  # noqa: BLE001 - report, do not crash the narrator
+            self.say("failed", "Robot arrived, but its pose is unknown: %s" % why)
+            self.outcome = False
+            self.done.set()
+            return
+        error = math.hypot(t.x - self.target[0], t.y - self.target[1])
+        self.say("arrived", "Robot arrived at (%.2f, %.2f): %.2f m from the floor target the "
+                 "person pointed at (%.2f, %.2f)." % (t.x, t.y, error, *self.target))
+        self.outcome = error <= self.tolerance
+        if not self.outcome:
+            self.say("far", "That is more than the %.2f m allowed." % self.tolerance)
+        self.done.set()
+
+
+START = time.monotonic()
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--timeout", type=float, default=90.0, help="seconds before giving up")
+    parser.add_argument("--tolerance", type=float, default=0.3,
+                        help="metres allowed between the robot and the true target")
+    parser.add_argument("--log", default=os.path.expanduser("~/.ros/pointing_gesture_demo.log"))
+    parser.add_argument("launch_args", nargs="*", help="demo.launch arguments, name:=value")
+    args = parser.parse_args(argv)
+    target = (1.5, -0.8)
+    for a in args.launch_args:
+        if a.startswith("target:="):
+            target = tuple(float(v) for v in a.split(":=", 1)[1].strip("[] ").split(","))
+
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port)
+    os.environ["ROS_MASTER_URI"] = env["ROS_MASTER_URI"]
+    os.makedirs(os.path.dirname(args.log), exist_ok=True)
+    log = open(args.log, "w")
+    print("Starting the demo (simulated camera, pointing and behaviour nodes, simulated "
+          "robot); node output goes to %s" % args.log, flush=True)
+    launch = subprocess.Popen(["roslaunch", "-p", str(port), *LAUNCH, *args.launch_args],
+                              env=env, stdout=log, stderr=subprocess.STDOUT)
+    try:
+        import rosgraph
+        import rospy
+
+        deadline = time.monotonic() + 30.0
+        while not rosgraph.is_master_online():
+            if time.monotonic() > deadline or launch.poll() is not None:
+                print("The ROS master did not start; see %s" % args.log)
+                return 1
+            time.sleep(0.2)
+        rospy.init_node("demo_narrator", disable_signals=True)
+        narrator = Narrator(target, args.tolerance)
+        if not narrator.done.wait(args.timeout):
+            print("[demo] No arrival within %.0f s: the demo failed; see %s"
+                  % (args.timeout, args.log))
+            return 1
+        ok = bool(narrator.outcome)
+        print("[demo] %s" % ("Success." if ok else "Failed."), flush=True)
+        return 0 if ok else 1
+    finally:
+        if launch.poll() is None:
+            launch.send_signal(signal.SIGINT)
+            try:
+                launch.wait(20)
+            except subprocess.TimeoutExpired:
+                launch.kill()
+        log.close()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
