@@ -38,10 +38,11 @@
   <exec_depend>rosbag</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-numpy</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-opencv</exec_depend>
-  <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-sklearn</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-scipy</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-yaml</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-pytest</test_depend>
+  <!-- scikit-learn's DBSCAN is the reference the vectorised 1-D DBSCAN is tested against -->
+  <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-sklearn</test_depend>
 </package>

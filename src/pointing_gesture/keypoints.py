@@ -11,7 +11,6 @@ from dataclasses import dataclass
 from typing import Tuple
 
 import numpy as np
-from sklearn.cluster import DBSCAN
 
 from .camera import PinholeCamera
 from .detections import Box
@@ -142,6 +141,35 @@ def cobb_inliers(u: np.ndarray, v: np.ndarray, box: Box, radius_fraction: float)
     return (u - box.cx) ** 2 + (v - box.cy) ** 2 <= radius * radius
 
 
+def dbscan_1d(values: np.ndarray, weights: np.ndarray, eps: float,
+              min_samples: float) -> np.ndarray:
+    """DBSCAN labels (-1 = noise) of sorted distinct 1-D `values` with point counts
+    `weights`, vectorised. Identical to scikit-learn's DBSCAN fit on the same sorted
+    values with sample_weight (tests check this): in one dimension a cluster is a run of
+    core values no more than eps apart, and scikit-learn, expanding clusters in index
+    order, gives a border value to the cluster below it when two could claim it."""
+    lo = np.searchsorted(values, values - eps, side="left")
+    hi = np.searchsorted(values, values + eps, side="right")
+    cumulative = np.concatenate(([0.0], np.cumsum(weights, dtype=np.float64)))
+    core = np.flatnonzero(cumulative[hi] - cumulative[lo] >= min_samples)
+    labels = np.full(values.shape, -1, dtype=np.int64)
+    if core.size == 0:
+        return labels
+    core_values = values[core]
+    core_labels = np.concatenate(([0], np.cumsum(np.diff(core_values) > eps)))
+    # Nearest core value below (or equal) and above each value.
+    above = np.searchsorted(core_values, values, side="left")
+    below = above - 1
+    has_below = below >= 0
+    near_below = has_below & (values - core_values[np.maximum(below, 0)] <= eps)
+    has_above = above < core.size
+    near_above = has_above & (core_values[np.minimum(above, core.size - 1)] - values <= eps)
+    labels[near_above] = core_labels[above[near_above]]
+    labels[near_below] = core_labels[below[near_below]]  # the lower cluster wins
+    labels[core] = core_labels
+    return labels
+
+
 def dbscan_inliers(z: np.ndarray, eps: float, min_samples: int, choose: str) -> np.ndarray:
     """DBSCAN on depth alone; keep the largest (or the closest) cluster.
 
@@ -151,8 +179,7 @@ def dbscan_inliers(z: np.ndarray, eps: float, min_samples: int, choose: str) -> 
     """
     mm = np.rint(z * 1000.0).astype(np.int64)
     values, inverse, counts = np.unique(mm, return_inverse=True, return_counts=True)
-    labels = DBSCAN(eps=eps * 1000.0, min_samples=min_samples).fit(
-        values.reshape(-1, 1).astype(np.float64), sample_weight=counts).labels_
+    labels = dbscan_1d(values.astype(np.float64), counts, eps * 1000.0, min_samples)
     clustered = labels >= 0
     if not np.any(clustered):
         return np.zeros(z.shape, dtype=bool)
@@ -160,9 +187,8 @@ def dbscan_inliers(z: np.ndarray, eps: float, min_samples: int, choose: str) -> 
     sizes = np.bincount(ids, weights=counts[clustered])
     if choose == "largest":
         best = int(np.argmax(sizes))
-    else:  # closest: the cluster with the smallest mean depth
-        depth_sums = np.bincount(ids, weights=(values * counts)[clustered])
-        best = int(np.argmin(depth_sums / sizes))
+    else:  # closest: values are sorted, so cluster 0 is the nearest
+        best = 0
     return (labels == best)[inverse.reshape(-1)]
 
 

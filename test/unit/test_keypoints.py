@@ -5,7 +5,8 @@ from sklearn.cluster import DBSCAN
 from pointing_gesture.camera import PinholeCamera
 from pointing_gesture.detections import FACE, HAND, Box
 from pointing_gesture.keypoints import (DepthImage, KeypointOptions, NoKeypoint,
-                                        UnsupportedEncoding, dbscan_inliers, estimate_keypoint)
+                                        UnsupportedEncoding, dbscan_1d, dbscan_inliers,
+                                        estimate_keypoint)
 from pointing_gesture.synthetic import Disc, disc_box, render_depth_m, to_millimetres
 
 ALL_METHODS = [("cobb", s) for s in ("mean", "median", "closest")] + \
@@ -87,6 +88,21 @@ def test_weighted_unique_dbscan_matches_sklearn_on_every_pixel(rng):
     labels = DBSCAN(eps=0.03 + 1e-9, min_samples=10).fit(z.reshape(-1, 1)).labels_
     biggest = np.bincount(labels[labels >= 0]).argmax()
     assert np.array_equal(ours, labels == biggest)
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_vectorised_dbscan_labels_equal_sklearn(seed):
+    rng = np.random.default_rng(seed)
+    # Clumps, bridges and stragglers, so cores, borders shared by two clusters and
+    # noise all occur.
+    values = np.unique(np.concatenate([rng.integers(0, 60, 30), rng.integers(80, 90, 20),
+                                       rng.integers(95, 200, 15)])).astype(float)
+    weights = rng.integers(1, 6, values.size)
+    eps, min_samples = float(rng.integers(2, 8)), int(rng.integers(3, 15))
+    ours = dbscan_1d(values, weights, eps, min_samples)
+    reference = DBSCAN(eps=eps, min_samples=min_samples).fit(
+        values.reshape(-1, 1), sample_weight=weights).labels_
+    assert np.array_equal(ours, reference)
 
 
 def test_float_metres_with_nan_equal_millimetres(camera):
