@@ -39,7 +39,7 @@ $(WS)/.built: $(VENV)/.installed $(SOURCES)
 workspace: venv $(WS)/.built
 
 demo: setup
-	$(ROSENV) $(PY) scripts/run_demo
+	$(ROSENV) $(PY) scripts/run_demo $(ARGS)
 
 lint: venv
 	$(VENV)/bin/vermin -q -t=3.8- --no-tips --violations --eval-annotations \
