@@ -34,7 +34,8 @@ catkin_install_python(
   PROGRAMS
     scripts/pointing_node
     scripts/behaviour_node
-    scripts/synthetic_camera_node
+    scripts/sim_camera_node
+    scripts/sim_to_bag
     scripts/sim_robot_node
     scripts/run_demo
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

@@ -3,7 +3,7 @@ from catkin_pkg.python_setup import generate_distutils_setup
 from setuptools import setup
 
 setup_args = generate_distutils_setup(
-    packages=["pointing_gesture", "pointing_gesture.ros"],
+    packages=["pointing_gesture", "pointing_gesture.ros", "pointing_gesture.sim"],
     package_dir={"": "src"},
 )
 

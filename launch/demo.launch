@@ -1,23 +1,19 @@
 <launch>
   <!-- The whole system on one machine with no camera and no robot: a simulated
-       camera watching a person who rests, points at the floor and rests again; the
-       pointing and behaviour nodes; and a simulated robot that serves move_base.
-       `make demo` runs this through scripts/run_demo, which narrates and exits. -->
+       RGB-D camera and detector watching a person who rests, points at the floor and
+       rests again (config/scenarios/demo.yaml); the pointing and behaviour nodes; and
+       a simulated robot that serves move_base. `make demo` runs this through
+       scripts/run_demo, which narrates and exits with the outcome. -->
   <arg name="rviz" default="false"/>
-  <arg name="face" default="[2.5, 0.0, 1.55]"/>     <!-- eyes, map frame, metres -->
-  <arg name="target" default="[1.5, -0.8]"/>       <!-- pointed floor target, map frame -->
-  <arg name="depth_noise" default="0.005"/>
+  <arg name="scenario" default="$(find pointing_gesture)/config/scenarios/demo.yaml"/>
   <arg name="outlier_rejection" default="cobb"/>
+  <arg name="seed" default="0"/>
 
-  <node pkg="pointing_gesture" type="synthetic_camera_node" name="sim_camera" ns="camera"
+  <node pkg="pointing_gesture" type="sim_camera_node" name="sim_camera" ns="camera"
         output="screen">
+    <param name="scenario" value="$(arg scenario)"/>
     <param name="world_frame" value="map"/>
-    <rosparam param="face" subst_value="true">$(arg face)</rosparam>
-    <rosparam param="target" subst_value="true">$(arg target)</rosparam>
-    <param name="depth_noise" value="$(arg depth_noise)"/>
-    <param name="camera_height" value="1.0"/>
-    <param name="rest_before" value="3.0"/>
-    <param name="point_for" value="4.0"/>
+    <param name="seed" value="$(arg seed)"/>
     <remap from="detections" to="/detections"/>
   </node>
 

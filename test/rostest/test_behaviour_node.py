@@ -17,7 +17,7 @@ from std_srvs.srv import Trigger
 
 from pointing_gesture.geometry import RigidTransform, level_camera_to_ground
 from pointing_gesture.msg import PointingGesture
-from pointing_gesture.ros.synthetic_camera_node import transform_msg
+from pointing_gesture.ros.conversions import transform_msg
 
 OPTICAL = "camera_color_optical_frame"
 MOUNT = level_camera_to_ground(1.0)

@@ -17,7 +17,7 @@ from visualization_msgs.msg import MarkerArray
 from pointing_gesture.camera import PinholeCamera
 from pointing_gesture.geometry import level_camera_to_ground
 from pointing_gesture.msg import Detection, DetectionArray, PointingGesture
-from pointing_gesture.ros.synthetic_camera_node import camera_info_msg, transform_msg
+from pointing_gesture.ros.conversions import camera_info_msg, transform_msg
 from pointing_gesture.synthetic import Scenario, render_frame
 
 CAMERA = PinholeCamera(615.0, 615.0, 319.5, 239.5, 640, 480)

@@ -5,7 +5,8 @@ import math
 from typing import List, Tuple
 
 import numpy as np
-from geometry_msgs.msg import Point, PointStamped, Vector3
+from geometry_msgs.msg import Point, PointStamped, TransformStamped, Vector3
+from sensor_msgs.msg import CameraInfo
 
 from ..camera import InvalidCamera, PinholeCamera
 from ..detections import Box, Detection
@@ -109,3 +110,38 @@ def is_finite_msg(msg) -> bool:
               msg.direction.x, msg.direction.y, msg.direction.z, msg.hand_face_distance,
               msg.target.point.x, msg.target.point.y, msg.target.point.z]
     return all(math.isfinite(v) for v in values)
+
+
+def camera_info_msg(camera: PinholeCamera, header) -> CameraInfo:
+    msg = CameraInfo()
+    msg.header = header
+    msg.width, msg.height = camera.width, camera.height
+    msg.distortion_model = "plumb_bob"
+    msg.D = [0.0] * 5
+    msg.K = [camera.fx, 0.0, camera.cx, 0.0, camera.fy, camera.cy, 0.0, 0.0, 1.0]
+    msg.R = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+    msg.P = [camera.fx, 0.0, camera.cx, 0.0, 0.0, camera.fy, camera.cy, 0.0, 0.0, 0.0, 1.0, 0.0]
+    return msg
+
+
+def transform_msg(transform: RigidTransform, parent: str, child: str, stamp) -> TransformStamped:
+    msg = TransformStamped()
+    msg.header.stamp = stamp
+    msg.header.frame_id = parent
+    msg.child_frame_id = child
+    t = transform.translation
+    q = transform.quaternion_xyzw()
+    msg.transform.translation.x, msg.transform.translation.y, msg.transform.translation.z = t
+    (msg.transform.rotation.x, msg.transform.rotation.y, msg.transform.rotation.z,
+     msg.transform.rotation.w) = q
+    return msg
+
+
+def detections_to_msg(detections, header):
+    """Core detections to a DetectionArray with the image's header."""
+    from pointing_gesture.msg import Detection as DetectionMsg
+    from pointing_gesture.msg import DetectionArray
+
+    return DetectionArray(header=header, detections=[
+        DetectionMsg(label=d.label, score=d.score, x=d.box.cx, y=d.box.cy, width=d.box.width,
+                     height=d.box.height, track_id=d.track_id) for d in detections])

@@ -13,7 +13,19 @@ import sys
 import threading
 import time
 
+from ..sim.scenario import Scenario
+from .sim_camera_node import default_scenario
+
 LAUNCH = ("pointing_gesture", "demo.launch")
+
+
+def pointed_target(scenario: Scenario):
+    """The first floor target anybody points at in the scenario."""
+    for actor in scenario.actors:
+        for phase in actor.timeline:
+            if phase.state == "point":
+                return phase.target
+    raise ValueError("nobody points in this scenario")
 
 
 def free_port() -> int:
@@ -102,10 +114,11 @@ def main(argv=None) -> int:
     parser.add_argument("--log", default=os.path.expanduser("~/.ros/pointing_gesture_demo.log"))
     parser.add_argument("launch_args", nargs="*", help="demo.launch arguments, name:=value")
     args = parser.parse_args(argv)
-    target = (1.5, -0.8)
+    scenario_path = default_scenario()
     for a in args.launch_args:
-        if a.startswith("target:="):
-            target = tuple(float(v) for v in a.split(":=", 1)[1].strip("[] ").split(","))
+        if a.startswith("scenario:="):
+            scenario_path = a.split(":=", 1)[1]
+    target = pointed_target(Scenario.from_file(scenario_path))
 
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port)

@@ -1,0 +1,98 @@
+"""sim_camera_node: the simulated RGB-D camera and detector (pointing_gesture.sim) on
+ROS topics. Publishes what a RealSense driver and the detector node would
+(rgb/image_rect_color, rgb/camera_info, depth_registered/image_rect, detections) and
+the camera's mount transform, at ~rate, from the scenario file ~scenario."""
+from __future__ import annotations
+
+import os
+
+import rospy
+import tf2_ros
+from cv_bridge import CvBridge
+from sensor_msgs.msg import CameraInfo, Image
+
+from pointing_gesture.msg import DetectionArray
+
+from ..sim.scenario import Scenario, SimFrame, SimulatedCamera
+from .conversions import camera_info_msg, detections_to_msg, transform_from_msg, transform_msg
+from .logging import ThrottledLog
+
+
+
+def default_scenario() -> str:
+    import rospkg
+
+    return os.path.join(rospkg.RosPack().get_path("pointing_gesture"), "config", "scenarios",
+                        "demo.yaml")
+
+
+TOPICS = {"rgb": "rgb/image_rect_color", "info": "rgb/camera_info",
+          "depth": "depth_registered/image_rect", "detections": "detections"}
+
+
+def frame_messages(frame: SimFrame, camera, stamp, camera_frame: str, bridge: CvBridge) -> dict:
+    """The four input messages of the pointing node for one simulated frame."""
+    rgb = bridge.cv2_to_imgmsg(frame.rgb, "bgr8")
+    depth = bridge.cv2_to_imgmsg(frame.depth_mm, "16UC1")
+    for msg in (rgb, depth):
+        msg.header.stamp, msg.header.frame_id = stamp, camera_frame
+    return {"rgb": rgb, "info": camera_info_msg(camera, rgb.header), "depth": depth,
+            "detections": detections_to_msg(frame.detections, rgb.header)}
+
+
+class SimCameraNode:
+    def __init__(self):
+        path = rospy.get_param("~scenario", "") or default_scenario()
+        self.scenario = Scenario.from_file(path)
+        self.sim = SimulatedCamera(self.scenario, seed=int(rospy.get_param("~seed", 0)))
+        self.base_frame = rospy.get_param("~base_frame", "base_footprint")
+        self.camera_frame = rospy.get_param("~camera_frame", "camera_color_optical_frame")
+        self.world_frame = rospy.get_param("~world_frame", self.base_frame)
+        self.log = ThrottledLog("sim_camera_node")
+        self.bridge = CvBridge()
+        types = {"rgb": Image, "info": CameraInfo, "depth": Image, "detections": DetectionArray}
+        self.pubs = {k: rospy.Publisher(TOPICS[k], types[k], queue_size=2) for k in TOPICS}
+        self.static_tf = tf2_ros.StaticTransformBroadcaster()
+        self.static_tf.sendTransform(transform_msg(self.scenario.mount.optical_to_base,
+                                                   self.base_frame, self.camera_frame,
+                                                   rospy.Time.now()))
+        if self.world_frame != self.base_frame:
+            self.tf_buffer = tf2_ros.Buffer()
+            self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.start = rospy.get_time()
+        self.timer = rospy.Timer(rospy.Duration(1.0 / float(rospy.get_param("~rate", 30.0))),
+                                 self.tick)
+        rospy.on_shutdown(self.timer.shutdown)
+        rospy.loginfo("sim_camera_node: scenario %s, %d person(s), people in %s",
+                      os.path.abspath(path), len(self.scenario.actors), self.world_frame)
+
+    def base_to_world(self):
+        """Where the robot stands among the people (they stand in world_frame)."""
+        if self.world_frame == self.base_frame:
+            return None
+        try:
+            t = self.tf_buffer.lookup_transform(self.world_frame, self.base_frame, rospy.Time(0))
+        except tf2_ros.TransformException as why:
+            self.log.warn("waiting for %s -> %s: %s" % (self.world_frame, self.base_frame, why))
+            return False
+        return transform_from_msg(t.transform)
+
+    def tick(self, _event):
+        base_to_world = self.base_to_world()
+        if base_to_world is False:
+            return
+        frame = self.sim.frame(rospy.get_time() - self.start, base_to_world)
+        msgs = frame_messages(frame, self.sim.camera, rospy.Time.now(), self.camera_frame,
+                              self.bridge)
+        for key in ("info", "rgb", "depth", "detections"):
+            self.pubs[key].publish(msgs[key])
+
+
+def main():
+    rospy.init_node("sim_camera_node")
+    try:
+        SimCameraNode()
+    except (OSError, ValueError, TypeError, KeyError) as why:
+        rospy.logfatal("sim_camera_node: cannot load the scenario: %s" % why)
+        raise SystemExit(2)
+    rospy.spin()

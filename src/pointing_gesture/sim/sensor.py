@@ -1,0 +1,164 @@
+"""What a stereo RGB-D sensor and a CNN detector make of a rendered scene: depth
+noise (axial error growing with z^2, missing pixels past the rated range, flying
+pixels at edges), an RGB picture, and detector-like boxes (a little larger than the
+head or fist, jittered, sometimes missed)."""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from typing import List, Optional
+
+import cv2
+import numpy as np
+import yaml
+
+from ..camera import PinholeCamera
+from ..detections import FACE, HAND, Box, Detection
+from .scene import BODY, FLOOR, HAND as HAND_SURFACE, HEAD, WALL, Rendered, Truth
+
+@dataclass(frozen=True)
+class DepthNoise:
+    """The defaults are those of config/sim_depth_noise.yaml, where each is cited (a
+    test keeps the two equal)."""
+
+    axial_coefficient: float = 0.0042
+    missing_base: float = 0.02
+    rated_range: float = 2.8
+    max_range: float = 8.0
+    missing_at_max: float = 0.9
+    edge_jump: float = 0.1
+    flying_probability: float = 0.3
+    quantisation: float = 0.001
+
+    @classmethod
+    def from_file(cls, path: str) -> "DepthNoise":
+        with open(path) as f:
+            values = yaml.safe_load(f) or {}
+        known = {f.name for f in dataclasses.fields(cls)}
+        unknown = set(values) - known
+        if unknown:
+            raise ValueError("unknown depth-noise parameters in %s: %s" % (path, sorted(unknown)))
+        return cls(**{k: float(v) for k, v in values.items()})
+
+    @classmethod
+    def none(cls) -> "DepthNoise":
+        return cls(0.0, 0.0, 1e9, 1e9 + 1, 0.0, 1e9, 0.0, 0.0)
+
+    def scaled(self, factor: float) -> "DepthNoise":
+        """The same sensor with `factor` times the axial noise."""
+        return dataclasses.replace(self, axial_coefficient=self.axial_coefficient * factor)
+
+    def missing_probability(self, z: np.ndarray) -> np.ndarray:
+        rise = np.clip((z - np.float32(self.rated_range))
+                       / np.float32(self.max_range - self.rated_range), 0.0, 1.0)
+        p = np.float32(self.missing_base) + np.float32(self.missing_at_max - self.missing_base) * rise
+        return np.where(z >= self.max_range, np.float32(1.0), p)
+
+    def apply(self, depth: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+        """Noisy depth in metres (float32), NaN where the sensor gives nothing."""
+        z = np.where(np.isfinite(depth), depth, np.float32(self.max_range)).astype(np.float32)
+        pool = _RandomPool.of(rng, z.size)
+        if self.flying_probability > 0:
+            kernel = np.ones((3, 3), np.uint8)
+            high, low = cv2.dilate(z, kernel), cv2.erode(z, kernel)
+            edge = np.flatnonzero(high - low > self.edge_jump)
+            edge = edge[pool.uniform(edge.size) < self.flying_probability]
+            flat = z.reshape(-1)
+            lo, hi = low.reshape(-1)[edge], high.reshape(-1)[edge]
+            flat[edge] = lo + pool.uniform(edge.size) * (hi - lo)
+        if self.axial_coefficient > 0:
+            z += pool.normal(z.size).reshape(z.shape) * np.float32(self.axial_coefficient) * z * z
+        missing = pool.uniform(z.size).reshape(z.shape) < self.missing_probability(z)
+        z[missing | ~(z > 0)] = np.nan
+        if self.quantisation > 0:
+            z = np.round(z / np.float32(self.quantisation)) * np.float32(self.quantisation)
+        return z
+
+
+class _RandomPool:
+    """Pre-drawn random numbers, read from a random offset each call: drawing a fresh
+    640x480 field each frame costs more than the rest of the sensor model."""
+
+    _pools = {}
+
+    def __init__(self, rng: np.random.Generator, size: int):
+        self.rng = rng
+        self.normals = rng.standard_normal(4 * size, dtype=np.float32)
+        self.uniforms = rng.random(4 * size, dtype=np.float32)
+
+    @classmethod
+    def of(cls, rng: np.random.Generator, size: int) -> "_RandomPool":
+        pool = cls._pools.get(id(rng))
+        if pool is None or pool.rng is not rng or pool.normals.size < 4 * size:
+            pool = cls._pools[id(rng)] = cls(rng, size)
+        return pool
+
+    def _take(self, values: np.ndarray, n: int) -> np.ndarray:
+        start = int(self.rng.integers(0, values.size - n + 1))
+        return values[start:start + n]
+
+    def normal(self, n: int) -> np.ndarray:
+        return self._take(self.normals, n)
+
+    def uniform(self, n: int) -> np.ndarray:
+        return self._take(self.uniforms, n)
+
+
+@dataclass(frozen=True)
+class DetectorModel:
+    """Boxes as a CNN gives them: `scale` times the object's extent, centre and size
+    jittered by `jitter` of the size, missed with `miss_rate` (and always when less
+    than `min_visible` of the object shows)."""
+
+    scale: float = 1.15
+    jitter: float = 0.04
+    miss_rate: float = 0.03
+    min_visible: float = 0.3
+    score: float = 0.9
+
+    @classmethod
+    def perfect(cls) -> "DetectorModel":
+        return cls(1.15, 0.0, 0.0, 0.3, 1.0)
+
+    def detect(self, rendered: Rendered, camera: PinholeCamera,
+               rng: np.random.Generator) -> List[Detection]:
+        out = []
+        for truth in rendered.truths:
+            objects = [(FACE, truth.head, HEAD, truth.track_id)]
+            objects += [(HAND, fist, HAND_SURFACE, truth.track_id * 10 + i + 1)
+                        for i, (fist, _) in enumerate(truth.hands)]
+            for label, sphere, surface, track in objects:
+                box = self.box(rendered, camera, sphere, surface, rng)
+                if box is not None:
+                    out.append(Detection(label, box, self.score, track))
+        return out
+
+    def box(self, rendered: Rendered, camera: PinholeCamera, sphere, surface: int,
+            rng: np.random.Generator) -> Optional[Box]:
+        c = sphere.centre
+        if c[2] <= sphere.radius + 0.1:
+            return None
+        u, v = camera.project(c)
+        r = camera.fx * sphere.radius / np.sqrt(c[2] ** 2 - sphere.radius ** 2)
+        rows = slice(max(int(v - r), 0), max(min(int(v + r) + 1, camera.height), 0))
+        cols = slice(max(int(u - r), 0), max(min(int(u + r) + 1, camera.width), 0))
+        visible = np.count_nonzero(rendered.labels[rows, cols] == surface)
+        if visible < self.min_visible * np.pi * r * r or rng.random() < self.miss_rate:
+            return None
+        size = 2.0 * r * self.scale
+        du, dv, ds = rng.normal(0.0, self.jitter, 3) * size if self.jitter > 0 else (0, 0, 0)
+        return Box(float(u + du), float(v + dv), float(size + ds), float(size + ds))
+
+
+# Colours (BGR) of the RGB picture, by surface label.
+_COLOURS = {0: (0, 0, 0), FLOOR: (60, 90, 120), WALL: (200, 210, 215), HEAD: (150, 180, 225),
+            HAND_SURFACE: (130, 170, 220), BODY: (110, 60, 40)}
+
+
+_LUT = np.array([_COLOURS.get(i, (0, 0, 0)) for i in range(256)],
+                dtype=np.uint8).reshape(256, 1, 3)
+
+
+def rgb_picture(rendered: Rendered) -> np.ndarray:
+    """A flat-coloured BGR picture of the surfaces, for rviz and debug views."""
+    return cv2.LUT(cv2.merge([rendered.labels] * 3), _LUT)
