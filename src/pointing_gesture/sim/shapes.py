@@ -40,7 +40,7 @@ class Capsule:
         return (self.a, self.b)
 
     def intersect(self, rays: np.ndarray) -> np.ndarray:
-        # The ray-capsule intersection of Inigo Quilez, for rays from the origin.
+        # The infinite-cylinder part of Inigo Quilez's ray-capsule test, rays from the origin.
         ba = self.b - self.a
         oa = -self.a
         baba = ba @ ba
@@ -52,19 +52,15 @@ class Capsule:
         qb = baba * rdoa - baoa * bard
         qc = baba * oaoa - baoa * baoa - self.radius ** 2 * baba
         h = qb * qb - qa * qc
-        t = np.full(rays.shape[:-1], np.inf)
+        # The capsule is the union of the finite cylinder and the two end spheres, so
+        # its first hit is the nearest of theirs (rays along the axis have no side).
         with np.errstate(invalid="ignore", divide="ignore"):
             side = (-qb - np.sqrt(h)) / qa
             y = baoa + side * bard
-            on_side = (h >= 0) & (y > 0) & (y < baba) & (side > 0)
-            t[on_side] = side[on_side]
-            # The end caps: spheres at a (y <= 0) or b (y >= baba).
-            for centre, which in ((self.a, y <= 0), (self.b, y >= baba)):
-                bc = rays @ centre
-                hc = bc * bc - (centre @ centre - self.radius ** 2)
-                tc = bc - np.sqrt(hc)
-                cap = (h >= 0) & ~on_side & which & (hc >= 0) & (tc > 0)
-                t[cap] = np.minimum(t[cap], tc[cap])
+            on_side = (h >= 0) & (qa > 1e-12) & (y > 0) & (y < baba) & (side > 0)
+        t = np.where(on_side, side, np.inf)
+        for end in (self.a, self.b):
+            t = np.minimum(t, Sphere(end, self.radius).intersect(rays))
         return t
 
 
