@@ -6,16 +6,15 @@ import os
 
 import numpy as np
 import pytest
-import yaml
 
 from conftest import REPO, TESTDATA
-from pointing_gesture.camera import PinholeCamera
-from pointing_gesture.detections import FACE, HAND, Box, Detection
+from pointing_gesture.datasets import d435_camera, load_d435_pointing
 from pointing_gesture.geometry import level_camera_to_ground
 from pointing_gesture.gesture import GestureEstimator, PointingOptions
-from pointing_gesture.keypoints import DepthImage, KeypointOptions
+from pointing_gesture.keypoints import KeypointOptions
 
 DATA = os.path.join(TESTDATA, "d435_pointing")
+BOXES = os.path.join(REPO, "test", "fixtures", "d435_boxes.yaml")
 pytestmark = pytest.mark.skipif(not os.path.isdir(DATA), reason="../shared/testdata is absent")
 
 METHODS = [("cobb", "mean"), ("cobb", "median"), ("cobb", "closest"),
@@ -23,32 +22,14 @@ METHODS = [("cobb", "mean"), ("cobb", "median"), ("cobb", "closest"),
 SIDE_SIGN = {"image_left": ("x", -1), "image_right": ("x", 1), "toward_camera": ("z", -1)}
 
 
-def load_frames():
-    import cv2
-
-    labels = json.load(open(os.path.join(DATA, "labels.json")))["frames"]
-    boxes = yaml.safe_load(open(os.path.join(REPO, "test", "fixtures", "d435_boxes.yaml")))
-    frames = []
-    for name, drawn in sorted(boxes["d435_pointing"]["frames"].items()):
-        depth = cv2.imread(os.path.join(DATA, "depth", name + ".png"), cv2.IMREAD_UNCHANGED)
-        dets = [Detection(FACE, Box.from_corners(*drawn["face"]), 1.0, 1)]
-        dets += [Detection(HAND, Box.from_corners(*b), 1.0, 2 + i)
-                 for i, b in enumerate(drawn["hands"].values())]
-        frames.append((name, labels[name], DepthImage.from_array(depth, "16UC1"), dets))
-    return frames
-
-
 @pytest.fixture(scope="module")
 def frames():
-    return load_frames()
+    return load_d435_pointing(DATA, BOXES)
 
 
 @pytest.fixture(scope="module")
 def camera():
-    params = json.load(open(os.path.join(DATA, "cam_params_realsense.json")))
-    k = np.array(params["intrinsic_matrix"]).reshape(3, 3).T  # stored column-major
-    return PinholeCamera.from_matrices(k.reshape(-1), [0.0] * 12, params["width"],
-                                       params["height"])
+    return d435_camera(DATA)
 
 
 def gestures(frames, camera, method, statistic, selection="topmost"):
@@ -57,17 +38,17 @@ def gestures(frames, camera, method, statistic, selection="topmost"):
         hand_selection=selection))
     to_ground = level_camera_to_ground(1.0)  # the sofa scene's camera is about level
     out = {}
-    for name, label, depth, dets in frames:
-        result = estimator.estimate(depth, camera, dets, to_ground)
-        assert len(result.gestures) == 1, (name, result.problems)
-        out[name] = (label, result.gestures[0])
+    for f in frames:
+        result = estimator.estimate(f.depth, camera, f.detections, to_ground)
+        assert len(result.gestures) == 1, (f.name, result.problems)
+        out[f.name] = (f.label, result.gestures[0])
     return out
 
 
 def test_fixture_covers_every_pointing_rest_and_chest_frame(frames):
     labels = json.load(open(os.path.join(DATA, "labels.json")))["frames"]
     wanted = {n for n, l in labels.items() if l["state"] in ("pointing", "rest", "hands_at_chest")}
-    assert {f[0] for f in frames} == wanted
+    assert {f.name for f in frames} == wanted
     assert len(wanted) == 32
 
 
