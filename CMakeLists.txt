@@ -38,10 +38,12 @@ catkin_install_python(
     scripts/sim_to_bag
     scripts/sim_robot_node
     scripts/run_demo
+    scripts/rviz_screenshot
+    scripts/evaluate
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 
-install(DIRECTORY launch config
+install(DIRECTORY launch config rviz
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 )
 

@@ -47,7 +47,7 @@ lint: venv
 	@echo "vermin: code is Python 3.8 compatible"
 
 unit: setup
-	$(ROSENV) $(PY) -m pytest -q test/unit
+	$(ROSENV) $(PY) -m pytest -q test/unit test/integration
 
 rostest: setup
 	rm -rf $(WS)/build/test_results

@@ -8,10 +8,16 @@
   <arg name="scenario" default="$(find pointing_gesture)/config/scenarios/demo.yaml"/>
   <arg name="outlier_rejection" default="cobb"/>
   <arg name="seed" default="0"/>
+  <arg name="robot_delay" default="0.0"/>  <!-- seconds the robot waits before driving -->
+
+  <!-- The simulator drives ROS time (/clock): the stream is 30 Hz in ROS time even on
+       a machine too slow to render 30 frames a second in real time. -->
+  <param name="use_sim_time" value="true"/>
 
   <node pkg="pointing_gesture" type="sim_camera_node" name="sim_camera" ns="camera"
         output="screen">
     <param name="scenario" value="$(arg scenario)"/>
+    <param name="publish_clock" value="true"/>
     <param name="world_frame" value="map"/>
     <param name="seed" value="$(arg seed)"/>
     <remap from="detections" to="/detections"/>
@@ -28,7 +34,9 @@
     <rosparam command="load" file="$(find pointing_gesture)/config/behaviour.yaml"/>
   </node>
 
-  <node pkg="pointing_gesture" type="sim_robot_node" name="sim_robot" output="screen"/>
+  <node pkg="pointing_gesture" type="sim_robot_node" name="sim_robot" output="screen">
+    <param name="start_delay" value="$(arg robot_delay)"/>
+  </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find pointing_gesture)/rviz/pointing.rviz"/>

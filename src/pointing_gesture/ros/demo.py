@@ -48,6 +48,7 @@ class Narrator:
         self.target = target
         self.tolerance = tolerance
         self.said = set()
+        self.seen = {key: threading.Event() for key in ("resting", "pointing", "goal", "arrived")}
         self.done = threading.Event()
         self.outcome = None
         self.tf_buffer = tf2_ros.Buffer()
@@ -62,6 +63,8 @@ class Narrator:
         if key not in self.said:
             self.said.add(key)
             print("[demo %5.1f s] %s" % (time.monotonic() - START, text), flush=True)
+            if key in self.seen:
+                self.seen[key].set()
 
     def on_gesture(self, msg):
         if msg.is_pointing and msg.target_valid:
@@ -106,6 +109,54 @@ class Narrator:
 START = time.monotonic()
 
 
+class DemoRun:
+    """demo.launch on a private ROS master, with a narrator attached; a context
+    manager that shuts everything down on exit."""
+
+    def __init__(self, launch_args=(), tolerance: float = 0.3, log_path: str = None,
+                 extra_env: dict = None):
+        self.launch_args = list(launch_args)
+        self.tolerance = tolerance
+        self.log_path = log_path or os.path.expanduser("~/.ros/pointing_gesture_demo.log")
+        self.extra_env = extra_env or {}
+        self.launch = None
+        self.narrator = None
+
+    def __enter__(self) -> "DemoRun":
+        scenario_path = default_scenario()
+        for a in self.launch_args:
+            if a.startswith("scenario:="):
+                scenario_path = a.split(":=", 1)[1]
+        target = pointed_target(Scenario.from_file(scenario_path))
+        port = free_port()
+        os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
+        env = dict(os.environ, **self.extra_env)
+        os.makedirs(os.path.dirname(self.log_path), exist_ok=True)
+        self.log = open(self.log_path, "w")
+        self.launch = subprocess.Popen(["roslaunch", "-p", str(port), *LAUNCH, *self.launch_args],
+                                       env=env, stdout=self.log, stderr=subprocess.STDOUT)
+        import rosgraph
+        import rospy
+
+        deadline = time.monotonic() + 30.0
+        while not rosgraph.is_master_online():
+            if time.monotonic() > deadline or self.launch.poll() is not None:
+                raise RuntimeError("the ROS master did not start; see %s" % self.log_path)
+            time.sleep(0.2)
+        rospy.init_node("demo_narrator", disable_signals=True)
+        self.narrator = Narrator(target, self.tolerance)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self.launch is not None and self.launch.poll() is None:
+            self.launch.send_signal(signal.SIGINT)
+            try:
+                self.launch.wait(20)
+            except subprocess.TimeoutExpired:
+                self.launch.kill()
+        self.log.close()
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--timeout", type=float, default=90.0, help="seconds before giving up")
@@ -114,48 +165,20 @@ def main(argv=None) -> int:
     parser.add_argument("--log", default=os.path.expanduser("~/.ros/pointing_gesture_demo.log"))
     parser.add_argument("launch_args", nargs="*", help="demo.launch arguments, name:=value")
     args = parser.parse_args(argv)
-    scenario_path = default_scenario()
-    for a in args.launch_args:
-        if a.startswith("scenario:="):
-            scenario_path = a.split(":=", 1)[1]
-    target = pointed_target(Scenario.from_file(scenario_path))
-
-    port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port)
-    os.environ["ROS_MASTER_URI"] = env["ROS_MASTER_URI"]
-    os.makedirs(os.path.dirname(args.log), exist_ok=True)
-    log = open(args.log, "w")
     print("Starting the demo (simulated camera, pointing and behaviour nodes, simulated "
           "robot); node output goes to %s" % args.log, flush=True)
-    launch = subprocess.Popen(["roslaunch", "-p", str(port), *LAUNCH, *args.launch_args],
-                              env=env, stdout=log, stderr=subprocess.STDOUT)
     try:
-        import rosgraph
-        import rospy
-
-        deadline = time.monotonic() + 30.0
-        while not rosgraph.is_master_online():
-            if time.monotonic() > deadline or launch.poll() is not None:
-                print("The ROS master did not start; see %s" % args.log)
+        with DemoRun(args.launch_args, args.tolerance, args.log) as demo:
+            if not demo.narrator.done.wait(args.timeout):
+                print("[demo] No arrival within %.0f s: the demo failed; see %s"
+                      % (args.timeout, args.log))
                 return 1
-            time.sleep(0.2)
-        rospy.init_node("demo_narrator", disable_signals=True)
-        narrator = Narrator(target, args.tolerance)
-        if not narrator.done.wait(args.timeout):
-            print("[demo] No arrival within %.0f s: the demo failed; see %s"
-                  % (args.timeout, args.log))
-            return 1
-        ok = bool(narrator.outcome)
-        print("[demo] %s" % ("Success." if ok else "Failed."), flush=True)
-        return 0 if ok else 1
-    finally:
-        if launch.poll() is None:
-            launch.send_signal(signal.SIGINT)
-            try:
-                launch.wait(20)
-            except subprocess.TimeoutExpired:
-                launch.kill()
-        log.close()
+            ok = bool(demo.narrator.outcome)
+            print("[demo] %s" % ("Success." if ok else "Failed."), flush=True)
+            return 0 if ok else 1
+    except RuntimeError as why:
+        print("[demo] %s" % why)
+        return 1
 
 
 if __name__ == "__main__":

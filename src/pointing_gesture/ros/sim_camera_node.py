@@ -5,10 +5,13 @@ the camera's mount transform, at ~rate, from the scenario file ~scenario."""
 from __future__ import annotations
 
 import os
+import threading
+import time
 
 import rospy
 import tf2_ros
 from cv_bridge import CvBridge
+from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image
 
 from pointing_gesture.msg import DetectionArray
@@ -59,10 +62,21 @@ class SimCameraNode:
         if self.world_frame != self.base_frame:
             self.tf_buffer = tf2_ros.Buffer()
             self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
-        self.start = rospy.get_time()
-        self.timer = rospy.Timer(rospy.Duration(1.0 / float(rospy.get_param("~rate", 30.0))),
-                                 self.tick)
-        rospy.on_shutdown(self.timer.shutdown)
+        self.period = 1.0 / float(rospy.get_param("~rate", 30.0))
+        # With ~publish_clock the simulator owns ROS time (run the others with
+        # use_sim_time): each frame advances the clock by one period, so the stream is
+        # 30 Hz in ROS time even when this machine cannot render 30 frames a second.
+        self.publish_clock = bool(rospy.get_param("~publish_clock", False))
+        if self.publish_clock:
+            self.clock_pub = rospy.Publisher("/clock", Clock, queue_size=10)
+            self.sim_time = 1.0
+            self.start = self.sim_time
+            self.thread = threading.Thread(target=self.run_clocked, daemon=True)
+            self.thread.start()
+        else:
+            self.start = rospy.get_time()
+            self.timer = rospy.Timer(rospy.Duration(self.period), self.tick)
+            rospy.on_shutdown(self.timer.shutdown)
         rospy.loginfo("sim_camera_node: scenario %s, %d person(s), people in %s",
                       os.path.abspath(path), len(self.scenario.actors), self.world_frame)
 
@@ -77,15 +91,31 @@ class SimCameraNode:
             return False
         return transform_from_msg(t.transform)
 
-    def tick(self, _event):
+    def tick(self, _event=None, stamp=None):
         base_to_world = self.base_to_world()
         if base_to_world is False:
             return
-        frame = self.sim.frame(rospy.get_time() - self.start, base_to_world)
-        msgs = frame_messages(frame, self.sim.camera, rospy.Time.now(), self.camera_frame,
-                              self.bridge)
+        stamp = stamp or rospy.Time.now()
+        frame = self.sim.frame(stamp.to_sec() - self.start, base_to_world)
+        msgs = frame_messages(frame, self.sim.camera, stamp, self.camera_frame, self.bridge)
         for key in ("info", "rgb", "depth", "detections"):
             self.pubs[key].publish(msgs[key])
+
+    def run_clocked(self):
+        """Advance the clock one period, publish that frame, and keep no faster than
+        real time."""
+        next_wall = time.monotonic()
+        while not rospy.is_shutdown():
+            self.sim_time += self.period
+            stamp = rospy.Time.from_sec(self.sim_time)
+            self.clock_pub.publish(Clock(clock=stamp))
+            self.tick(stamp=stamp)
+            next_wall += self.period
+            delay = next_wall - time.monotonic()
+            if delay > 0:
+                time.sleep(delay)
+            else:
+                next_wall = time.monotonic()  # behind: slower than real time, no burst
 
 
 def main():

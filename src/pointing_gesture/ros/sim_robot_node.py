@@ -30,8 +30,10 @@ class SimRobotNode:
         self.base_frame = rospy.get_param("~base_frame", "base_footprint")
         self.rate = float(rospy.get_param("~rate", 30.0))
         self.goal_timeout = float(rospy.get_param("~goal_timeout", 60.0))
+        self.start_delay = float(rospy.get_param("~start_delay", 0.0))  # "planning" time
         self.log = ThrottledLog("sim_robot_node")
         self.lock = threading.Lock()
+        self.last_stamp = None
         self.tf = tf2_ros.TransformBroadcaster()
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
         identity = TransformStamped()
@@ -50,6 +52,9 @@ class SimRobotNode:
         with self.lock:
             x, y, yaw = self.robot.x, self.robot.y, self.robot.yaw
         now = rospy.Time.now()
+        if now == self.last_stamp:
+            return  # under sim time a timer can fire twice at one clock value
+        self.last_stamp = now
         t = TransformStamped()
         t.header.stamp, t.header.frame_id, t.child_frame_id = now, self.odom_frame, self.base_frame
         t.transform.translation.x, t.transform.translation.y = x, y
@@ -77,6 +82,7 @@ class SimRobotNode:
                       math.degrees(gyaw))
         rate = rospy.Rate(self.rate)
         start = rospy.Time.now()
+        moving_from = start + rospy.Duration(self.start_delay)
         while not rospy.is_shutdown():
             if self.server.is_preempt_requested():
                 self.server.set_preempted()
@@ -84,6 +90,9 @@ class SimRobotNode:
             if (rospy.Time.now() - start).to_sec() > self.goal_timeout:
                 self.server.set_aborted(MoveBaseResult(), "did not arrive in time")
                 return
+            if rospy.Time.now() < moving_from:
+                rate.sleep()
+                continue
             with self.lock:
                 arrived = self.robot.step(1.0 / self.rate, gx, gy, gyaw)
                 feedback = MoveBaseFeedback()

@@ -94,7 +94,7 @@ def gesture_markers(gestures: Sequence[Gesture], header, ground_frame: str,
             target = _marker(ground_header, "target", i, Marker.CYLINDER,
                              (1.0, 0.3, 0.0, 0.9) if g.is_pointing else (0.6, 0.6, 0.6, 0.6))
             target.pose.position = Point(float(g.target[0]), float(g.target[1]), 0.01)
-            target.scale.x = target.scale.y = 0.2
+            target.scale.x = target.scale.y = 0.3
             target.scale.z = 0.02
             markers.markers.extend([ray, target])
     return markers
