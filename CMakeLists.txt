@@ -49,6 +49,13 @@ install(DIRECTORY launch config rviz
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
   add_rostest(test/rostest/pointing_node.test)
   add_rostest(test/rostest/behaviour_node.test)
+  add_rostest(test/rostest/demo.test)
+  # Every launch file parses and names what exists, with its default arguments.
+  roslaunch_add_file_check(launch/pointing.launch)
+  roslaunch_add_file_check(launch/demo.launch)
+  roslaunch_add_file_check(launch/robot.launch)
+  roslaunch_add_file_check(launch/replay.launch bag:=/tmp/none.bag)
 endif()

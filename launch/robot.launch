@@ -14,7 +14,7 @@
   <arg name="move_base" default="false"/>
   <arg name="move_base_params" default=""/>     <!-- a YAML file with move_base's costmaps and planners -->
   <arg name="detector_host" default="localhost"/>
-  <arg name="detector_env" default="$(env ROS_ROOT)/../../etc/ros/env.sh"/>
+  <arg name="detector_env" default="$(optenv ROS_ENV_LOADER /opt/ros/noetic/env.sh)"/>
   <arg name="robot_host" default="localhost"/>
   <arg name="outlier_rejection" default="cobb"/>
   <arg name="rviz" default="false"/>

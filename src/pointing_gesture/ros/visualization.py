@@ -85,7 +85,7 @@ def gesture_markers(gestures: Sequence[Gesture], header, ground_frame: str,
         colour = (0.1, 0.9, 0.1, 1.0) if g.is_pointing else (0.6, 0.6, 0.6, 0.8)
         arrow = _marker(ground_header, "arm", i, Marker.ARROW, colour)
         arrow.points = [point_msg(face), point_msg(hand)]
-        arrow.scale.x, arrow.scale.y, arrow.scale.z = 0.03, 0.06, 0.08
+        arrow.scale.x, arrow.scale.y, arrow.scale.z = 0.05, 0.1, 0.12
         markers.markers.append(arrow)
         if g.target_valid:
             ray = _marker(ground_header, "ray", i, Marker.LINE_STRIP, (1.0, 0.8, 0.0, 1.0))
