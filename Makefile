@@ -12,12 +12,17 @@ PY := $(VENV)/bin/python3
 export PATH := $(VENV)/bin:$(PATH)
 export PYTHONUNBUFFERED := 1
 ROSENV := source $(WS)/devel/setup.bash &&
+# The detector's models: mediapipe's TFLite face and palm detectors from this pinned
+# wheel (Apache-2.0), converted to ONNX in their own environment and verified.
+MEDIAPIPE := mediapipe==0.10.21
+TOOLS_VENV := $(ROOT)/.tools-venv
+MODELS := $(ROOT)/.models
 
 SOURCES := $(shell git ls-files 2>/dev/null | grep -E '^(CMakeLists.txt|package.xml|setup.py|msg/|srv/|scripts/|src/)')
 
-.PHONY: setup system venv workspace demo test unit rostest lint bench clean
+.PHONY: setup system venv workspace models demo test unit rostest lint bench clean
 
-setup: system venv workspace
+setup: system venv workspace models
 
 system:
 	@tools/install-system-packages
@@ -37,6 +42,22 @@ $(WS)/.built: $(VENV)/.installed $(SOURCES)
 	touch $@
 
 workspace: venv $(WS)/.built
+
+$(TOOLS_VENV)/.installed: tools/requirements-convert.txt
+	[ -x $(TOOLS_VENV)/bin/python ] || /usr/bin/python3 -m venv $(TOOLS_VENV)
+	$(TOOLS_VENV)/bin/python -m pip install -q --disable-pip-version-check \
+	  -r tools/requirements-convert.txt
+	touch $@
+
+$(MODELS)/manifest.json: tools/convert_mediapipe.py $(TOOLS_VENV)/.installed
+	mkdir -p $(MODELS)/wheel
+	ls $(MODELS)/wheel/mediapipe-0.10.21-*.whl >/dev/null 2>&1 || \
+	  $(TOOLS_VENV)/bin/python -m pip download -q --disable-pip-version-check --no-deps \
+	    --only-binary=:all: -d $(MODELS)/wheel $(MEDIAPIPE)
+	$(TOOLS_VENV)/bin/python tools/convert_mediapipe.py $(MODELS)/wheel/mediapipe-0.10.21-*.whl \
+	  $(MODELS) 2>&1 | grep -v -i -e warn -e INFO
+
+models: venv $(MODELS)/manifest.json
 
 demo: setup
 	$(ROSENV) $(PY) scripts/run_demo $(ARGS)
@@ -63,4 +84,4 @@ bench: setup
 	$(ROSENV) $(PY) bench/bench_pointing.py
 
 clean:
-	rm -rf $(WS) $(VENV)
+	rm -rf $(WS) $(VENV) $(TOOLS_VENV) $(MODELS)
