@@ -1,0 +1,123 @@
+"""What every detector backend shares: the interface, square regions of an image
+resampled to a model's input, and non-maximum suppression."""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from typing import List, Sequence
+
+import cv2
+import numpy as np
+
+from ..detections import Detection
+
+
+class ModelError(RuntimeError):
+    """A model file that is missing or is not a usable model."""
+
+
+class Detector:
+    """Finds hands and faces in one BGR image. `hints` are the tracker's predicted
+    boxes for this frame, which a backend may use to look closer (crops)."""
+
+    def detect(self, image: np.ndarray, hints: Sequence[Detection] = ()) -> List[Detection]:
+        raise NotImplementedError
+
+
+def check_image(image) -> np.ndarray:
+    image = np.asarray(image)
+    if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
+        raise ValueError("expected an 8-bit, 3-channel BGR image, got %s %s"
+                         % (image.dtype, image.shape))
+    if min(image.shape[:2]) < 16:
+        raise ValueError("image %dx%d is too small to detect anything"
+                         % (image.shape[1], image.shape[0]))
+    return image
+
+
+@dataclass(frozen=True)
+class Region:
+    """A square of the image (centre and side, pixels), possibly reaching outside it."""
+
+    cx: float
+    cy: float
+    side: float
+
+    @classmethod
+    def whole(cls, width: int, height: int) -> "Region":
+        """The letterbox square around the whole image."""
+        return cls((width - 1) / 2.0, (height - 1) / 2.0, float(max(width, height)))
+
+    def sample(self, image: np.ndarray, size: int, fill: int = 0) -> np.ndarray:
+        """The region resampled to size x size (outside the image: `fill` grey), as
+        the letterboxing of the models' own pipelines does."""
+        scale = size / self.side
+        x0 = self.cx - self.side / 2.0   # the region's left and top edges, in the
+        y0 = self.cy - self.side / 2.0   # pixel-centre coordinates of image_geometry
+        # Edge-aligned: patch pixel j covers image x in [x0 + j / scale, x0 + (j + 1) / scale].
+        m = np.array([[scale, 0.0, -x0 * scale - 0.5], [0.0, scale, -y0 * scale - 0.5]])
+        interpolation = cv2.INTER_AREA if scale < 1 else cv2.INTER_LINEAR
+        return cv2.warpAffine(image, m, (size, size), flags=interpolation,
+                              borderMode=cv2.BORDER_CONSTANT, borderValue=(fill, fill, fill))
+
+    def to_image(self, boxes: np.ndarray) -> np.ndarray:
+        """Boxes (N, 4: cx, cy, w, h) normalised to the region, in image pixels."""
+        out = np.empty_like(boxes)
+        out[:, 0] = self.cx - self.side / 2.0 + boxes[:, 0] * self.side
+        out[:, 1] = self.cy - self.side / 2.0 + boxes[:, 1] * self.side
+        out[:, 2:] = boxes[:, 2:] * self.side
+        return out
+
+
+def iou_one_to_many(box: np.ndarray, boxes: np.ndarray) -> np.ndarray:
+    x0 = np.maximum(box[0] - box[2] / 2, boxes[:, 0] - boxes[:, 2] / 2)
+    y0 = np.maximum(box[1] - box[3] / 2, boxes[:, 1] - boxes[:, 3] / 2)
+    x1 = np.minimum(box[0] + box[2] / 2, boxes[:, 0] + boxes[:, 2] / 2)
+    y1 = np.minimum(box[1] + box[3] / 2, boxes[:, 1] + boxes[:, 3] / 2)
+    inter = np.clip(x1 - x0, 0, None) * np.clip(y1 - y0, 0, None)
+    union = box[2] * box[3] + boxes[:, 2] * boxes[:, 3] - inter
+    return inter / np.maximum(union, 1e-12)
+
+
+def nms(boxes: np.ndarray, scores: np.ndarray, iou_threshold: float,
+        weighted: bool = False):
+    """Non-maximum suppression of (N, 4: cx, cy, w, h) boxes. Weighted (mediapipe's
+    WEIGHTED): each kept box is the score-weighted mean of the boxes it suppresses.
+    Returns (boxes, scores) of the kept ones, best first."""
+    order = np.argsort(-scores)
+    boxes, scores = boxes[order], scores[order]
+    kept_boxes, kept_scores = [], []
+    alive = np.ones(len(scores), dtype=bool)
+    for i in range(len(scores)):
+        if not alive[i]:
+            continue
+        overlap = alive & (iou_one_to_many(boxes[i], boxes) > iou_threshold)
+        overlap[i] = True
+        if weighted:
+            w = scores[overlap]
+            kept_boxes.append((boxes[overlap] * w[:, None]).sum(axis=0) / w.sum())
+        else:
+            kept_boxes.append(boxes[i])
+        kept_scores.append(scores[i])
+        alive &= ~overlap
+    if not kept_boxes:
+        return np.zeros((0, 4)), np.zeros(0)
+    return np.array(kept_boxes), np.array(kept_scores)
+
+
+def onnx_session(path: str, threads: int = 2):
+    """An onnxruntime CPU session that does not spin its threads between runs (two
+    sessions run back to back would otherwise halve each other's speed)."""
+    import onnxruntime as ort
+
+    if not os.path.isfile(path):
+        raise ModelError("model file %s does not exist (run `make models`?)" % path)
+    options = ort.SessionOptions()
+    options.intra_op_num_threads = int(threads)
+    options.inter_op_num_threads = 1
+    options.add_session_config_entry("session.intra_op.allow_spinning", "0")
+    options.log_severity_level = 3
+    try:
+        return ort.InferenceSession(path, options, providers=["CPUExecutionProvider"])
+    except Exception as why:  # onnxruntime raises its own types for a bad file
+        raise ModelError("%s is not a usable ONNX model: %s" % (path, why))

@@ -1,0 +1,211 @@
+"""The face and palm detectors of the mediapipe wheel, as ONNX (`make models`), with
+our own decoding: SSD anchors, sigmoid scores, box decoding, weighted NMS, and the
+region-to-image transform.
+
+To reach people far away these models need the person large in their 192x192 input,
+so the detector looks in three ways (see `MediapipeDetector.detect`): the whole frame,
+overlapping tiles of it (for faces too small in the whole frame), and, for each
+tracked face, a crop around it for the face and crops at arm's reach for the hands.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+from dataclasses import dataclass
+from typing import List, Sequence, Tuple
+
+import numpy as np
+
+from ..detections import FACE, HAND, Box, Detection
+from .base import Detector, ModelError, Region, check_image, nms, onnx_session
+
+
+@dataclass(frozen=True)
+class SsdSpec:
+    """mediapipe's SsdAnchorsCalculator and TensorsToDetectionsCalculator options."""
+
+    input_size: int
+    strides: Tuple[int, ...]
+    min_scale: float = 0.1484375
+    max_scale: float = 0.75
+    interpolated_scale_aspect_ratio: float = 1.0
+    num_coords: int = 16
+
+
+FACE_FULL_RANGE = SsdSpec(192, (4,), interpolated_scale_aspect_ratio=0.0, num_coords=16)
+FACE_SHORT_RANGE = SsdSpec(128, (8, 16, 16, 16), num_coords=16)
+PALM = SsdSpec(192, (8, 16, 16, 16), num_coords=18)
+
+
+def ssd_anchor_centres(spec: SsdSpec) -> np.ndarray:
+    """Anchor centres (N, 2), normalised, in the models' order. All these models use
+    fixed-size anchors, so only the centres matter."""
+    centres = []
+    layer = 0
+    while layer < len(spec.strides):
+        same = layer
+        per_cell = 0
+        while same < len(spec.strides) and spec.strides[same] == spec.strides[layer]:
+            per_cell += 1 + (1 if spec.interpolated_scale_aspect_ratio > 0 else 0)
+            same += 1
+        cells = int(math.ceil(spec.input_size / spec.strides[layer]))
+        ys, xs = np.meshgrid(np.arange(cells), np.arange(cells), indexing="ij")
+        grid = np.stack(((xs + 0.5) / cells, (ys + 0.5) / cells), axis=-1).reshape(-1, 2)
+        centres.append(np.repeat(grid, per_cell, axis=0))
+        layer = same
+    return np.concatenate(centres).astype(np.float32)
+
+
+def decode(raw_boxes: np.ndarray, raw_scores: np.ndarray, anchors: np.ndarray,
+           spec: SsdSpec, threshold: float) -> Tuple[np.ndarray, np.ndarray]:
+    """Boxes (cx, cy, w, h, normalised to the model input) and sigmoid scores of the
+    anchors scoring at least `threshold`."""
+    logits = np.clip(raw_scores.reshape(-1), -100.0, 100.0)  # mediapipe's score clipping
+    scores = 0.5 * (1.0 + np.tanh(0.5 * logits))              # the sigmoid, overflow-free
+    keep = scores >= threshold
+    raw = raw_boxes.reshape(-1, spec.num_coords)[keep]
+    boxes = np.empty((raw.shape[0], 4), dtype=np.float32)
+    boxes[:, :2] = raw[:, :2] / spec.input_size + anchors[keep]
+    boxes[:, 2:] = raw[:, 2:4] / spec.input_size
+    return boxes, scores[keep]
+
+
+class SsdModel:
+    """One ONNX SSD model (input [1, 3, S, S]) with its decoding."""
+
+    def __init__(self, path: str, spec: SsdSpec, value_range: Tuple[float, float],
+                 threads: int = 2):
+        self.session = onnx_session(path, threads)
+        shape = self.session.get_inputs()[0].shape
+        if list(shape[1:]) != [3, spec.input_size, spec.input_size]:
+            raise ModelError("%s takes input %s, expected [1, 3, %d, %d]"
+                             % (path, shape, spec.input_size, spec.input_size))
+        self.spec = spec
+        self.anchors = ssd_anchor_centres(spec)
+        self.low, self.high = value_range
+        self.input_name = self.session.get_inputs()[0].name
+
+    def run(self, image: np.ndarray, region: Region, threshold: float
+            ) -> Tuple[np.ndarray, np.ndarray]:
+        """Boxes (image pixels) and scores found in one region of a BGR image."""
+        patch = region.sample(image, self.spec.input_size)[:, :, ::-1]  # BGR -> RGB
+        x = patch.transpose(2, 0, 1)[None].astype(np.float32)
+        x *= (self.high - self.low) / 255.0
+        x += self.low
+        raw_boxes, raw_scores = self.session.run(None, {self.input_name: x})
+        boxes, scores = decode(raw_boxes, raw_scores, self.anchors, self.spec, threshold)
+        return region.to_image(boxes), scores
+
+
+@dataclass(frozen=True)
+class MediapipeOptions:
+    models_dir: str = ""                # .models from `make models`
+    face_model: str = "face_detection_full_range_sparse"
+    palm_model: str = "palm_detection_lite"
+    face_threshold: float = 0.5
+    palm_threshold: float = 0.5
+    nms_iou: float = 0.3
+    threads: int = 2
+    hand_scale: float = 1.3             # palm box to hand box
+    tiles: int = 2                      # tiles per side for far faces (0: none)
+    tile_overlap: float = 0.25
+    scan_every: int = 6                 # frames between whole-frame and tile scans
+    face_crop: float = 3.0              # face crop side, in face sizes
+    reach_crop: float = 4.5             # hand crop side, in face sizes
+    reach: float = 2.2                  # hand crop centre from the face, in face sizes
+    max_people: int = 4                 # tracked faces that get crops each frame
+
+
+class MediapipeDetector(Detector):
+    def __init__(self, options: MediapipeOptions):
+        self.options = options
+        manifest_path = os.path.join(options.models_dir, "manifest.json")
+        try:
+            with open(manifest_path) as f:
+                manifest = json.load(f)["models"]
+        except (OSError, ValueError, KeyError) as why:
+            raise ModelError("no model manifest at %s (run `make models`): %s"
+                             % (manifest_path, why))
+        specs = {"face_detection_full_range_sparse": FACE_FULL_RANGE,
+                 "face_detection_short_range": FACE_SHORT_RANGE,
+                 "palm_detection_lite": PALM, "palm_detection_full": PALM}
+        models = []
+        for name in (options.face_model, options.palm_model):
+            if name not in specs or name not in manifest:
+                raise ModelError("unknown model %r (have %s)" % (name, sorted(manifest)))
+            models.append(SsdModel(os.path.join(options.models_dir, name + ".onnx"),
+                                   specs[name], tuple(manifest[name]["input_range"]),
+                                   options.threads))
+        self.face, self.palm = models
+        self.frame = 0
+
+    # --- where to look ----------------------------------------------------------------
+    def scan_regions(self, width: int, height: int) -> List[Region]:
+        """The whole frame and overlapping tiles, for new and far-away people."""
+        regions = [Region.whole(width, height)]
+        n = self.options.tiles
+        if n >= 2:
+            side = max(width, height) / (n - (n - 1) * self.options.tile_overlap)
+            for i in range(n):
+                for j in range(n):
+                    cx = side / 2 + i * (width - side) / (n - 1)
+                    cy = side / 2 + j * (height - side) / (n - 1)
+                    regions.append(Region(cx, cy, side))
+        return regions
+
+    def person_regions(self, face: Box) -> Tuple[Region, List[Region]]:
+        """A crop for the face and crops at arm's reach on either side for the hands."""
+        o = self.options
+        size = max(face.width, face.height)
+        face_region = Region(face.cx, face.cy, o.face_crop * size)
+        hands = [Region(face.cx + side * o.reach * size, face.cy + 0.8 * o.reach * size,
+                        o.reach_crop * size) for side in (-1.0, 1.0)]
+        hands.append(Region(face.cx, face.cy + o.reach * size, o.reach_crop * size))
+        return face_region, hands
+
+    # --- detection --------------------------------------------------------------------
+    def detect(self, image: np.ndarray, hints: Sequence[Detection] = ()) -> List[Detection]:
+        """Faces and hands. Each frame: a crop around every hinted (tracked) face, and
+        one of its hand crops in turn; every `scan_every` frames, or when nobody is
+        tracked, the whole frame and the tiles as well."""
+        o = self.options
+        image = check_image(image)
+        height, width = image.shape[:2]
+        faces = sorted((h for h in hints if h.label == FACE), key=lambda d: -d.box.width)
+        faces = faces[:o.max_people]
+        face_boxes, face_scores, hand_boxes, hand_scores = [], [], [], []
+
+        def look(model, region, threshold, boxes, scores):
+            b, s = model.run(image, region, threshold)
+            boxes.append(b)
+            scores.append(s)
+
+        scanning = not faces or self.frame % max(o.scan_every, 1) == 0
+        if scanning:
+            for region in self.scan_regions(width, height):
+                look(self.face, region, o.face_threshold, face_boxes, face_scores)
+            look(self.palm, Region.whole(width, height), o.palm_threshold, hand_boxes,
+                 hand_scores)
+        for face in faces:
+            face_region, hand_regions = self.person_regions(face.box)
+            if not scanning:
+                look(self.face, face_region, o.face_threshold, face_boxes, face_scores)
+            # One hand crop per person per frame, in turn: the tracker carries the
+            # hands between looks.
+            region = hand_regions[(self.frame + face.track_id) % len(hand_regions)]
+            look(self.palm, region, o.palm_threshold, hand_boxes, hand_scores)
+        self.frame += 1
+
+        out = []
+        for label, boxes, scores, scale in ((FACE, face_boxes, face_scores, 1.0),
+                                            (HAND, hand_boxes, hand_scores, o.hand_scale)):
+            if not boxes:
+                continue
+            kept, kept_scores = nms(np.concatenate(boxes), np.concatenate(scores), o.nms_iou,
+                                    weighted=True)
+            for (cx, cy, w, h), score in zip(kept, kept_scores):
+                size = max(w, h) * scale  # square, as the models' boxes are
+                out.append(Detection(label, Box(float(cx), float(cy), float(size),
+                                                float(size)), float(score)))
+        return out

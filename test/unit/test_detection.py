@@ -1,0 +1,120 @@
+import numpy as np
+import pytest
+
+onnx = pytest.importorskip("onnx")
+pytest.importorskip("onnxruntime")
+from onnx import TensorProto, helper, numpy_helper  # noqa: E402
+
+from pointing_gesture.detection.base import ModelError, Region, nms  # noqa: E402
+from pointing_gesture.detection.mediapipe import (FACE_FULL_RANGE, FACE_SHORT_RANGE,  # noqa: E402
+                                                  PALM, decode, ssd_anchor_centres)
+from pointing_gesture.detection.yolo import YoloDetector, YoloOptions  # noqa: E402
+from pointing_gesture.detections import FACE, HAND  # noqa: E402
+
+
+def constant_model(path, output: np.ndarray, size=64):
+    """An ONNX model whose output is `output` whatever its [1, 3, size, size] input."""
+    const = numpy_helper.from_array(output.astype(np.float32), "raw")
+    x = helper.make_tensor_value_info("images", TensorProto.FLOAT, [1, 3, size, size])
+    y = helper.make_tensor_value_info("output0", TensorProto.FLOAT, list(output.shape))
+    zero = numpy_helper.from_array(np.zeros(1, np.float32), "zero")
+    # output = raw + 0 * mean(images): the input is used, the result is exact.
+    nodes = [helper.make_node("ReduceMean", ["images"], ["m"], keepdims=0),
+             helper.make_node("Mul", ["m", "zero"], ["z"]),
+             helper.make_node("Add", ["raw", "z"], ["output0"])]
+    graph = helper.make_graph(nodes, "constant", [x], [y], [const, zero])
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 13)])
+    model.ir_version = 8
+    onnx.save(model, str(path))
+    return str(path)
+
+
+IMAGE = np.zeros((480, 640, 3), np.uint8)  # letterboxed into 640 x 640: scale 10 at 64 px
+
+
+def to_image(cx, cy):
+    # The square of side 640 centred on (319.5, 239.5): its edges at x = -0.5, y = -80.5.
+    return cx * 10.0 - 0.5, cy * 10.0 - 80.5
+
+
+def test_yolo_v8_layout_decoded_exactly(tmp_path):
+    # 4 + 2 classes (hand, face) x 3 boxes; the second box is a duplicate of the first.
+    out = np.zeros((1, 6, 3), np.float32)
+    out[0, :, 0] = [20, 30, 4, 6, 0.9, 0.1]      # hand
+    out[0, :, 1] = [20.5, 30, 4, 6, 0.8, 0.05]   # the same hand, weaker: suppressed
+    out[0, :, 2] = [40, 12, 8, 8, 0.2, 0.7]      # face
+    det = YoloDetector(YoloOptions(model=constant_model(tmp_path / "v8.onnx", out)))
+    found = det.detect(IMAGE)
+    hands = [d for d in found if d.label == HAND]
+    faces = [d for d in found if d.label == FACE]
+    assert len(hands) == 1 and len(faces) == 1
+    assert (hands[0].box.cx, hands[0].box.cy) == pytest.approx(to_image(20, 30))
+    assert (hands[0].box.width, hands[0].box.height) == pytest.approx((40, 60))
+    assert hands[0].score == pytest.approx(0.9)
+    assert (faces[0].box.cx, faces[0].box.cy) == pytest.approx(to_image(40, 12))
+
+
+def test_yolo_v5_layout_multiplies_objectness(tmp_path):
+    out = np.zeros((1, 4, 7), np.float32)
+    out[0, 0] = [10, 10, 4, 4, 0.5, 0.9, 0.1]   # hand, score 0.45
+    out[0, 1] = [50, 50, 4, 4, 0.3, 0.1, 0.9]   # face, score 0.27 < threshold 0.4
+    path = constant_model(tmp_path / "v5.onnx", out)
+    found = YoloDetector(YoloOptions(model=path, layout="v5")).detect(IMAGE)
+    assert [(d.label, round(d.score, 3)) for d in found] == [(HAND, 0.45)]
+
+
+def test_yolo_class_map_and_bad_models(tmp_path):
+    out = np.zeros((1, 7, 2), np.float32)   # 3 classes: person, face, hand
+    out[0, :, 0] = [20, 20, 4, 4, 0.9, 0.0, 0.0]
+    out[0, :, 1] = [40, 40, 4, 4, 0.0, 0.0, 0.8]
+    path = constant_model(tmp_path / "three.onnx", out)
+    found = YoloDetector(YoloOptions(model=path, class_labels=("", "face", "hand"))).detect(IMAGE)
+    assert [d.label for d in found] == [HAND]
+    with pytest.raises(ModelError, match="expected"):
+        YoloDetector(YoloOptions(model=path)).detect(IMAGE)
+    with pytest.raises(ModelError, match="does not exist"):
+        YoloDetector(YoloOptions(model=str(tmp_path / "missing.onnx")))
+    junk = tmp_path / "junk.onnx"
+    junk.write_bytes(b"not a model")
+    with pytest.raises(ModelError, match="not a usable"):
+        YoloDetector(YoloOptions(model=str(junk)))
+    with pytest.raises(ValueError):
+        YoloDetector(YoloOptions(model=path, class_labels=("", "face", "hand"))).detect(
+            np.zeros((8, 8, 3), np.uint8))
+
+
+def test_anchor_counts_match_the_models():
+    assert len(ssd_anchor_centres(FACE_FULL_RANGE)) == 2304
+    assert len(ssd_anchor_centres(FACE_SHORT_RANGE)) == 896
+    palm = ssd_anchor_centres(PALM)
+    assert len(palm) == 2016
+    assert palm[0] == pytest.approx([0.5 / 24, 0.5 / 24])
+    assert palm[1] == pytest.approx(palm[0])          # 2 anchors per stride-8 cell
+    assert palm[1152] == pytest.approx([0.5 / 12, 0.5 / 12])
+
+
+def test_ssd_decode_and_weighted_nms():
+    anchors = ssd_anchor_centres(FACE_FULL_RANGE)
+    raw = np.zeros((1, 2304, 16), np.float32)
+    logits = np.full((1, 2304, 1), -10.0, np.float32)
+    raw[0, 100, :4] = [19.2, -9.6, 38.4, 57.6]  # offsets in input pixels (192)
+    logits[0, 100, 0] = 2.0
+    boxes, scores = decode(raw, logits, anchors, FACE_FULL_RANGE, 0.5)
+    assert len(boxes) == 1
+    assert boxes[0] == pytest.approx([anchors[100][0] + 0.1, anchors[100][1] - 0.05, 0.2, 0.3])
+    assert scores[0] == pytest.approx(1 / (1 + np.exp(-2.0)))
+    b, s = nms(np.array([[10, 10, 4, 4], [12, 10, 4, 4], [50, 50, 4, 4]], float),
+               np.array([0.9, 0.3, 0.5]), 0.3, weighted=True)
+    assert s.tolist() == [0.9, 0.5]
+    assert b[0][0] == pytest.approx((10 * 0.9 + 12 * 0.3) / 1.2)
+
+
+def test_region_round_trip():
+    r = Region(99.5, 49.5, 80.0)  # exactly image pixels 60..139 x 10..89
+    assert r.to_image(np.array([[0.5, 0.5, 0.25, 0.5]])) == pytest.approx(
+        np.array([[99.5, 49.5, 20.0, 40.0]]))
+    image = np.zeros((120, 160, 3), np.uint8)
+    image[50, 100] = 255
+    patch = r.sample(image, 80)  # side 80 -> 80: pixel for pixel
+    assert patch.shape == (80, 80, 3) and patch[40, 40].max() == 255
+    assert patch[40, 39].max() == 0 and patch[39, 40].max() == 0
