@@ -33,6 +33,7 @@ catkin_package(
 catkin_install_python(
   PROGRAMS
     scripts/pointing_node
+    scripts/detector_node
     scripts/behaviour_node
     scripts/sim_camera_node
     scripts/sim_to_bag
@@ -53,6 +54,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/pointing_node.test)
   add_rostest(test/rostest/behaviour_node.test)
   add_rostest(test/rostest/demo.test)
+  add_rostest(test/rostest/detector_node.test)
   # Every launch file parses and names what exists, with its default arguments.
   roslaunch_add_file_check(launch/pointing.launch)
   roslaunch_add_file_check(launch/demo.launch)

@@ -28,6 +28,7 @@
     <arg name="rgb_info" value="camera/rgb/camera_info"/>
     <arg name="depth_image" value="camera/depth_registered/image_rect"/>
     <arg name="outlier_rejection" value="$(arg outlier_rejection)"/>
+    <arg name="detector" value="false"/>  <!-- the simulator gives the boxes -->
   </include>
 
   <node pkg="pointing_gesture" type="behaviour_node" name="behaviour_node" output="screen">

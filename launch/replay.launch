@@ -15,7 +15,10 @@
   <node pkg="rosbag" type="play" name="player" required="true" output="screen"
         args="--clock --rate $(arg rate) $(arg bag)"/>
 
+  <arg name="detector" default="false"/>  <!-- true when the bag has no detections -->
+
   <include file="$(find pointing_gesture)/launch/pointing.launch">
+    <arg name="detector" value="$(arg detector)"/>
     <arg name="rgb_image" value="$(arg rgb_image)"/>
     <arg name="rgb_info" value="$(arg rgb_info)"/>
     <arg name="depth_image" value="$(arg depth_image)"/>

@@ -19,8 +19,6 @@
   <arg name="outlier_rejection" default="cobb"/>
   <arg name="rviz" default="false"/>
 
-  <machine name="detector_machine" address="$(arg detector_host)"
-           env-loader="$(arg detector_env)" default="never"/>
   <machine name="robot_machine" address="$(arg robot_host)" default="true"/>
 
   <!-- Camera topics of each driver. -->
@@ -61,6 +59,8 @@
     <arg name="rgb_info" value="$(arg rgb_info)"/>
     <arg name="depth_image" value="$(arg depth_image)"/>
     <arg name="outlier_rejection" value="$(arg outlier_rejection)"/>
+    <arg name="detector_host" value="$(arg detector_host)"/>
+    <arg name="detector_env" value="$(arg detector_env)"/>
   </include>
 
   <node pkg="pointing_gesture" type="behaviour_node" name="behaviour_node" output="screen"

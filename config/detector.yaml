@@ -1,0 +1,36 @@
+# detector_node parameters (private: ~name). Loaded by launch/pointing.launch.
+backend: mediapipe            # mediapipe (shipped face + palm models) | yolo (your own model)
+threads: 2                    # onnxruntime threads per model
+
+# mediapipe backend (models converted by `make models` into models_dir)
+models_dir: ""                # empty: <package>/.models
+face_model: face_detection_full_range_sparse   # or face_detection_short_range
+palm_model: palm_detection_lite                # or palm_detection_full
+face_threshold: 0.5
+palm_threshold: 0.5
+nms_iou: 0.3
+hand_scale: 1.3               # palm box to hand box
+tiles: 2                      # tiles per side of the scan for small (far) faces; 0: none
+tile_overlap: 0.25
+scan_every: 6                 # frames between whole-frame + tile scans while tracking
+face_crop: 3.0                # face crop side, in face sizes
+reach_crop: 4.5               # hand crop side, in face sizes
+reach: 2.2                    # hand crop centre from the face, in face sizes
+max_people: 4                 # tracked faces that get crops every frame
+
+# yolo backend
+model: ""                     # path to a YOLOv5 / YOLOv8 / YOLO11 ONNX export
+layout: auto                  # auto | v5 | v8
+class_labels: [hand, face]    # label of each class index: hand, face, or "" to ignore
+score_threshold: 0.4
+pad_value: 114
+
+# Kalman tracker bank
+track: true
+iou_threshold: 0.2
+min_hits: 3                   # detections before a track is published
+max_misses: 5                 # frames a track is predicted without a detection
+position_noise: 0.05
+size_noise: 0.05
+measurement_noise: 0.05
+miss_score_decay: 0.8

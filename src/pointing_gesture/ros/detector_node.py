@@ -1,0 +1,104 @@
+"""detector_node: hands and faces in the RGB image, tracked, as DetectionArray."""
+from __future__ import annotations
+
+import os
+import traceback
+
+import cv2
+import numpy as np
+import rospy
+from cv_bridge import CvBridge, CvBridgeError
+from sensor_msgs.msg import Image
+
+from pointing_gesture.msg import DetectionArray
+
+from ..detection.base import ModelError
+from ..detection.pipeline import DetectionPipeline
+from ..detections import FACE
+from .conversions import detections_to_msg
+from .logging import ThrottledLog
+
+ENCODINGS = {"bgr8": None, "rgb8": cv2.COLOR_RGB2BGR, "bgra8": cv2.COLOR_BGRA2BGR,
+             "rgba8": cv2.COLOR_RGBA2BGR, "mono8": cv2.COLOR_GRAY2BGR}
+SETTINGS = ("backend", "threads", "models_dir", "face_model", "palm_model", "face_threshold",
+            "palm_threshold", "nms_iou", "hand_scale", "tiles", "tile_overlap", "scan_every",
+            "face_crop", "reach_crop", "reach", "max_people", "model", "layout",
+            "class_labels", "score_threshold", "pad_value", "iou_threshold", "min_hits",
+            "max_misses", "position_noise", "size_noise", "measurement_noise",
+            "miss_score_decay")
+
+
+def default_models_dir() -> str:
+    import rospkg
+
+    return os.path.join(rospkg.RosPack().get_path("pointing_gesture"), ".models")
+
+
+def draw(image: np.ndarray, detections) -> np.ndarray:
+    out = image.copy()
+    for d in detections:
+        colour = (60, 200, 255) if d.label == FACE else (80, 255, 80)
+        b = d.box
+        p0 = (int(b.cx - b.width / 2), int(b.cy - b.height / 2))
+        p1 = (int(b.cx + b.width / 2), int(b.cy + b.height / 2))
+        cv2.rectangle(out, p0, p1, colour, 2)
+        text = "%s %.2f #%d" % ("face" if d.label == FACE else "hand", d.score, d.track_id)
+        cv2.putText(out, text, (p0[0], max(p0[1] - 4, 10)), cv2.FONT_HERSHEY_SIMPLEX, 0.45,
+                    colour, 1, cv2.LINE_AA)
+    return out
+
+
+class DetectorNode:
+    def __init__(self):
+        self.log = ThrottledLog("detector_node")
+        settings = {name: rospy.get_param("~" + name) for name in SETTINGS
+                    if rospy.has_param("~" + name)}
+        backend = settings.pop("backend", "mediapipe")
+        if not settings.get("models_dir"):
+            settings["models_dir"] = default_models_dir()
+        self.pipeline = DetectionPipeline.from_settings(backend, settings,
+                                                        bool(rospy.get_param("~track", True)))
+        self.bridge = CvBridge()
+        self.pub = rospy.Publisher("detections", DetectionArray, queue_size=2)
+        self.debug_pub = rospy.Publisher("~debug_image", Image, queue_size=1)
+        # Always the newest frame: a queue of one, and a buffer for a whole image.
+        self.sub = rospy.Subscriber("rgb/image_rect_color", Image, self.on_image, queue_size=1,
+                                    buff_size=2 ** 24)
+        rospy.on_shutdown(self.sub.unregister)
+        rospy.loginfo("detector_node: %s backend, listening on %s", backend,
+                      rospy.resolve_name("rgb/image_rect_color"))
+
+    def on_image(self, msg: Image):
+        try:
+            if msg.encoding not in ENCODINGS:
+                raise ValueError("image encoding %r is not supported (use %s)"
+                                 % (msg.encoding, ", ".join(sorted(ENCODINGS))))
+            if msg.width < 16 or msg.height < 16 or len(msg.data) < msg.step * msg.height:
+                raise ValueError("image %dx%d with %d bytes is empty, tiny or truncated"
+                                 % (msg.width, msg.height, len(msg.data)))
+            image = self.bridge.imgmsg_to_cv2(msg, "passthrough")
+            if ENCODINGS[msg.encoding] is not None:
+                image = cv2.cvtColor(image, ENCODINGS[msg.encoding])
+            detections = self.pipeline.process(np.ascontiguousarray(image),
+                                               msg.header.stamp.to_sec())
+        except (ValueError, CvBridgeError, TypeError) as why:
+            self.log.error("frame skipped: %s" % why)
+            return
+        except Exception:  # noqa: BLE001 - keep serving later frames
+            self.log.error("frame skipped after an error:\n%s" % traceback.format_exc())
+            return
+        self.pub.publish(detections_to_msg(detections, msg.header))
+        if self.debug_pub.get_num_connections():
+            debug = self.bridge.cv2_to_imgmsg(draw(image, detections), "bgr8")
+            debug.header = msg.header
+            self.debug_pub.publish(debug)
+
+
+def main():
+    rospy.init_node("detector_node")
+    try:
+        DetectorNode()
+    except (ModelError, ValueError, TypeError) as why:
+        rospy.logfatal("detector_node: cannot start: %s" % why)
+        raise SystemExit(2)
+    rospy.spin()

@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""rostest: detector_node publishes tracked detections, with the image's header, for
+images on its input topic; bad images get a log line and do not stop it."""
+import os
+import threading
+import unittest
+
+import cv2
+import numpy as np
+import rospy
+import rostest
+from cv_bridge import CvBridge
+from rosgraph_msgs.msg import Log
+from sensor_msgs.msg import Image
+
+from pointing_gesture.msg import Detection, DetectionArray
+
+
+class DetectorNodeTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_detector_node")
+        cls.bridge = CvBridge()
+        cls.lock = threading.Lock()
+        cls.arrays, cls.debug, cls.logs = [], [], []
+        cls.pub = rospy.Publisher("rgb/image_rect_color", Image, queue_size=1)
+        rospy.Subscriber("detections", DetectionArray, cls.keep(cls.arrays))
+        rospy.Subscriber("detector_node/debug_image", Image, cls.keep(cls.debug))
+        rospy.Subscriber("/rosout", Log, cls.keep(cls.logs))
+        path = rospy.get_param("~image")
+        cls.real = os.path.isfile(path)
+        if cls.real:  # a real D435 frame with a face in it
+            cls.image = cv2.imread(path)
+        else:  # ../shared is absent: any picture will do for the plumbing
+            cls.image = np.full((480, 640, 3), 128, np.uint8)
+        deadline = rospy.Time.now() + rospy.Duration(30)
+        while cls.pub.get_num_connections() == 0 and rospy.Time.now() < deadline:
+            rospy.sleep(0.1)
+        rospy.sleep(0.5)
+
+    @classmethod
+    def keep(cls, store):
+        def append(msg):
+            with cls.lock:
+                store.append(msg)
+        return append
+
+    def send(self, image, encoding="bgr8", count=8):
+        with self.lock:
+            del self.arrays[:]
+        stamps = []
+        for i in range(count):
+            msg = self.bridge.cv2_to_imgmsg(image, encoding)
+            msg.header.stamp = rospy.Time.now()
+            msg.header.frame_id = "camera_color_optical_frame"
+            stamps.append(msg.header.stamp)
+            self.pub.publish(msg)
+            rospy.sleep(0.25)
+        rospy.sleep(1.0)
+        with self.lock:
+            return stamps, list(self.arrays)
+
+    def test_1_detections_with_the_image_header(self):
+        stamps, arrays = self.send(self.image)
+        self.assertGreater(len(arrays), 0)
+        for a in arrays:
+            self.assertIn(a.header.stamp, stamps)
+            self.assertEqual(a.header.frame_id, "camera_color_optical_frame")
+        if self.real:
+            faces = [d for d in arrays[-1].detections if d.label == Detection.FACE]
+            self.assertEqual(len(faces), 1)
+            self.assertGreater(faces[0].track_id, 0)
+            self.assertTrue(250 < faces[0].x < 340 and faces[0].y < 60, faces[0])
+
+    def test_2_bad_images_are_logged_and_survived(self):
+        _, arrays = self.send(np.zeros((480, 640), np.uint16), "16UC1", count=3)
+        self.assertEqual(arrays, [])
+        _, arrays = self.send(np.zeros((4, 4, 3), np.uint8), count=2)
+        self.assertEqual(arrays, [])
+        with self.lock:
+            text = "\n".join(m.msg for m in self.logs)
+        self.assertIn("not supported", text)
+        self.assertIn("tiny", text)
+        _, arrays = self.send(self.image, count=4)
+        self.assertGreater(len(arrays), 0)
+
+    def test_3_debug_image_while_someone_listens(self):
+        self.send(self.image, count=4)
+        with self.lock:
+            self.assertGreater(len(self.debug), 0)
+            self.assertEqual((self.debug[-1].width, self.debug[-1].height), (640, 480))
+
+
+if __name__ == "__main__":
+    rostest.rosrun("pointing_gesture", "test_detector_node", DetectorNodeTest)
