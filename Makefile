@@ -82,6 +82,7 @@ test: lint unit rostest
 
 bench: setup
 	$(ROSENV) $(PY) bench/bench_pointing.py
+	$(ROSENV) $(PY) bench/bench_detector.py
 
 clean:
 	rm -rf $(WS) $(VENV) $(TOOLS_VENV) $(MODELS)

@@ -5,17 +5,17 @@ threads: 2                    # onnxruntime threads per model
 # mediapipe backend (models converted by `make models` into models_dir)
 models_dir: ""                # empty: <package>/.models
 face_model: face_detection_full_range_sparse   # or face_detection_short_range
-palm_model: palm_detection_lite                # or palm_detection_full
+palm_model: palm_detection_full                # or palm_detection_lite (faster, fewer fists)
 face_threshold: 0.5
-palm_threshold: 0.5
+palm_threshold: 0.35
 nms_iou: 0.3
 hand_scale: 1.3               # palm box to hand box
 tiles: 2                      # tiles per side of the scan for small (far) faces; 0: none
 tile_overlap: 0.25
-scan_every: 6                 # frames between whole-frame + tile scans while tracking
-face_crop: 3.0                # face crop side, in face sizes
-reach_crop: 4.5               # hand crop side, in face sizes
-reach: 2.2                    # hand crop centre from the face, in face sizes
+face_crop: 4.0                # face crop side, in face sizes
+reach_crop: 3.8               # hand crop side, in face sizes
+reach: 1.9                    # hand crop centre beside the face, in face sizes
+drop: 2.0                     # and below it, in face sizes
 max_people: 4                 # tracked faces that get crops every frame
 
 # yolo backend

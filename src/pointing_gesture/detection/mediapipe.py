@@ -102,18 +102,20 @@ class SsdModel:
 class MediapipeOptions:
     models_dir: str = ""                # .models from `make models`
     face_model: str = "face_detection_full_range_sparse"
-    palm_model: str = "palm_detection_lite"
+    palm_model: str = "palm_detection_full"  # finds more sideways fists than the lite one
     face_threshold: float = 0.5
-    palm_threshold: float = 0.5
+    palm_threshold: float = 0.35
     nms_iou: float = 0.3
     threads: int = 2
     hand_scale: float = 1.3             # palm box to hand box
     tiles: int = 2                      # tiles per side for far faces (0: none)
     tile_overlap: float = 0.25
-    scan_every: int = 6                 # frames between whole-frame and tile scans
-    face_crop: float = 3.0              # face crop side, in face sizes
-    reach_crop: float = 4.5             # hand crop side, in face sizes
-    reach: float = 2.2                  # hand crop centre from the face, in face sizes
+    # Measured on d435_pointing: pointing fists lie 1.3-2.5 face sizes beside the face
+    # and 1.2-2.8 below it.
+    face_crop: float = 4.0              # face crop side, in face sizes
+    reach_crop: float = 3.8             # hand crop side, in face sizes
+    reach: float = 1.9                  # hand crop centre beside the face, in face sizes
+    drop: float = 2.0                   # and below it, in face sizes
     max_people: int = 4                 # tracked faces that get crops each frame
 
 
@@ -142,7 +144,7 @@ class MediapipeDetector(Detector):
 
     # --- where to look ----------------------------------------------------------------
     def scan_regions(self, width: int, height: int) -> List[Region]:
-        """The whole frame and overlapping tiles, for new and far-away people."""
+        """The whole frame and overlapping tiles, for new and far-away faces."""
         regions = [Region.whole(width, height)]
         n = self.options.tiles
         if n >= 2:
@@ -155,57 +157,67 @@ class MediapipeDetector(Detector):
         return regions
 
     def person_regions(self, face: Box) -> Tuple[Region, List[Region]]:
-        """A crop for the face and crops at arm's reach on either side for the hands."""
+        """A crop for the face, and two crops at arm's reach, one on either side of
+        the face and reaching below it, for the hands."""
         o = self.options
         size = max(face.width, face.height)
         face_region = Region(face.cx, face.cy, o.face_crop * size)
-        hands = [Region(face.cx + side * o.reach * size, face.cy + 0.8 * o.reach * size,
+        hands = [Region(face.cx + side * o.reach * size, face.cy + o.drop * size,
                         o.reach_crop * size) for side in (-1.0, 1.0)]
-        hands.append(Region(face.cx, face.cy + o.reach * size, o.reach_crop * size))
         return face_region, hands
 
     # --- detection --------------------------------------------------------------------
     def detect(self, image: np.ndarray, hints: Sequence[Detection] = ()) -> List[Detection]:
-        """Faces and hands. Each frame: a crop around every hinted (tracked) face, and
-        one of its hand crops in turn; every `scan_every` frames, or when nobody is
-        tracked, the whole frame and the tiles as well."""
+        """Faces and hands. With nobody tracked: the whole frame and the tiles, for
+        faces (hands only matter beside a face). With tracked faces (the hints), each
+        frame: a crop around every face, one of its two hand crops in turn, and one of
+        the scan regions in turn, for newcomers; the tracker carries boxes between
+        looks."""
         o = self.options
         image = check_image(image)
         height, width = image.shape[:2]
         faces = sorted((h for h in hints if h.label == FACE), key=lambda d: -d.box.width)
         faces = faces[:o.max_people]
-        face_boxes, face_scores, hand_boxes, hand_scores = [], [], [], []
+        looks = {FACE: ([], []), HAND: ([], [])}
 
-        def look(model, region, threshold, boxes, scores):
-            b, s = model.run(image, region, threshold)
-            boxes.append(b)
-            scores.append(s)
+        def look(label, region):
+            model, threshold = ((self.face, o.face_threshold) if label == FACE
+                                else (self.palm, o.palm_threshold))
+            boxes, scores = model.run(image, region, threshold)
+            looks[label][0].append(boxes)
+            looks[label][1].append(scores)
 
-        scanning = not faces or self.frame % max(o.scan_every, 1) == 0
-        if scanning:
-            for region in self.scan_regions(width, height):
-                look(self.face, region, o.face_threshold, face_boxes, face_scores)
-            look(self.palm, Region.whole(width, height), o.palm_threshold, hand_boxes,
-                 hand_scores)
+        scans = self.scan_regions(width, height)
+        if not faces:
+            for region in scans:
+                look(FACE, region)
+        else:
+            look(FACE, scans[self.frame % len(scans)])
         for face in faces:
             face_region, hand_regions = self.person_regions(face.box)
-            if not scanning:
-                look(self.face, face_region, o.face_threshold, face_boxes, face_scores)
-            # One hand crop per person per frame, in turn: the tracker carries the
-            # hands between looks.
-            region = hand_regions[(self.frame + face.track_id) % len(hand_regions)]
-            look(self.palm, region, o.palm_threshold, hand_boxes, hand_scores)
+            look(FACE, face_region)
+            look(HAND, hand_regions[(self.frame + face.track_id) % len(hand_regions)])
         self.frame += 1
 
+        kept = {}
+        for label, (boxes, scores) in looks.items():
+            if boxes:
+                kept[label] = nms(np.concatenate(boxes), np.concatenate(scores), o.nms_iou,
+                                  weighted=True)
         out = []
-        for label, boxes, scores, scale in ((FACE, face_boxes, face_scores, 1.0),
-                                            (HAND, hand_boxes, hand_scores, o.hand_scale)):
-            if not boxes:
+        face_boxes = kept.get(FACE, (np.zeros((0, 4)), None))[0]
+        for label, scale in ((FACE, 1.0), (HAND, o.hand_scale)):
+            if label not in kept:
                 continue
-            kept, kept_scores = nms(np.concatenate(boxes), np.concatenate(scores), o.nms_iou,
-                                    weighted=True)
-            for (cx, cy, w, h), score in zip(kept, kept_scores):
+            for (cx, cy, w, h), score in zip(*kept[label]):
+                if label == HAND and _inside_any(cx, cy, face_boxes):
+                    continue  # the palm model's favourite mistake: a face
                 size = max(w, h) * scale  # square, as the models' boxes are
                 out.append(Detection(label, Box(float(cx), float(cy), float(size),
                                                 float(size)), float(score)))
         return out
+
+
+def _inside_any(x: float, y: float, boxes: np.ndarray) -> bool:
+    return bool(np.any((np.abs(boxes[:, 0] - x) <= boxes[:, 2] / 2)
+                       & (np.abs(boxes[:, 1] - y) <= boxes[:, 3] / 2)))

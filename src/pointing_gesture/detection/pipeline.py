@@ -35,7 +35,7 @@ class DetectionPipeline:
     def __init__(self, detector: Detector, tracker: Optional[TrackerBank] = None):
         self.detector = detector
         self.tracker = tracker
-        self.tracks: List[Detection] = []
+        self.hints: List[Detection] = []
 
     @classmethod
     def from_settings(cls, backend: str, settings: Dict[str, Any], track: bool = True
@@ -49,8 +49,10 @@ class DetectionPipeline:
 
     def process(self, image: np.ndarray, stamp: float) -> List[Detection]:
         """This frame's detections: tracked (smoothed, with ids) when tracking."""
-        found = self.detector.detect(image, self.tracks)
+        found = self.detector.detect(image, self.hints)
         if self.tracker is None:
             return found
-        self.tracks = self.tracker.update(found, stamp)
-        return self.tracks
+        tracks = self.tracker.update(found, stamp)
+        # Look closer where anything is tracked, born or not, so newcomers are born fast.
+        self.hints = self.tracker.live()
+        return tracks
