@@ -16,6 +16,7 @@ ROSENV := source $(WS)/devel/setup.bash &&
 # wheel (Apache-2.0), converted to ONNX in their own environment and verified.
 MEDIAPIPE := mediapipe==0.10.21
 TOOLS_VENV := $(ROOT)/.tools-venv
+TOOLS_PYTHON ?= /usr/bin/python3
 MODELS := $(ROOT)/.models
 
 SOURCES := $(shell git ls-files 2>/dev/null | grep -E '^(CMakeLists.txt|package.xml|setup.py|msg/|srv/|scripts/|src/)')
@@ -44,7 +45,7 @@ $(WS)/.built: $(VENV)/.installed $(SOURCES)
 workspace: venv $(WS)/.built
 
 $(TOOLS_VENV)/.installed: tools/requirements-convert.txt
-	[ -x $(TOOLS_VENV)/bin/python ] || /usr/bin/python3 -m venv $(TOOLS_VENV)
+	[ -x $(TOOLS_VENV)/bin/python ] || $(TOOLS_PYTHON) -m venv $(TOOLS_VENV)
 	$(TOOLS_VENV)/bin/python -m pip install -q --disable-pip-version-check \
 	  -r tools/requirements-convert.txt
 	touch $@
@@ -53,7 +54,8 @@ $(MODELS)/manifest.json: tools/convert_mediapipe.py $(TOOLS_VENV)/.installed
 	mkdir -p $(MODELS)/wheel
 	ls $(MODELS)/wheel/mediapipe-0.10.21-*.whl >/dev/null 2>&1 || \
 	  $(TOOLS_VENV)/bin/python -m pip download -q --disable-pip-version-check --no-deps \
-	    --only-binary=:all: -d $(MODELS)/wheel $(MEDIAPIPE)
+	    --only-binary=:all: --python-version 3.11 --platform manylinux_2_28_x86_64 \
+	    -d $(MODELS)/wheel $(MEDIAPIPE)
 	$(TOOLS_VENV)/bin/python tools/convert_mediapipe.py $(MODELS)/wheel/mediapipe-0.10.21-*.whl \
 	  $(MODELS) 2>&1 | grep -v -i -e warn -e INFO
 

@@ -23,6 +23,7 @@ model: ""                     # path to a YOLOv5 / YOLOv8 / YOLO11 ONNX export
 layout: auto                  # auto | v5 | v8
 class_labels: [hand, face]    # label of each class index: hand, face, or "" to ignore
 score_threshold: 0.4
+yolo_nms_iou: 0.45
 pad_value: 114
 
 # Kalman tracker bank

@@ -26,7 +26,7 @@ class YoloOptions:
     layout: str = "auto"              # auto | v5 | v8
     class_labels: Tuple[str, ...] = field(default=("hand", "face"))
     score_threshold: float = 0.4
-    nms_iou: float = 0.45
+    yolo_nms_iou: float = 0.45
     pad_value: int = 114              # the letterbox grey of Ultralytics' exports
     threads: int = 2
 
@@ -93,7 +93,7 @@ class YoloDetector(Detector):
             if not name:
                 continue
             mine = classes == index
-            for (cx, cy, w, h), score in zip(*nms(boxes[mine], scores[mine], o.nms_iou)):
+            for (cx, cy, w, h), score in zip(*nms(boxes[mine], scores[mine], o.yolo_nms_iou)):
                 out.append(Detection(LABELS[name], Box(float(cx), float(cy), float(w), float(h)),
                                      float(score)))
         return out

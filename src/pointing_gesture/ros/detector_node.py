@@ -22,8 +22,8 @@ ENCODINGS = {"bgr8": None, "rgb8": cv2.COLOR_RGB2BGR, "bgra8": cv2.COLOR_BGRA2BG
              "rgba8": cv2.COLOR_RGBA2BGR, "mono8": cv2.COLOR_GRAY2BGR}
 SETTINGS = ("backend", "threads", "models_dir", "face_model", "palm_model", "face_threshold",
             "palm_threshold", "nms_iou", "hand_scale", "tiles", "tile_overlap", "face_crop",
-            "reach_crop", "reach", "drop", "max_people", "model", "layout",
-            "class_labels", "score_threshold", "pad_value", "iou_threshold", "min_hits",
+            "reach_crop", "reach", "drop", "max_people", "model", "layout", "class_labels",
+            "score_threshold", "yolo_nms_iou", "pad_value", "iou_threshold", "min_hits",
             "max_misses", "position_noise", "size_noise", "measurement_noise",
             "miss_score_decay")
 
