@@ -118,3 +118,10 @@ def test_region_round_trip():
     patch = r.sample(image, 80)  # side 80 -> 80: pixel for pixel
     assert patch.shape == (80, 80, 3) and patch[40, 40].max() == 255
     assert patch[40, 39].max() == 0 and patch[39, 40].max() == 0
+
+
+def test_mediapipe_without_models_says_how_to_get_them(tmp_path):
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    with pytest.raises(ModelError, match="make models"):
+        MediapipeDetector(MediapipeOptions(models_dir=str(tmp_path)))
