@@ -21,6 +21,7 @@ from ..behaviour import (ABORTED, CANCELLED, NAVIGATING, PREEMPTED, REJECTED, SU
                          WindowOptions, goal_problem)
 from .conversions import transform_from_msg
 from .logging import ThrottledLog
+from .node import run
 from .params import fields_from_params
 
 OUTCOMES = {GoalStatus.SUCCEEDED: SUCCEEDED, GoalStatus.ABORTED: ABORTED,
@@ -179,10 +180,4 @@ class BehaviourNode:
 
 
 def main():
-    rospy.init_node("behaviour_node")
-    try:
-        BehaviourNode()
-    except (ValueError, TypeError) as why:
-        rospy.logfatal("behaviour_node: bad parameter: %s" % why)
-        raise SystemExit(2)
-    rospy.spin()
+    run("behaviour_node", BehaviourNode)

@@ -17,6 +17,7 @@ from ..detection.pipeline import DetectionPipeline
 from ..detections import FACE
 from .conversions import detections_to_msg
 from .logging import ThrottledLog
+from .node import run
 
 ENCODINGS = {"bgr8": None, "rgb8": cv2.COLOR_RGB2BGR, "bgra8": cv2.COLOR_BGRA2BGR,
              "rgba8": cv2.COLOR_RGBA2BGR, "mono8": cv2.COLOR_GRAY2BGR}
@@ -95,10 +96,4 @@ class DetectorNode:
 
 
 def main():
-    rospy.init_node("detector_node")
-    try:
-        DetectorNode()
-    except (ModelError, ValueError, TypeError) as why:
-        rospy.logfatal("detector_node: cannot start: %s" % why)
-        raise SystemExit(2)
-    rospy.spin()
+    run("detector_node", DetectorNode, (ModelError, ValueError, TypeError), "cannot start")

@@ -16,6 +16,7 @@ from ..geometry import level_camera_to_ground
 from ..gesture import GestureEstimator
 from . import params
 from .logging import ThrottledLog
+from .node import run
 from .conversions import (InputError, camera_from_msg, depth_from_msg, detections_from_msg,
                           gesture_to_msg, is_finite_msg, transform_from_msg)
 from .visualization import cluster_cloud, gesture_markers
@@ -148,10 +149,4 @@ class PointingNode:
 
 
 def main():
-    rospy.init_node("pointing_node")
-    try:
-        PointingNode()
-    except (ValueError, TypeError) as why:
-        rospy.logfatal("pointing_node: bad parameter: %s" % why)
-        raise SystemExit(2)
-    rospy.spin()
+    run("pointing_node", PointingNode)

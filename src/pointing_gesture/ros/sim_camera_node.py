@@ -19,6 +19,7 @@ from pointing_gesture.msg import DetectionArray
 from ..sim.scenario import Scenario, SimFrame, SimulatedCamera
 from .conversions import camera_info_msg, detections_to_msg, transform_from_msg, transform_msg
 from .logging import ThrottledLog
+from .node import run
 
 
 
@@ -119,10 +120,4 @@ class SimCameraNode:
 
 
 def main():
-    rospy.init_node("sim_camera_node")
-    try:
-        SimCameraNode()
-    except (OSError, ValueError, TypeError, KeyError) as why:
-        rospy.logfatal("sim_camera_node: cannot load the scenario: %s" % why)
-        raise SystemExit(2)
-    rospy.spin()
+    run("sim_camera_node", SimCameraNode, (OSError, ValueError, TypeError, KeyError), "cannot load the scenario")

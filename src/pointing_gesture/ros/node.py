@@ -1,0 +1,18 @@
+"""Starting a node: init, build it, spin; a clear fatal line for what stops it."""
+from __future__ import annotations
+
+from typing import Callable, Tuple, Type
+
+import rospy
+
+
+def run(name: str, make: Callable[[], object],
+        fatal: Tuple[Type[BaseException], ...] = (ValueError, TypeError),
+        reason: str = "bad parameter") -> None:
+    rospy.init_node(name)
+    try:
+        make()
+    except fatal as why:
+        rospy.logfatal("%s: %s: %s" % (name, reason, why))
+        raise SystemExit(2)
+    rospy.spin()
