@@ -86,6 +86,9 @@ class PointingOptions:
     min_reach: float = 0.28              # metres, horizontal
     max_depression: float = math.radians(55.0)
     max_range: float = 10.0              # metres from the ground frame's origin
+    # A "face" within this of a hand, beside a face this many times its width, is a fist.
+    face_on_hand_distance: float = 0.2   # metres
+    fist_face_ratio: float = 0.8
 
     def __post_init__(self):
         if self.hand_selection not in HAND_SELECTORS:
@@ -162,8 +165,9 @@ class GestureEstimator:
                  detections: Sequence[Detection],
                  camera_to_ground: RigidTransform) -> FrameResult:
         candidates, problems = self.candidates(depth, camera, detections)
-        faces = [c for c in candidates if c.detection.label == FACE]
         hands = [c for c in candidates if c.detection.label == HAND]
+        faces = self.real_faces([c for c in candidates if c.detection.label == FACE], hands,
+                                problems)
         up = camera_to_ground.rotation.T @ np.array([0.0, 0.0, 1.0])
         gestures = []
         for face, its_hands in self.assign_hands(faces, hands):
@@ -173,6 +177,26 @@ class GestureEstimator:
         if hands and not faces:
             problems.append("%d hand(s) but no face with depth: no gesture" % len(hands))
         return FrameResult(gestures, candidates, problems)
+
+    def real_faces(self, faces: Sequence[Candidate], hands: Sequence[Candidate],
+                   problems: List[str]) -> List[Candidate]:
+        """Faces less a face detector's favourite mistake on real frames: a fist taken
+        for a face. Such a "face" sits on a hand in 3D and is much smaller than a face
+        within arm's reach of it (a real face behind a raised hand keeps its size)."""
+        o = self.options
+        kept = []
+        for f in faces:
+            fp = f.keypoint.position
+            on_hand = any(np.linalg.norm(h.keypoint.position - fp) < o.face_on_hand_distance
+                          for h in hands)
+            bigger_near = any(g is not f and g.box.width * o.fist_face_ratio > f.box.width
+                              and np.linalg.norm(g.keypoint.position - fp)
+                              <= o.max_hand_face_distance for g in faces)
+            if on_hand and bigger_near:
+                problems.append("a face box on a hand beside a larger face: taken for a fist")
+            else:
+                kept.append(f)
+        return kept
 
     def assign_hands(self, faces: Sequence[Candidate], hands: Sequence[Candidate]
                      ) -> List[Tuple[Candidate, List[Candidate]]]:

@@ -46,3 +46,46 @@ def test_recall_at_simulated_distance(detector, factor):
     assert row["fist_recall"] >= fist, row
     assert row["two_faces"] >= two, row
     assert row["false_hands_per_frame"] <= false_hands, row
+
+
+def test_detected_boxes_give_the_labelled_gestures(detector):
+    """The whole pipeline on real frames: detector (0.5 s stream) then the pointing
+    core. Measured: the side agrees on all 14 pointing frames, 10 of them are
+    is_pointing, and 1 of the 18 rest and chest frames is called pointing (00012: the
+    resting hand's detected box is a little higher than the drawn one, 53 degrees
+    below the face against the 55 allowed)."""
+    import json
+
+    import cv2
+    import numpy as np
+
+    from pointing_gesture.datasets import d435_camera
+    from pointing_gesture.detection.evaluation import stream
+    from pointing_gesture.geometry import level_camera_to_ground
+    from pointing_gesture.gesture import GestureEstimator
+    from pointing_gesture.keypoints import DepthImage
+
+    folder = os.path.join(TESTDATA, "d435_pointing")
+    labels = json.load(open(os.path.join(folder, "labels.json")))["frames"]
+    camera, estimator = d435_camera(folder), GestureEstimator()
+    axis_sign = {"image_left": (0, -1), "image_right": (0, 1), "toward_camera": (2, -1)}
+    sides = pointing = false_pointing = 0
+    for name, label in sorted(labels.items()):
+        if label["state"] not in ("pointing", "rest", "hands_at_chest"):
+            continue
+        detector.frame = 0
+        dets = stream(detector, cv2.imread(os.path.join(folder, "color", name + ".png")), 15)
+        depth = cv2.imread(os.path.join(folder, "depth", name + ".png"), cv2.IMREAD_UNCHANGED)
+        out = estimator.estimate(DepthImage.from_array(depth, "16UC1"), camera, dets,
+                                 level_camera_to_ground(1.0))
+        assert len(out.gestures) == 1, (name, out.problems)
+        g = out.gestures[0]
+        if label["state"] == "pointing":
+            axis, sign = axis_sign[label["side"]]
+            sides += int(np.sign(g.direction[axis]) == sign)
+            pointing += int(g.is_pointing)
+        else:
+            false_pointing += int(g.is_pointing)
+    assert sides == 14
+    assert pointing >= 10
+    assert false_pointing <= 1

@@ -151,3 +151,28 @@ def test_noise_free_and_noisy_target_error(camera):
         errors.append(np.linalg.norm(g.target - target))
     assert errors[0] < 0.03
     assert errors[1] > errors[0]
+
+
+def test_a_fist_taken_for_a_face_is_no_person(camera):
+    to_ground = level_camera_to_ground(CAMERA_HEIGHT)
+    face, hand = pointing_pose([2.5, 0.2, 1.55], [1.4, 1.2, 0.0])
+    depth, dets = frame(camera, [(face, [hand], 1)], to_ground)
+    fist = next(d for d in dets if d.label == HAND)
+    # The face detector also boxes the fist, a little smaller than the hand box.
+    fake = Detection(FACE, Box(fist.box.cx, fist.box.cy, fist.box.width * 0.7,
+                               fist.box.height * 0.7), 0.6, 7)
+    result = GestureEstimator().estimate(depth, camera, dets + [fake], to_ground)
+    assert len(result.gestures) == 1
+    assert result.gestures[0].face.detection.track_id == 1
+    assert result.gestures[0].is_pointing
+    assert any("fist" in p for p in result.problems)
+
+
+def test_a_second_person_of_the_same_size_is_kept(camera):
+    to_ground = level_camera_to_ground(CAMERA_HEIGHT)
+    a_face, a_hand = pointing_pose([2.5, 0.3, 1.6], [1.5, 1.2, 0.0])
+    b_face = np.array([2.5, -0.5, 1.6])
+    b_hand = b_face + np.array([-0.1, 0.0, 0.05])  # a raised hand right at the face
+    depth, dets = frame(camera, [(a_face, [a_hand], 1), (b_face, [b_hand], 2)], to_ground)
+    result = GestureEstimator().estimate(depth, camera, dets, to_ground)
+    assert {g.face.detection.track_id for g in result.gestures} == {1, 2}
