@@ -1,6 +1,6 @@
 """Synthetic RGB-D frames with known geometry: flat discs (face, hands) in front of a
-wall, seen by a pinhole camera. Used by the unit tests and the synthetic camera node;
-the disc centres are the exact keypoints a clean frame should give."""
+wall, seen by a pinhole camera. Used by the unit tests (the simulator, sim/, renders
+people); the disc centres are the exact keypoints a clean frame should give."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -76,52 +76,3 @@ def pointing_pose(face_in_ground, target_in_ground, arm_length: float = 0.6):
 def in_camera(camera_to_ground: RigidTransform, point_in_ground) -> Tuple[float, float, float]:
     p = camera_to_ground.inverse().apply(point_in_ground)
     return float(p[0]), float(p[1]), float(p[2])
-
-
-@dataclass(frozen=True)
-class Scenario:
-    """A person who rests, points at a floor target, then rests again; positions in
-    the world frame (z up, floor at z = 0)."""
-
-    face: Tuple[float, float, float] = (2.5, 0.0, 1.55)
-    target: Tuple[float, float] = (1.5, -0.8)
-    rest_before: float = 2.0        # seconds
-    point_for: float = 4.0
-    arm_length: float = 0.6
-    face_radius: float = 0.09
-    hand_radius: float = 0.05
-    depth_noise: float = 0.005      # metres, Gaussian
-    background: float = 6.0         # metres: the wall behind, along the optical axis
-
-    def pointing_at(self, t: float) -> bool:
-        return self.rest_before <= t % self.period < self.rest_before + self.point_for
-
-    @property
-    def period(self) -> float:
-        return 2 * self.rest_before + self.point_for
-
-    def hand_at(self, t: float) -> np.ndarray:
-        face = np.asarray(self.face, dtype=float)
-        if self.pointing_at(t):
-            return pointing_pose(face, (self.target[0], self.target[1], 0.0), self.arm_length)[1]
-        # Resting: the hand hangs beside the body, 0.7 m below the eyes.
-        return face + np.array([0.0, -0.2, -0.7])
-
-
-def render_frame(camera: PinholeCamera, world_to_camera_optical: RigidTransform,
-                 scenario: Scenario, t: float, rng: Optional[np.random.Generator] = None):
-    """Depth (uint16 mm), an RGB picture (uint8 BGR) and detector-like boxes of the
-    scenario at time t, seen from a camera whose optical frame is
-    world_to_camera_optical.inverse()."""
-    face = Disc(tuple(world_to_camera_optical.apply(scenario.face)), scenario.face_radius, 1, 1)
-    hand = Disc(tuple(world_to_camera_optical.apply(scenario.hand_at(t))),
-                scenario.hand_radius, 0, 2)
-    visible = [d for d in (face, hand) if d.centre[2] > 0.2]
-    depth_m = render_depth_m(camera, visible, scenario.background, scenario.depth_noise, rng)
-    shade = np.clip(255.0 - depth_m * 35.0, 30, 255).astype(np.uint8)
-    rgb = np.stack([shade, shade, shade], axis=-1)
-    rgb[np.abs(depth_m - face.centre[2]) < 0.03] = (150, 180, 230)   # skin-ish BGR
-    rgb[np.abs(depth_m - hand.centre[2]) < 0.03] = (120, 160, 220)
-    dets = [d for d, disc in zip(disc_detections(camera, visible), visible)
-            if 0 <= d.box.cx < camera.width and 0 <= d.box.cy < camera.height]
-    return to_millimetres(depth_m), rgb, dets

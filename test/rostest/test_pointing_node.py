@@ -14,18 +14,22 @@ from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import CameraInfo, Image, PointCloud2
 from visualization_msgs.msg import MarkerArray
 
-from pointing_gesture.camera import PinholeCamera
-from pointing_gesture.geometry import level_camera_to_ground
 from pointing_gesture.msg import Detection, DetectionArray, PointingGesture
 from pointing_gesture.ros.conversions import camera_info_msg, transform_msg
-from pointing_gesture.synthetic import Scenario, render_frame
+from pointing_gesture.sim.scenario import Actor, Phase, Scenario, SimulatedCamera
+from pointing_gesture.sim.scene import CameraMount
+from pointing_gesture.sim.sensor import DepthNoise, DetectorModel
 
-CAMERA = PinholeCamera(615.0, 615.0, 319.5, 239.5, 640, 480)
-MOUNT = level_camera_to_ground(1.1, math.radians(10.0))  # tilted: only tf knows
 OPTICAL = "camera_color_optical_frame"
-# Always pointing, no noise: the true target is known exactly.
-SCENE = Scenario(face=(2.5, 0.3, 1.55), target=(1.4, -0.6), rest_before=0.0, point_for=1e9,
-                 depth_noise=0.0)
+TARGET = (1.4, -0.6)
+# Tilted down 5 degrees (only tf knows); always pointing, no noise, perfect boxes.
+SCENE = Scenario(mount=CameraMount(camera_height=1.1, pitch_deg=5.0), noise=DepthNoise.none(),
+                 detector=DetectorModel.perfect(),
+                 actors=(Actor((2.5, 0.3), 1.75, 1, (Phase("point", 1e9, TARGET),)),))
+SIM = SimulatedCamera(SCENE)
+CAMERA = SIM.camera
+MOUNT = SCENE.mount.optical_to_base
+FRAME = SIM.frame(0.0)
 
 
 class PointingNodeTest(unittest.TestCase):
@@ -66,7 +70,7 @@ class PointingNodeTest(unittest.TestCase):
                 cls.logs.append(msg.msg)
 
     def frame(self, stamp, depth_encoding="16UC1", depth_scale=1, depth_stamp_offset=0.0):
-        depth_mm, rgb, dets = render_frame(CAMERA, MOUNT.inverse(), SCENE, 0.0)
+        depth_mm, rgb, dets = FRAME.depth_mm, FRAME.rgb, FRAME.detections
         msgs = {}
         header = rospy.Header(stamp=stamp, frame_id=OPTICAL)
         msgs["rgb"] = self.bridge.cv2_to_imgmsg(rgb, "bgr8")
@@ -103,13 +107,14 @@ class PointingNodeTest(unittest.TestCase):
 
     def assert_correct(self, gestures):
         self.assertGreater(len(gestures), 0, "no gesture published")
-        truth = np.array(SCENE.target)
+        truth = np.array(TARGET)
         for g in gestures:
             self.assertTrue(g.is_pointing and g.target_valid)
             self.assertEqual(g.header.frame_id, OPTICAL)
             self.assertEqual(g.target.header.frame_id, "base_footprint")
             self.assertEqual(g.method, "cobb/mean")
-            self.assertEqual((g.face_track_id, g.hand_track_id), (1, 2))
+            self.assertEqual(g.face_track_id, 1)
+            self.assertIn(g.hand_track_id, (11, 12))
             self.assertGreater(g.face_points, 50)
             self.assertGreater(g.hand_points, 10)
             d = np.array([g.direction.x, g.direction.y, g.direction.z])

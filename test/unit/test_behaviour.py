@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from pointing_gesture.behaviour import (ABORTED, NAVIGATING, OBSERVING, SUCCEEDED, Behaviour,
+from pointing_gesture.behaviour import (ABORTED, NAVIGATING, OBSERVING, Behaviour,
                                         BehaviourOptions, Goal, Observation, TargetWindow,
                                         WindowOptions, goal_problem)
 

@@ -1,8 +1,6 @@
 import math
-import os
 
 import numpy as np
-import pytest
 
 from pointing_gesture.sim.evaluate import main as evaluate
 from pointing_gesture.sim.experiments import (METHODS, Trial, experiment_a_trials,

@@ -12,7 +12,7 @@ from pointing_gesture.geometry import RigidTransform
 from pointing_gesture.gesture import GestureEstimator
 from pointing_gesture.keypoints import DepthImage
 from pointing_gesture.sim.scenario import Scenario, SimulatedCamera
-from pointing_gesture.sim.scene import (FLOOR, HAND as HAND_SURFACE, HEAD, WALL, CameraMount,
+from pointing_gesture.sim.scene import (FLOOR, HEAD, WALL, CameraMount,
                                         Person, Renderer)
 from pointing_gesture.sim.sensor import DepthNoise, DetectorModel
 from pointing_gesture.sim.shapes import Capsule, Plane, Sphere

@@ -14,7 +14,7 @@ import yaml
 
 from ..camera import PinholeCamera
 from ..detections import FACE, HAND, Box, Detection
-from .scene import BODY, FLOOR, HAND as HAND_SURFACE, HEAD, WALL, Rendered, Truth
+from .scene import BODY, FLOOR, HAND as HAND_SURFACE, HEAD, WALL, Rendered
 
 @dataclass(frozen=True)
 class DepthNoise:
