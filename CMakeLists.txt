@@ -55,6 +55,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/behaviour_node.test)
   add_rostest(test/rostest/demo.test)
   add_rostest(test/rostest/detector_node.test)
+  add_rostest(test/rostest/replay.test)
   # Every launch file parses and names what exists, with its default arguments.
   roslaunch_add_file_check(launch/pointing.launch)
   roslaunch_add_file_check(launch/demo.launch)

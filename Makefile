@@ -74,6 +74,7 @@ unit: setup
 
 rostest: setup
 	rm -rf $(WS)/build/test_results
+	$(ROSENV) $(PY) scripts/sim_to_bag --duration 12 /tmp/pointing_gesture_replay.bag
 	$(ROSENV) cd $(WS) && catkin_make run_tests > $(WS)/run_tests.log 2>&1 \
 	  || { tail -60 $(WS)/run_tests.log; exit 1; }
 	grep -E '^\[ROSTEST\]|SUMMARY|RESULT|FAILURE|ERROR' $(WS)/run_tests.log || true

@@ -13,7 +13,7 @@
 
   <param name="use_sim_time" value="true"/>
   <node pkg="rosbag" type="play" name="player" required="true" output="screen"
-        args="--clock --rate $(arg rate) $(arg bag)"/>
+        args="--quiet --clock --rate $(arg rate) $(arg bag)"/>
 
   <arg name="detector" default="false"/>  <!-- true when the bag has no detections -->
 

@@ -29,3 +29,12 @@ def test_bag_holds_synced_camera_topics_and_the_mount(tmp_path):
     assert (tf.header.frame_id, tf.child_frame_id) == ("base_footprint",
                                                         "camera_color_optical_frame")
     assert tf.transform.translation.z == pytest.approx(1.1)
+
+
+def test_the_mount_is_latched(tmp_path):
+    path = str(tmp_path / "sim.bag")
+    scenario = Scenario.from_file(os.path.join(REPO, "config", "scenarios", "demo.yaml"))
+    write_bag(scenario, path, duration=0.1)
+    with rosbag.Bag(path) as bag:
+        headers = [c.header for c in bag._get_connections(topics=["/tf_static"])]
+    assert headers and all(h.get("latching") in ("1", b"1") for h in headers)

@@ -24,8 +24,13 @@ def write_bag(scenario: Scenario, path: str, duration: float, rate: float = 30.0
     frames = int(round(duration * rate))
     with rosbag.Bag(path, "w") as bag:
         t0 = rospy.Time.from_sec(start)
-        bag.write("/tf_static", TFMessage([transform_msg(scenario.mount.optical_to_base,
-                                                         base_frame, camera_frame, t0)]), t0)
+        mount = TFMessage([transform_msg(scenario.mount.optical_to_base, base_frame,
+                                         camera_frame, t0)])
+        # Latched, as tf2's static broadcaster publishes it, so that `rosbag play` gives
+        # it to listeners that subscribe after the bag's first second.
+        header = {"topic": "/tf_static", "type": mount._type, "md5sum": mount._md5sum,
+                  "message_definition": mount._full_text, "latching": "1"}
+        bag.write("/tf_static", mount, t0, connection_header=header)
         for i in range(frames):
             stamp = rospy.Time.from_sec(start + i / rate)
             msgs = frame_messages(sim.frame(i / rate), sim.camera, stamp, camera_frame, bridge)
