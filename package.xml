@@ -35,6 +35,8 @@
   <exec_depend>move_base_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>std_srvs</exec_depend>
+  <exec_depend>diagnostic_updater</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rospkg</exec_depend>
   <exec_depend>rviz</exec_depend>

@@ -10,6 +10,7 @@ import rospy
 import rostest
 import tf2_ros
 from cv_bridge import CvBridge
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import CameraInfo, Image, PointCloud2
 from visualization_msgs.msg import MarkerArray
@@ -201,6 +202,19 @@ class PointingNodeTest(unittest.TestCase):
                                                 ("rgb", "<u4")])
         colours = set(np.unique(data["rgb"]).tolist())
         self.assertEqual(colours, {0x0000FF, 0xFF0000})  # blue kept, red rejected
+
+    def test_6_frame_counts_on_diagnostics(self):
+        statuses = []
+        sub = rospy.Subscriber("/diagnostics", DiagnosticArray,
+                               lambda m: statuses.extend(m.status))
+        self.collect(self.frame, count=15, wait=1.5)
+        sub.unregister()
+        ours = [s for s in statuses if s.name.endswith("pointing_node: frames")]
+        self.assertTrue(ours, [s.name for s in statuses])
+        values = {v.key: v.value for v in ours[-1].values}
+        self.assertGreater(int(values["frames processed"]), 10)
+        self.assertGreater(int(values["frames dropped"]), 0)  # the malformed ones of test 4
+        self.assertIn(ours[-1].level, (DiagnosticStatus.OK, DiagnosticStatus.WARN))
 
 
 if __name__ == "__main__":

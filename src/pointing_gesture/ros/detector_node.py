@@ -16,6 +16,7 @@ from ..detection.base import ModelError
 from ..detection.pipeline import DetectionPipeline
 from ..detections import FACE
 from .conversions import detections_to_msg
+from .health import FrameHealth
 from .logging import ThrottledLog
 from .node import run
 
@@ -65,6 +66,7 @@ class DetectorNode:
         # Always the newest frame: a queue of one, and a buffer for a whole image.
         self.sub = rospy.Subscriber("rgb/image_rect_color", Image, self.on_image, queue_size=1,
                                     buff_size=2 ** 24)
+        self.health = FrameHealth("detector_node")
         rospy.on_shutdown(self.sub.unregister)
         rospy.loginfo("detector_node: %s backend, listening on %s", backend,
                       rospy.resolve_name("rgb/image_rect_color"))
@@ -84,10 +86,13 @@ class DetectorNode:
                                                msg.header.stamp.to_sec())
         except (ValueError, CvBridgeError, TypeError) as why:
             self.log.error("frame skipped: %s" % why)
+            self.health.dropped_frame(str(why))
             return
-        except Exception:  # noqa: BLE001 - keep serving later frames
+        except Exception as why:  # noqa: BLE001 - keep serving later frames
             self.log.error("frame skipped after an error:\n%s" % traceback.format_exc())
+            self.health.dropped_frame("error: %s" % why)
             return
+        self.health.processed_frame()
         self.pub.publish(detections_to_msg(detections, msg.header))
         if self.debug_pub.get_num_connections():
             debug = self.bridge.cv2_to_imgmsg(draw(image, detections), "bgr8")

@@ -15,6 +15,7 @@ from pointing_gesture.msg import DetectionArray, PointingGesture
 from ..geometry import level_camera_to_ground
 from ..gesture import GestureEstimator
 from . import params
+from .health import FrameHealth
 from .logging import ThrottledLog
 from .node import run
 from .conversions import (InputError, camera_from_msg, depth_from_msg, detections_from_msg,
@@ -57,6 +58,7 @@ class PointingNode:
         self.sync.registerCallback(self.on_frame)
         self.last_synced = None
         self.watchdog = rospy.Timer(rospy.Duration(2.0), self._check_sync)
+        self.health = FrameHealth("pointing_node")
         rospy.on_shutdown(self.shutdown)
         rospy.loginfo("pointing_node: %s, hand %s, ground %s (%s); waiting for %s",
                       self.options.keypoints.method, self.options.hand_selection, self.ground,
@@ -87,10 +89,13 @@ class PointingNode:
         self.last_synced = rospy.get_rostime()
         try:
             self.process(rgb, info, depth, detections)
+            self.health.processed_frame()
         except InputError as why:
             self.log.error("frame dropped: %s" % why)
-        except Exception:  # noqa: BLE001 - keep serving later frames
+            self.health.dropped_frame(str(why))
+        except Exception as why:  # noqa: BLE001 - keep serving later frames
             self.log.error("frame dropped after an error:\n%s" % traceback.format_exc())
+            self.health.dropped_frame("error: %s" % why)
 
     def camera_to_ground(self, frame_id, stamp):
         if self.ground == "fixed":
