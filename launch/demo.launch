@@ -9,6 +9,7 @@
   <arg name="outlier_rejection" default="cobb"/>
   <arg name="seed" default="0"/>
   <arg name="robot_delay" default="0.0"/>  <!-- seconds the robot waits before driving -->
+  <arg name="real_time_factor" default="1.0"/>  <!-- below 1: ROS time slower than the wall clock -->
 
   <!-- The simulator drives ROS time (/clock): the stream is 30 Hz in ROS time even on
        a machine too slow to render 30 frames a second in real time. -->
@@ -18,6 +19,7 @@
         output="screen">
     <param name="scenario" value="$(arg scenario)"/>
     <param name="publish_clock" value="true"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="world_frame" value="map"/>
     <param name="seed" value="$(arg seed)"/>
     <remap from="detections" to="/detections"/>

@@ -1,6 +1,7 @@
-# For pictures: the demo person, who holds the pointing gesture for 12 s. The demo:
-# target, then rests. Positions are metres in the world frame (map in the demo:
-# the robot starts at its origin facing +x), floor at z = 0.
+# For pictures (scripts/rviz_screenshot): the demo person points farther out (the
+# ray 40 deg below the horizontal, well inside is_pointing's 55) and holds it for
+# 60 s. Positions are metres in the world frame (map in the demo: the robot starts
+# at its origin facing +x), floor at z = 0.
 camera:              # a RealSense D435 colour stream at 640x480 on a Pioneer mast
   fx: 615.0
   fy: 615.0
@@ -23,5 +24,5 @@ people:
     track_id: 1
     timeline:
       - {state: rest, duration: 2.0}
-      - {state: point, target: [1.5, -0.8], duration: 12.0}
+      - {state: point, target: [1.2, -1.3], duration: 60.0}
       - {state: rest, duration: 1.0}

@@ -51,7 +51,8 @@ def main(argv=None) -> int:
         env = {"DISPLAY": display, "LIBGL_ALWAYS_SOFTWARE": "1", "QT_X11_NO_MITSHM": "1"}
         # The person holds the gesture and the robot waits, so the picture shows the
         # clusters, the ray and the target together with the goal.
-        launch_args = ["rviz:=true", "robot_delay:=4.0",
+        # Half speed: rviz on software GL must not starve the pipeline of CPU.
+        launch_args = ["rviz:=true", "robot_delay:=4.0", "real_time_factor:=0.5",
                        "scenario:=" + os.path.join(package_path(), "config", "scenarios",
                                                    "point_and_hold.yaml")]
         with DemoRun(launch_args, extra_env=env) as demo:

@@ -68,6 +68,11 @@ class SimCameraNode:
         # use_sim_time): each frame advances the clock by one period, so the stream is
         # 30 Hz in ROS time even when this machine cannot render 30 frames a second.
         self.publish_clock = bool(rospy.get_param("~publish_clock", False))
+        # Below 1, ROS time runs slower than the wall clock: room for slow consumers
+        # (rviz on software GL, say).
+        self.real_time_factor = float(rospy.get_param("~real_time_factor", 1.0))
+        if self.real_time_factor <= 0:
+            raise ValueError("~real_time_factor must be positive")
         if self.publish_clock:
             self.clock_pub = rospy.Publisher("/clock", Clock, queue_size=10)
             self.sim_time = 1.0
@@ -111,7 +116,7 @@ class SimCameraNode:
             stamp = rospy.Time.from_sec(self.sim_time)
             self.clock_pub.publish(Clock(clock=stamp))
             self.tick(stamp=stamp)
-            next_wall += self.period
+            next_wall += self.period / self.real_time_factor
             delay = next_wall - time.monotonic()
             if delay > 0:
                 time.sleep(delay)
