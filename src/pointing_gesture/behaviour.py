@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from collections import deque
 from dataclasses import dataclass, field
-from typing import Deque, Dict, Hashable, List, Optional, Tuple
+from typing import Deque, Dict, Hashable, Optional, Tuple
 
 import numpy as np
 
@@ -244,6 +244,3 @@ class Behaviour:
     def timed_out(self, now: float) -> bool:
         return (self.state == NAVIGATING and self.goal_sent_at is not None
                 and now - self.goal_sent_at > self.options.goal_timeout)
-
-    def windows_summary(self) -> List[Tuple[Hashable, int, float]]:
-        return [(k, len(w), w.spread()) for k, w in self.windows.items()]

@@ -8,7 +8,6 @@ from typing import Optional, Tuple
 # Same values as pointing_gesture/Detection.msg.
 HAND = 0
 FACE = 1
-LABEL_NAMES = {HAND: "hand", FACE: "face"}
 
 
 @dataclass(frozen=True)

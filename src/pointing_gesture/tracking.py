@@ -145,7 +145,3 @@ class TrackerBank:
     def live(self) -> List[Detection]:
         """Every live track's current box, born or not (id 0): where to look next."""
         return [Detection(t.label, t.box, t.score, t.id) for t in self.tracks]
-
-    def reset(self) -> None:
-        self.tracks = []
-        self.last_time = None
