@@ -60,10 +60,6 @@ def main() -> int:
     print("| %.1f | %.1f | %.1f | 30 | %s |\n" % (median, p95, sustained,
                                                 "yes" if sustained >= 30 else "NO"))
 
-    def fresh():
-        detector.frame = 0
-        return detector
-
     print("recall on d435_pointing / d435_two_people (hand-drawn boxes), each frame a "
           "0.5 s stream; shrunk onto 640x480 to stand for distance\n")
     print("| simulated distance | face recall | pointing-hand recall | both faces | "
@@ -71,7 +67,7 @@ def main() -> int:
     print("|---:|---:|---:|---:|---:|:---:|")
     boxes = os.path.join(REPO, "test", "fixtures", "d435_boxes.yaml")
     for factor in (1.0, 1.5, 2.0, 2.5):
-        row = evaluate(fresh, args.testdata, boxes, factor, frames=15).row()
+        row = evaluate(lambda: detector, args.testdata, boxes, factor, frames=15).row()
         met = row["face_recall"] >= 0.95 and row["fist_recall"] >= 0.85
         print("| %.1f m | %.0f %% | %.0f %% | %.0f %% | %.2f | %s |" % (
             row["distance"], 100 * row["face_recall"], 100 * row["fist_recall"],

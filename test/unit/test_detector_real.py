@@ -36,11 +36,7 @@ def detector():
 
 @pytest.mark.parametrize("factor", sorted(FLOORS))
 def test_recall_at_simulated_distance(detector, factor):
-    def fresh():
-        detector.frame = 0
-        return detector
-
-    row = evaluate(fresh, TESTDATA, BOXES, factor, frames=15).row()
+    row = evaluate(lambda: detector, TESTDATA, BOXES, factor, frames=15).row()
     face, fist, two, false_hands = FLOORS[factor]
     assert row["face_recall"] >= face, row
     assert row["fist_recall"] >= fist, row
@@ -73,7 +69,6 @@ def test_detected_boxes_give_the_labelled_gestures(detector):
     for name, label in sorted(labels.items()):
         if label["state"] not in ("pointing", "rest", "hands_at_chest"):
             continue
-        detector.frame = 0
         dets = stream(detector, cv2.imread(os.path.join(folder, "color", name + ".png")), 15)
         depth = cv2.imread(os.path.join(folder, "depth", name + ".png"), cv2.IMREAD_UNCHANGED)
         out = estimator.estimate(DepthImage.from_array(depth, "16UC1"), camera, dets,

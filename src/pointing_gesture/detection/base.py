@@ -23,6 +23,9 @@ class Detector:
     def detect(self, image: np.ndarray, hints: Sequence[Detection] = ()) -> List[Detection]:
         raise NotImplementedError
 
+    def reset(self) -> None:
+        """Forget per-stream state (a new camera stream starts)."""
+
 
 def check_image(image) -> np.ndarray:
     image = np.asarray(image)

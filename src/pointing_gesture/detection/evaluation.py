@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import time
 from dataclasses import dataclass, field
 from typing import Callable, Dict, List
 
@@ -49,6 +50,7 @@ def found(truth: Box, detections: List[Detection], label: int) -> bool:
 def stream(detector: Detector, image: np.ndarray, frames: int) -> List[Detection]:
     """What a tracking pipeline reports after `frames` frames of the same image, as
     when a person holds a pose in front of the camera."""
+    detector.reset()
     pipeline = DetectionPipeline(detector, TrackerBank())
     out: List[Detection] = []
     for i in range(frames):
@@ -90,7 +92,6 @@ def evaluate(detector_factory: Callable[[], Detector], testdata: str, boxes_path
     folder = os.path.join(testdata, "d435_pointing")
     with open(os.path.join(folder, "labels.json")) as f:
         labels = json.load(f)["frames"]
-    import time
     for name, boxes in sorted(drawn["d435_pointing"]["frames"].items()):
         image, transform = shrink(cv2.imread(os.path.join(folder, "color", name + ".png")), factor)
         t0 = time.perf_counter()

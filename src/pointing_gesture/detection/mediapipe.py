@@ -142,6 +142,9 @@ class MediapipeDetector(Detector):
         self.face, self.palm = models
         self.frame = 0
 
+    def reset(self) -> None:
+        self.frame = 0  # the round-robin of crops and scans starts again
+
     # --- where to look ----------------------------------------------------------------
     def scan_regions(self, width: int, height: int) -> List[Region]:
         """The whole frame and overlapping tiles, for new and far-away faces."""
