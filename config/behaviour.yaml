@@ -1,10 +1,10 @@
 # behaviour_node parameters (private: ~name). Loaded by launch/robot.launch and demo.launch.
 
-# Stability window (the paper: 30 targets within 1 s, low covariance)
+# Stability window (the paper: 30 targets, low covariance; any rate from 10 to 30 Hz)
 window_size: 30
-window_duration: 1.0          # seconds the 30 targets may span
+window_duration: 3.5          # seconds the 30 targets may span (30 at 10 Hz: 2.9 s)
 covariance_threshold: 0.01    # m^2: largest eigenvalue of the targets' 2x2 covariance
-max_gap: 0.2                  # seconds between targets; longer clears the window
+max_gap: 0.35                 # seconds between targets; longer clears the window
 max_jump: 0.5                 # metres from the window mean; farther clears it
 
 # Who is followed

@@ -1,6 +1,7 @@
 # detector_node parameters (private: ~name). Loaded by launch/pointing.launch.
 backend: mediapipe            # mediapipe (shipped face + palm models) | yolo (your own model)
 threads: 2                    # onnxruntime threads per model
+max_age: 0.25                 # seconds: older images are dropped, not processed
 
 # mediapipe backend (models converted by `make models` into models_dir)
 models_dir: ""                # empty: <package>/.models
@@ -16,7 +17,9 @@ face_crop: 4.0                # face crop side, in face sizes
 reach_crop: 3.8               # hand crop side, in face sizes
 reach: 1.9                    # hand crop centre beside the face, in face sizes
 drop: 2.0                     # and below it, in face sizes
-max_people: 4                 # tracked faces that get crops every frame
+max_people: 4                 # tracked faces that get crops, biggest first
+face_looks: 2                 # face-model runs per frame while someone is tracked
+hand_looks: 1                 # palm-model runs per frame (each costs ~3 face runs)
 
 # yolo backend
 model: ""                     # path to a YOLOv5 / YOLOv8 / YOLO11 ONNX export

@@ -10,8 +10,8 @@ ai-edge-litert; numpy 2 is fine there), never in the ROS venv:
 A converter of our own, for the handful of operators these models use: it turns the
 NHWC TFLite graph into an NCHW ONNX graph (input [1, 3, H, W], float), folds every
 constant (fp16 weights behind DEQUANTIZE, sparse weights behind DENSIFY) into a dense
-float32 initialiser read from the TFLite interpreter, writes PReLU as ReLU arithmetic
-(faster in onnxruntime), and gives each PAD its own constant.
+float32 initialiser read from the TFLite interpreter, writes PReLU as ONNX PRelu, and
+gives each PAD its own constant.
 """
 from __future__ import annotations
 
@@ -236,12 +236,11 @@ class Converter:
         self.node("Relu", [self.value(ins[0])], [out_name])
 
     def op_prelu(self, op, ins, out, out_name):
-        # PReLU(x) = relu(x) - alpha * relu(-x): onnxruntime runs this faster than PRelu.
+        # Native PRelu: in onnxruntime 1.20 it is 20 % faster over the palm model than
+        # relu(x) - alpha * relu(-x), whose four element-wise passes each leave the
+        # blocked (NCHWc) layout of the convolutions and come back.
         alpha = self.init(self.nchw_constant(self.constant[ins[1]]), "alpha")
-        x = self.value(ins[0])
-        pos = self.node("Relu", [x])
-        neg = self.node("Relu", [self.node("Neg", [x])])
-        self.node("Sub", [pos, self.node("Mul", [neg, alpha])], [out_name])
+        self.node("PRelu", [self.value(ins[0]), alpha], [out_name])
 
     def op_max_pool_2d(self, op, ins, out, out_name):
         o = self.options(op, tflite.Pool2DOptions)

@@ -1,8 +1,11 @@
 """When to send the robot: the stability window over pointing targets and the goal
 state machine of the behaviour node, without ROS.
 
-As in the paper, the robot keeps the last 30 targets (1 s at 30 Hz); once a full
-window spans at most one second and its covariance is small, its mean is the goal.
+As in the paper, the robot keeps the last 30 targets; once a full window is steady
+(its covariance small) its mean is the goal. The window may span up to 3.5 s, so the
+paper's 30 targets work from a 30 Hz stream (1 s) down to the ~10 Hz the paper's own
+system reached far away (3 s); a gap over `max_gap` (0.35 s) clears it, so a stream
+slower than ~3 Hz, or one with holes, never makes a goal of stale targets.
 After the goal ends the robot observes again. Times are seconds (header stamps).
 """
 from __future__ import annotations
@@ -25,9 +28,9 @@ SUCCEEDED, ABORTED, PREEMPTED, REJECTED, TIMED_OUT, CANCELLED = (
 @dataclass(frozen=True)
 class WindowOptions:
     window_size: int = 30
-    window_duration: float = 1.0      # seconds the full window may span
+    window_duration: float = 3.5      # seconds the full window may span (10 Hz works)
     covariance_threshold: float = 0.01  # m^2, largest eigenvalue of the 2x2 covariance
-    max_gap: float = 0.2              # seconds between targets; longer clears the window
+    max_gap: float = 0.35             # seconds between targets; longer clears the window
     max_jump: float = 0.5             # metres from the window mean; farther clears it
 
     def __post_init__(self):

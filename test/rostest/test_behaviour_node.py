@@ -125,7 +125,15 @@ class BehaviourNodeTest(unittest.TestCase):
     def test_2_unsteady_or_slow_streams_send_nothing(self):
         self.rest()
         self.assertEqual(self.goals_during(seconds=1.5, noise=0.3), [])
-        self.assertEqual(self.goals_during(seconds=2.5, rate=20.0), [])
+        # 4 Hz: every gap is under max_gap, but 30 targets would span 7 s (> 3.5 s).
+        self.assertEqual(self.goals_during(seconds=5.0, rate=4.0), [])
+
+    def test_2b_a_10_hz_stream_sends_one_goal(self):
+        """The paper's own rate far away: 30 targets in 2.9 s."""
+        rospy.set_param("move_base/mode", "succeed")
+        self.rest()
+        self.assertEqual(len(self.goals_during(seconds=3.6, rate=10.0)), 1)
+        self.assertTrue(self.wait_state("OBSERVING"))
 
     def test_3_abort_returns_to_observing_and_a_later_gesture_sends_again(self):
         self.rest()

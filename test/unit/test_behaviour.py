@@ -48,10 +48,26 @@ def test_goal_comes_with_the_thirtieth_target_not_before():
 @pytest.mark.parametrize("kwargs", [
     dict(noise=0.2),                    # unsteady: covariance far above threshold
     dict(drift=(0.6, 0.0), noise=0.0),  # drifting 0.6 m/s: spread over the window too big
-    dict(rate=20.0, n=60),              # 30 targets take 1.5 s: slower than 30 in 1 s
+    dict(rate=4.0, n=60),               # 4 Hz: every gap (0.25 s) fine, but 30 take 7.3 s
+    dict(rate=2.5, n=60),               # 2.5 Hz: each gap over max_gap clears the window
 ])
 def test_no_goal_for_unsteady_drifting_or_slow_streams(kwargs):
     assert feed(Behaviour(), stream(**kwargs)) == []
+
+
+@pytest.mark.parametrize("rate", [10.0, 15.0, 20.0, 25.0, 30.0])
+def test_one_goal_at_any_rate_from_10_to_30_hz(rate):
+    """The paper's 30 targets, whether they come at 30 Hz (1 s) or 10 Hz (2.9 s)."""
+    goals = feed(Behaviour(), stream(n=int(3 * rate), rate=rate))
+    assert len(goals) == 1 and goals[0].count == 30
+    assert math.hypot(goals[0].x - 2.0, goals[0].y - 1.0) < 0.03
+
+
+def test_window_duration_bounds_the_span():
+    """30 targets at 8 Hz span 3.6 s, over the default 3.5 s: no goal."""
+    assert feed(Behaviour(), stream(n=60, rate=8.0)) == []
+    wider = BehaviourOptions(window=WindowOptions(window_duration=4.0))
+    assert len(feed(Behaviour(wider), stream(n=60, rate=8.0))) == 1
 
 
 def test_gap_clears_the_window():

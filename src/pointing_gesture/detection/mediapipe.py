@@ -116,7 +116,14 @@ class MediapipeOptions:
     reach_crop: float = 3.8             # hand crop side, in face sizes
     reach: float = 1.9                  # hand crop centre beside the face, in face sizes
     drop: float = 2.0                   # and below it, in face sizes
-    max_people: int = 4                 # tracked faces that get crops each frame
+    max_people: int = 4                 # tracked faces that get crops, biggest first
+    # Model runs per frame while someone is tracked (see MediapipeDetector.looks).
+    face_looks: int = 2
+    hand_looks: int = 1
+
+    def __post_init__(self):
+        if self.face_looks < 1 or self.hand_looks < 1 or self.max_people < 1:
+            raise ValueError("face_looks, hand_looks and max_people must be at least 1")
 
 
 class MediapipeDetector(Detector):
@@ -170,42 +177,50 @@ class MediapipeDetector(Detector):
         return face_region, hands
 
     # --- detection --------------------------------------------------------------------
+    def looks(self, width: int, height: int, faces: Sequence[Detection]
+              ) -> Tuple[List[Region], List[Region]]:
+        """This frame's face and palm regions, within a fixed budget of model runs.
+
+        With nobody tracked: the whole frame and the tiles, for faces (hands only
+        matter beside a face). With tracked faces: `face_looks` face-model runs per
+        frame, taken in turn from each face's crop and the scan regions (newcomers),
+        and `hand_looks` palm-model runs taken in turn from the two hand crops of each
+        born face. The palm model costs three times the face model, so this budget,
+        not the number of tracks, sets the frame time; the tracker carries boxes
+        between looks."""
+        o = self.options
+        scans = self.scan_regions(width, height)
+        if not faces:
+            return scans, []
+        face_cycle = [self.person_regions(f.box)[0] for f in faces]
+        face_cycle.append(scans[self.frame % len(scans)])
+        start = self.frame * o.face_looks
+        face_regions = [face_cycle[(start + i) % len(face_cycle)]
+                        for i in range(min(o.face_looks, len(face_cycle)))]
+        born = [f for f in faces if f.track_id] or list(faces)
+        hand_cycle = [region for f in born for region in self.person_regions(f.box)[1]]
+        start = self.frame * o.hand_looks
+        hand_regions = [hand_cycle[(start + i) % len(hand_cycle)]
+                        for i in range(min(o.hand_looks, len(hand_cycle)))]
+        return face_regions, hand_regions
+
     def detect(self, image: np.ndarray, hints: Sequence[Detection] = ()) -> List[Detection]:
-        """Faces and hands. With nobody tracked: the whole frame and the tiles, for
-        faces (hands only matter beside a face). With tracked faces (the hints), each
-        frame: a crop around every face, one of its two hand crops in turn, and one of
-        the scan regions in turn, for newcomers; the tracker carries boxes between
-        looks."""
+        """Faces and hands, looking where `looks` says (hints: the tracker's boxes)."""
         o = self.options
         image = check_image(image)
         height, width = image.shape[:2]
-        faces = sorted((h for h in hints if h.label == FACE), key=lambda d: -d.box.width)
-        faces = faces[:o.max_people]
-        looks = {FACE: ([], []), HAND: ([], [])}
-
-        def look(label, region):
-            model, threshold = ((self.face, o.face_threshold) if label == FACE
-                                else (self.palm, o.palm_threshold))
-            boxes, scores = model.run(image, region, threshold)
-            looks[label][0].append(boxes)
-            looks[label][1].append(scores)
-
-        scans = self.scan_regions(width, height)
-        if not faces:
-            for region in scans:
-                look(FACE, region)
-        else:
-            look(FACE, scans[self.frame % len(scans)])
-        for face in faces:
-            face_region, hand_regions = self.person_regions(face.box)
-            look(FACE, face_region)
-            look(HAND, hand_regions[(self.frame + face.track_id) % len(hand_regions)])
+        faces = sorted((h for h in hints if h.label == FACE),
+                       key=lambda d: (d.track_id == 0, -d.box.width))[:o.max_people]
+        face_regions, hand_regions = self.looks(width, height, faces)
         self.frame += 1
-
         kept = {}
-        for label, (boxes, scores) in looks.items():
-            if boxes:
-                kept[label] = nms(np.concatenate(boxes), np.concatenate(scores), o.nms_iou,
+        for label, model, threshold, regions in (
+                (FACE, self.face, o.face_threshold, face_regions),
+                (HAND, self.palm, o.palm_threshold, hand_regions)):
+            found = [model.run(image, region, threshold) for region in regions]
+            if found:
+                kept[label] = nms(np.concatenate([b for b, _ in found]),
+                                  np.concatenate([s for _, s in found]), o.nms_iou,
                                   weighted=True)
         out = []
         face_boxes = kept.get(FACE, (np.zeros((0, 4)), None))[0]

@@ -47,6 +47,14 @@ class DetectionPipeline:
                                                     if k in names}))
         return cls(make_detector(backend, settings), tracker)
 
+    def reset(self) -> None:
+        """Forget every track and the detector's schedule (a new stream, time going
+        back)."""
+        self.detector.reset()
+        self.hints = []
+        if self.tracker is not None:
+            self.tracker = TrackerBank(self.tracker.options)
+
     def process(self, image: np.ndarray, stamp: float) -> List[Detection]:
         """This frame's detections: tracked (smoothed, with ids) when tracking."""
         found = self.detector.detect(image, self.hints)

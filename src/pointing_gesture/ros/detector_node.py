@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import os
+import threading
 import traceback
 
 import cv2
@@ -15,6 +16,7 @@ from pointing_gesture.msg import DetectionArray
 from ..detection.base import ModelError
 from ..detection.pipeline import DetectionPipeline
 from ..detections import FACE
+from ..latest import LatestOnly
 from .conversions import detections_to_msg
 from .health import FrameHealth
 from .logging import ThrottledLog
@@ -24,7 +26,7 @@ ENCODINGS = {"bgr8": None, "rgb8": cv2.COLOR_RGB2BGR, "bgra8": cv2.COLOR_BGRA2BG
              "rgba8": cv2.COLOR_RGBA2BGR, "mono8": cv2.COLOR_GRAY2BGR}
 SETTINGS = ("backend", "threads", "models_dir", "face_model", "palm_model", "face_threshold",
             "palm_threshold", "nms_iou", "hand_scale", "tiles", "tile_overlap", "face_crop",
-            "reach_crop", "reach", "drop", "max_people", "model", "layout", "class_labels",
+            "reach_crop", "reach", "drop", "max_people", "face_looks", "hand_looks", "model", "layout", "class_labels",
             "score_threshold", "yolo_nms_iou", "pad_value", "iou_threshold", "min_hits",
             "max_misses", "position_noise", "size_noise", "measurement_noise",
             "miss_score_decay")
@@ -51,6 +53,11 @@ def draw(image: np.ndarray, detections) -> np.ndarray:
 
 
 class DetectorNode:
+    """The subscriber callback only keeps the newest image; one worker thread runs the
+    detector on it. A frame that a newer one replaced before the worker got to it,
+    or that is older than `max_age` when its turn comes, is dropped and counted on
+    /diagnostics: the node never falls behind the camera."""
+
     def __init__(self):
         self.log = ThrottledLog("detector_node")
         settings = {name: rospy.get_param("~" + name) for name in SETTINGS
@@ -58,21 +65,60 @@ class DetectorNode:
         backend = settings.pop("backend", "mediapipe")
         if not settings.get("models_dir"):
             settings["models_dir"] = default_models_dir()
+        self.max_age = float(rospy.get_param("~max_age", 0.25))
+        if not self.max_age > 0:
+            raise ValueError("~max_age must be positive, not %r" % self.max_age)
         self.pipeline = DetectionPipeline.from_settings(backend, settings,
                                                         bool(rospy.get_param("~track", True)))
         self.bridge = CvBridge()
+        self.health = FrameHealth("detector_node")
+        self.frames = LatestOnly()
+        self.last_stamp = None
         self.pub = rospy.Publisher("detections", DetectionArray, queue_size=2)
         self.debug_pub = rospy.Publisher("~debug_image", Image, queue_size=1)
-        # Always the newest frame: a queue of one, and a buffer for a whole image.
+        # Everything above exists before the first callback can run.
+        self.worker = threading.Thread(target=self.work, name="detector", daemon=True)
+        self.worker.start()
         self.sub = rospy.Subscriber("rgb/image_rect_color", Image, self.on_image, queue_size=1,
                                     buff_size=2 ** 24)
-        self.health = FrameHealth("detector_node")
-        rospy.on_shutdown(self.sub.unregister)
+        rospy.on_shutdown(self.shutdown)
         rospy.loginfo("detector_node: %s backend, listening on %s", backend,
                       rospy.resolve_name("rgb/image_rect_color"))
 
     def on_image(self, msg: Image):
+        if self.frames.put(msg):
+            self.health.dropped_frame("a newer image came before this one was processed "
+                                      "(the CPU is busy)")
+
+    def work(self):
+        while not rospy.is_shutdown() and not self.frames.closed:
+            msg = self.frames.take(0.2)
+            if msg is not None:
+                self.process(msg)
+
+    def is_stale(self, msg: Image) -> bool:
+        now = rospy.get_rostime()
+        age = (now - msg.header.stamp).to_sec()
+        if now.is_zero() or msg.header.stamp.is_zero() or age <= self.max_age:
+            return False
+        self.log.warn("dropped images older than max_age=%.2f s (this one %.2f s)"
+                      % (self.max_age, age))
+        self.health.dropped_frame("image %.2f s old when its turn came" % age)
+        return True
+
+    def restart_on_time_jump(self, stamp: float) -> None:
+        """A stamp well before the last one (a bag looping, a simulator reset): the
+        tracks belong to another time, so start again."""
+        if self.last_stamp is not None and stamp < self.last_stamp - 0.5:
+            self.log.warn("image stamps went back %.1f s: tracks reset"
+                          % (self.last_stamp - stamp))
+            self.pipeline.reset()
+        self.last_stamp = stamp
+
+    def process(self, msg: Image):
         try:
+            if self.is_stale(msg):
+                return
             if msg.encoding not in ENCODINGS:
                 raise ValueError("image encoding %r is not supported (use %s)"
                                  % (msg.encoding, ", ".join(sorted(ENCODINGS))))
@@ -82,6 +128,7 @@ class DetectorNode:
             image = self.bridge.imgmsg_to_cv2(msg, "passthrough")
             if ENCODINGS[msg.encoding] is not None:
                 image = cv2.cvtColor(image, ENCODINGS[msg.encoding])
+            self.restart_on_time_jump(msg.header.stamp.to_sec())
             detections = self.pipeline.process(np.ascontiguousarray(image),
                                                msg.header.stamp.to_sec())
         except (ValueError, CvBridgeError, TypeError) as why:
@@ -98,6 +145,10 @@ class DetectorNode:
             debug = self.bridge.cv2_to_imgmsg(draw(image, detections), "bgr8")
             debug.header = msg.header
             self.debug_pub.publish(debug)
+
+    def shutdown(self):
+        self.sub.unregister()
+        self.frames.close()
 
 
 def main():
