@@ -38,6 +38,7 @@ catkin_install_python(
     scripts/sim_camera_node
     scripts/sim_to_bag
     scripts/sim_robot_node
+    scripts/frame_player_node
     scripts/run_demo
     scripts/rviz_screenshot
     scripts/evaluate
@@ -56,6 +57,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/demo.test)
   add_rostest(test/rostest/detector_node.test)
   add_rostest(test/rostest/replay.test)
+  add_rostest(test/rostest/real_frames.test)
   # Every launch file parses and names what exists, with its default arguments.
   roslaunch_add_file_check(launch/pointing.launch)
   roslaunch_add_file_check(launch/demo.launch)

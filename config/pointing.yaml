@@ -2,7 +2,7 @@
 
 # Keypoints from the depth inside each box (pointing_gesture.keypoints)
 outlier_rejection: cobb     # cobb | dbscan
-depth_statistic: mean       # mean | median | closest (the paper found mean best)
+depth_statistic: median     # mean (the paper's choice) | median | closest
 cobb_radius: 0.35           # CoBB circle radius, fraction of min(box w, h)
 dbscan_eps: 0.05            # metres: DBSCAN neighbourhood on depth
 dbscan_min_samples: 10      # pixels to make a DBSCAN core point
@@ -12,11 +12,12 @@ min_depth: 0.2              # metres; depth outside [min_depth, max_depth] is no
 max_depth: 10.0
 
 # People and gestures (pointing_gesture.gesture)
-hand_selection: topmost     # topmost (paper) | highest | farthest
+hand_selection: pointing    # pointing (farthest out) | topmost (paper) | highest | farthest
 max_hand_face_distance: 1.2 # metres: a hand farther from every face belongs to nobody
 min_extension: 0.45         # metres face-to-hand for is_pointing
 min_reach: 0.28             # metres of horizontal face-to-hand offset for is_pointing
 max_depression_deg: 55.0    # a ray steeper than this below the horizontal is a resting arm
+arms_out_reach: 0.5         # metres: both hands this far out to opposite sides is no pointing
 face_on_hand_distance: 0.2  # metres: a "face" this near a hand, and
 fist_face_ratio: 0.8        # under this fraction of a nearby face's width, is a fist
 

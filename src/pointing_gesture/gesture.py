@@ -1,8 +1,10 @@
 """From one RGB-D frame's detections to pointing gestures, one per person.
 
 Who is who: every face with a keypoint is a person; each hand belongs to the face it
-is nearest in 3D (within arm's reach). Of a person's hands, a selector picks the
-pointing one (by default the paper's: the hand nearest the top of the image). The
+is nearest in 3D (within arm's reach). Of a person's hands, those whose arm points
+come first, and among them a selector picks one (by default the one reaching
+farthest out; the paper's rule, the hand nearest the top of the image, is
+`topmost`). Two arms pointing to opposite sides are no single gesture. The
 ray runs from the face keypoint through the hand keypoint and is met with the floor.
 """
 from __future__ import annotations
@@ -49,7 +51,17 @@ def select_farthest(face: Candidate, hands: Sequence[Candidate], up: np.ndarray)
     return int(np.argmax([float(np.linalg.norm(h.keypoint.position - f)) for h in hands]))
 
 
+def select_pointing(face: Candidate, hands: Sequence[Candidate], up: np.ndarray) -> int:
+    """The hand farthest out horizontally from the face: a resting hand hangs below
+    the face, a pointing one reaches out. On the real D435 frames the paper's topmost
+    rule picks a hand resting on a knee over a low pointing fist, and a false hand
+    beside the head over both."""
+    f = face.keypoint.position
+    return int(np.argmax([ArmPose.of(f, h.keypoint.position, up).reach for h in hands]))
+
+
 HAND_SELECTORS: Dict[str, HandSelector] = {
+    "pointing": select_pointing,
     "topmost": select_topmost,
     "highest": select_highest,
     "farthest": select_farthest,
@@ -76,7 +88,7 @@ class ArmPose:
 @dataclass(frozen=True)
 class PointingOptions:
     keypoints: KeypointOptions = field(default_factory=KeypointOptions)
-    hand_selection: str = "topmost"
+    hand_selection: str = "pointing"
     max_hand_face_distance: float = 1.2  # metres: farther hands are nobody's here
     # An arm points when the hand is far from the face, well out from the body, and
     # not hanging down. Measured on d435_pointing (seated, 2.1 m): hands on the knees
@@ -85,6 +97,9 @@ class PointingOptions:
     min_extension: float = 0.45          # metres
     min_reach: float = 0.28              # metres, horizontal
     max_depression: float = math.radians(55.0)
+    # Both hands this far out horizontally, to opposite sides: arms out, not pointing.
+    # Measured on d435_pointing: arms out 0.69-0.81 m, a resting hand on a knee 0.3 m.
+    arms_out_reach: float = 0.5          # metres
     max_range: float = 10.0              # metres from the ground frame's origin
     # A "face" within this of a hand, beside a face this many times its width, is a fist.
     face_on_hand_distance: float = 0.2   # metres
@@ -136,6 +151,7 @@ class GestureEstimator:
         selector = hand_selector if hand_selector is not None else options.hand_selection
         self.select_hand: HandSelector = (HAND_SELECTORS[selector] if isinstance(selector, str)
                                           else selector)
+        self.prefer_pointing = self.select_hand is select_pointing
 
     def candidates(self, depth: DepthImage, camera: PinholeCamera,
                    detections: Sequence[Detection]) -> Tuple[List[Candidate], List[str]]:
@@ -172,8 +188,18 @@ class GestureEstimator:
         gestures = []
         for face, its_hands in self.assign_hands(faces, hands):
             if its_hands:
-                hand = its_hands[self.select_hand(face, its_hands, up)]
-                gestures.append(self.gesture(face, hand, up, camera_to_ground))
+                pointing = [h for h in its_hands if self.arm_points(
+                    ArmPose.of(face.keypoint.position, h.keypoint.position, up))]
+                # With the default rule a hand that points wins over one that does
+                # not; the paper's and the other rules choose among all hands.
+                choice = (pointing or its_hands) if self.prefer_pointing else its_hands
+                hand = choice[self.select_hand(face, choice, up)]
+                both_out = self.arms_out_both_ways(face, pointing, up)
+                if both_out:
+                    problems.append("both arms out to opposite sides: no single pointing "
+                                    "gesture")
+                gestures.append(self.gesture(face, hand, up, camera_to_ground,
+                                             not both_out))
         if hands and not faces:
             problems.append("%d hand(s) but no face with depth: no gesture" % len(hands))
         return FrameResult(gestures, candidates, problems)
@@ -211,14 +237,34 @@ class GestureEstimator:
                     owned[nearest].append(hand)
         return list(zip(faces, owned))
 
+    def arm_points(self, arm: ArmPose) -> bool:
+        """The hand is far from the face, well out from the body, and not hanging."""
+        o = self.options
+        return (arm.extension >= o.min_extension and arm.reach >= o.min_reach
+                and arm.depression <= o.max_depression)
+
+    def arms_out_both_ways(self, face: Candidate, pointing: Sequence[Candidate],
+                           up: np.ndarray) -> bool:
+        """Two arms stretched out to opposite sides of the face (a stretch, "this
+        big"): no one direction is meant. Each hand must be `arms_out_reach` out: a
+        seated person's hand resting on a knee is 0.3 m out and can pass for pointing,
+        and must not cancel the other arm's real gesture."""
+        f = face.keypoint.position
+        flat = []
+        for h in pointing:
+            offset = h.keypoint.position - f
+            offset = offset - np.dot(offset, up) * up
+            if np.linalg.norm(offset) >= self.options.arms_out_reach:
+                flat.append(offset)
+        return any(float(np.dot(a, b)) < 0.0 for i, a in enumerate(flat) for b in flat[i + 1:])
+
     def gesture(self, face: Candidate, hand: Candidate, up: np.ndarray,
-                camera_to_ground: RigidTransform) -> Gesture:
+                camera_to_ground: RigidTransform, may_point: bool = True) -> Gesture:
         o = self.options
         f, h = face.keypoint.position, hand.keypoint.position
         arm = ArmPose.of(f, h, up)
         direction = (h - f) / arm.extension if arm.extension > 1e-9 else np.zeros(3)
-        is_pointing = (arm.extension >= o.min_extension and arm.reach >= o.min_reach
-                       and arm.depression <= o.max_depression)
+        is_pointing = may_point and self.arm_points(arm)
         hit = intersect_ground(camera_to_ground.apply(f), camera_to_ground.apply(h), o.max_range)
         return Gesture(face, hand, direction, arm, o.keypoints.method, is_pointing,
                        hit.point, hit.valid, hit.reason)

@@ -5,7 +5,7 @@ import pytest
 
 from pointing_gesture.detections import FACE, HAND, Box, Detection
 from pointing_gesture.geometry import RigidTransform, level_camera_to_ground
-from pointing_gesture.gesture import GestureEstimator, PointingOptions, select_topmost
+from pointing_gesture.gesture import GestureEstimator, PointingOptions, select_pointing
 from pointing_gesture.keypoints import DepthImage, KeypointOptions
 from pointing_gesture.synthetic import (Disc, disc_detections, in_camera, pointing_pose,
                                         render_depth_m, to_millimetres)
@@ -37,7 +37,7 @@ def test_target_of_a_pointing_person(camera, method):
     assert g.target_valid and g.is_pointing
     assert np.linalg.norm(g.target - target) < 0.03
     assert np.isclose(np.linalg.norm(g.direction), 1.0)
-    assert g.method == method + "/mean"
+    assert g.method == method + "/median"
     assert (g.face.detection.track_id, g.hand.detection.track_id) == (1, 11)
 
 
@@ -97,14 +97,14 @@ def test_is_pointing_from_arm_geometry(camera, offset, pointing):
     assert g.is_pointing is pointing
 
 
-def test_topmost_is_default_and_selector_is_pluggable(camera):
+def test_selectors_and_a_pluggable_one(camera):
     to_ground = level_camera_to_ground(CAMERA_HEIGHT)
     face = np.array([2.5, 0.0, 1.5])
     high = face + np.array([-0.3, 0.4, -0.2])
     low_far = face + np.array([-0.5, -0.5, -0.45])
     depth, dets = frame(camera, [(face, [high, low_far], 1)], to_ground)
-    assert GestureEstimator().estimate(depth, camera, dets, to_ground).gestures[0] \
-        .hand.detection.track_id == 11
+    assert GestureEstimator(hand_selector="topmost").estimate(
+        depth, camera, dets, to_ground).gestures[0].hand.detection.track_id == 11
     far = GestureEstimator(hand_selector="farthest").estimate(depth, camera, dets, to_ground)
     assert far.gestures[0].hand.detection.track_id == 12
     calls = []
@@ -115,7 +115,7 @@ def test_topmost_is_default_and_selector_is_pluggable(camera):
 
     custom = GestureEstimator(hand_selector=last_hand).estimate(depth, camera, dets, to_ground)
     assert calls == [2] and custom.gestures[0].hand.detection.track_id == 12
-    assert GestureEstimator().select_hand is select_topmost
+    assert GestureEstimator().select_hand is select_pointing
 
 
 def test_bad_detections_are_reported_not_raised(camera):
@@ -176,3 +176,32 @@ def test_a_second_person_of_the_same_size_is_kept(camera):
     depth, dets = frame(camera, [(a_face, [a_hand], 1), (b_face, [b_hand], 2)], to_ground)
     result = GestureEstimator().estimate(depth, camera, dets, to_ground)
     assert {g.face.detection.track_id for g in result.gestures} == {1, 2}
+
+
+def test_a_pointing_arm_wins_over_a_higher_resting_one(camera):
+    """The resting hand sits higher in the image (topmost), but only the other arm
+    points: the default picks the pointing one, the paper's rule the resting one."""
+    to_ground = level_camera_to_ground(CAMERA_HEIGHT)
+    face = np.array([2.5, 0.0, 1.5])
+    resting = face + np.array([-0.05, 0.1, -0.3])     # at the chest: near, 70 deg down
+    pointing = face + np.array([-0.3, -0.5, -0.45])   # out to the side, 38 deg down
+    depth, dets = frame(camera, [(face, [resting, pointing], 1)], to_ground)
+    g = GestureEstimator().estimate(depth, camera, dets, to_ground).gestures[0]
+    assert g.hand.detection.track_id == 12 and g.is_pointing
+    paper = GestureEstimator(PointingOptions(hand_selection="topmost"))
+    g = paper.estimate(depth, camera, dets, to_ground).gestures[0]
+    assert g.hand.detection.track_id == 11 and not g.is_pointing
+
+
+def test_both_arms_out_to_opposite_sides_is_no_pointing(camera):
+    to_ground = level_camera_to_ground(CAMERA_HEIGHT)
+    face = np.array([2.5, 0.0, 1.5])
+    left = face + np.array([-0.1, 0.6, -0.2])
+    right = face + np.array([-0.1, -0.6, -0.2])
+    depth, dets = frame(camera, [(face, [left, right], 1)], to_ground)
+    result = GestureEstimator().estimate(depth, camera, dets, to_ground)
+    assert len(result.gestures) == 1 and not result.gestures[0].is_pointing
+    assert any("both arms out" in p for p in result.problems)
+    # One of them alone points.
+    depth, dets = frame(camera, [(face, [left], 1)], to_ground)
+    assert GestureEstimator().estimate(depth, camera, dets, to_ground).gestures[0].is_pointing
