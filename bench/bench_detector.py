@@ -2,14 +2,18 @@
 """The detector node's work per 640x480 frame (mediapipe backend + Kalman bank) with one
 person in view, and its recall against simulated distance on the real D435 frames.
 
-Targets on a 2-core machine: >= 30 frames per second sustained with one person;
-face recall >= 95 % and pointing-hand recall >= 85 % at every simulated distance up
-to 5.4 m. Run: make bench   (needs `make models` and ../shared/testdata)
+Targets on a 2-core machine: >= 1.3x mediapipe's own pipeline (run on the same
+varied frames in the same run) at the median and at p95; face recall >= 95 % and
+pointing-hand recall >= 85 % at every simulated distance up to 5.4 m. With the other
+nodes running, see bench/bench_system.py. Run: make bench (needs `make models` and
+../shared/testdata).
 """
 from __future__ import annotations
 
 import argparse
+import json
 import os
+import subprocess
 import sys
 import time
 
@@ -30,35 +34,70 @@ from pointing_gesture.tracking import TrackerBank  # noqa: E402
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 
 
+MEDIAPIPE_PYTHON = os.path.join(REPO, ".bench-venv", "bin", "python")
+
+
+def varied_stream(testdata: str):
+    """Every d435_pointing frame in order and back (a person moving from pose to pose),
+    not one frame repeated."""
+    folder = os.path.join(testdata, "d435_pointing", "color")
+    paths = sorted(os.path.join(folder, n) for n in os.listdir(folder) if n.endswith(".png"))
+    return paths + paths[-2:0:-1]
+
+
+def mediapipe_times(paths, frames):
+    """mediapipe's own pipeline on the same frames, in .bench-venv (`make bench`)."""
+    if not os.path.exists(MEDIAPIPE_PYTHON):
+        return None
+    out = subprocess.run([MEDIAPIPE_PYTHON, os.path.join(REPO, "bench", "mediapipe_pipeline.py"),
+                          str(frames)] + paths, stdout=subprocess.PIPE,
+                         stderr=subprocess.DEVNULL, check=True, universal_newlines=True)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--frames", type=int, default=300)
+    parser.add_argument("--frames", type=int, default=600)
     parser.add_argument("--models", default=os.path.join(REPO, ".models"))
     parser.add_argument("--testdata", default=os.path.join(REPO, "..", "shared", "testdata"))
+    parser.add_argument("--no-recall", action="store_true", help="speed table only")
     args = parser.parse_args()
     detector = MediapipeDetector(MediapipeOptions(models_dir=args.models))
-    image_path = os.path.join(args.testdata, "d435_pointing", "color", "00036.png")
-    image = cv2.imread(image_path)
-    if image is None:
-        print("no test frame at %s" % image_path)
+    paths = varied_stream(args.testdata)
+    images = [cv2.imread(p) for p in paths]
+    if not images or any(i is None for i in images):
+        print("no test frames under %s" % args.testdata)
         return 1
     pipeline = DetectionPipeline(detector, TrackerBank())
-    for i in range(30):  # warm-up: the person is found and tracked
-        pipeline.process(image, i / 30.0)
-    times = []
+    warm = 30  # both pipelines: the first second finds the person, not timed
+    ours = []
     start = time.perf_counter()
-    for i in range(args.frames):
+    for i in range(args.frames + warm):
         t0 = time.perf_counter()
-        pipeline.process(image, 1.0 + i / 30.0)
-        times.append((time.perf_counter() - t0) * 1000.0)
-    sustained = args.frames / (time.perf_counter() - start)
-    median, p95 = np.percentile(times, [50, 95])
-    print("detector (mediapipe face full-range + palm full, tracked), 640x480, one person, "
-          "%d frames, %d CPU(s)\n" % (args.frames, os.cpu_count()))
-    print("| median ms | p95 ms | sustained fps | target fps | met |")
-    print("|---:|---:|---:|---:|:---:|")
-    print("| %.1f | %.1f | %.1f | 30 | %s |\n" % (median, p95, sustained,
-                                                "yes" if sustained >= 30 else "NO"))
+        pipeline.process(images[i % len(images)], i / 30.0)
+        ours.append((time.perf_counter() - t0) * 1000.0)
+    sustained = (args.frames + warm) / (time.perf_counter() - start)
+    theirs = mediapipe_times(paths, args.frames + warm)
+    ours = np.array(ours[warm:])
+    print("detector alone, 640x480, one person, d435_pointing forth and back (%d frames, "
+          "varied), %d CPU(s); ours: mediapipe face full-range + palm full as ONNX, "
+          "tracked; theirs: mediapipe 0.10.21 FaceDetection(model_selection=1) + "
+          "Hands(model_complexity=1)\n" % (args.frames, os.cpu_count()))
+    print("| pipeline | median ms | p95 ms | sustained fps |")
+    print("|---|---:|---:|---:|")
+    print("| ours | %.1f | %.1f | %.1f |" % (np.median(ours), np.percentile(ours, 95), sustained))
+    if theirs is None:
+        print("| mediapipe | (no .bench-venv: run `make bench`) | | |\n")
+    else:
+        theirs = np.array(theirs[warm:])
+        print("| mediapipe | %.1f | %.1f | %.1f |" % (np.median(theirs), np.percentile(theirs, 95),
+                                                     1000.0 / np.mean(theirs)))
+        ratio_median = np.median(theirs) / np.median(ours)
+        ratio_p95 = np.percentile(theirs, 95) / np.percentile(ours, 95)
+        print("| ratio (mediapipe / ours; target >= 1.3) | %.2fx | %.2fx | %s |\n" % (
+            ratio_median, ratio_p95, "met" if min(ratio_median, ratio_p95) >= 1.3 else "NOT MET"))
+    if args.no_recall:
+        return 0
 
     print("recall on d435_pointing / d435_two_people (hand-drawn boxes), each frame a "
           "0.5 s stream; shrunk onto 640x480 to stand for distance\n")

@@ -1,6 +1,7 @@
 # detector_node parameters (private: ~name). Loaded by launch/pointing.launch.
 backend: mediapipe            # mediapipe (shipped face + palm models) | yolo (your own model)
-threads: 2                    # onnxruntime threads per model
+threads: 2                    # onnxruntime threads for the palm model
+face_threads: 1               # and for the face model (small: one thread is faster)
 max_age: 0.25                 # seconds: older images are dropped, not processed
 
 # mediapipe backend (models converted by `make models` into models_dir)

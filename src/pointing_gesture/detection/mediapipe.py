@@ -106,7 +106,9 @@ class MediapipeOptions:
     face_threshold: float = 0.5
     palm_threshold: float = 0.35
     nms_iou: float = 0.3
-    threads: int = 2
+    threads: int = 2                    # onnxruntime threads for the palm model
+    # The face model is small: one thread runs it faster than two (3.0 against 3.4 ms).
+    face_threads: int = 1
     hand_scale: float = 1.3             # palm box to hand box
     tiles: int = 2                      # tiles per side for far faces (0: none)
     tile_overlap: float = 0.25
@@ -140,12 +142,13 @@ class MediapipeDetector(Detector):
                  "face_detection_short_range": FACE_SHORT_RANGE,
                  "palm_detection_lite": PALM, "palm_detection_full": PALM}
         models = []
-        for name in (options.face_model, options.palm_model):
+        for name, threads in ((options.face_model, options.face_threads),
+                              (options.palm_model, options.threads)):
             if name not in specs or name not in manifest:
                 raise ModelError("unknown model %r (have %s)" % (name, sorted(manifest)))
             models.append(SsdModel(os.path.join(options.models_dir, name + ".onnx"),
                                    specs[name], tuple(manifest[name]["input_range"]),
-                                   options.threads))
+                                   threads))
         self.face, self.palm = models
         self.frame = 0
 

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import os
 import threading
+import time
 import traceback
 
 import cv2
@@ -24,7 +25,7 @@ from .node import run
 
 ENCODINGS = {"bgr8": None, "rgb8": cv2.COLOR_RGB2BGR, "bgra8": cv2.COLOR_BGRA2BGR,
              "rgba8": cv2.COLOR_RGBA2BGR, "mono8": cv2.COLOR_GRAY2BGR}
-SETTINGS = ("backend", "threads", "models_dir", "face_model", "palm_model", "face_threshold",
+SETTINGS = ("backend", "threads", "face_threads", "models_dir", "face_model", "palm_model", "face_threshold",
             "palm_threshold", "nms_iou", "hand_scale", "tiles", "tile_overlap", "face_crop",
             "reach_crop", "reach", "drop", "max_people", "face_looks", "hand_looks", "model", "layout", "class_labels",
             "score_threshold", "yolo_nms_iou", "pad_value", "iou_threshold", "min_hits",
@@ -116,6 +117,7 @@ class DetectorNode:
         self.last_stamp = stamp
 
     def process(self, msg: Image):
+        start = time.perf_counter()
         try:
             if self.is_stale(msg):
                 return
@@ -139,7 +141,7 @@ class DetectorNode:
             self.log.error("frame skipped after an error:\n%s" % traceback.format_exc())
             self.health.dropped_frame("error: %s" % why)
             return
-        self.health.processed_frame()
+        self.health.processed_frame(time.perf_counter() - start)
         self.pub.publish(detections_to_msg(detections, msg.header))
         if self.debug_pub.get_num_connections():
             debug = self.bridge.cv2_to_imgmsg(draw(image, detections), "bgr8")

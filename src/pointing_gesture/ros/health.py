@@ -3,6 +3,7 @@ whether a node is getting frames and how many it drops, and why."""
 from __future__ import annotations
 
 import threading
+from typing import List, Optional
 
 import diagnostic_updater
 import rospy
@@ -15,6 +16,7 @@ class FrameHealth:
         self.processed = self.dropped = 0
         self.total_processed = self.total_dropped = 0
         self.last_problem = ""
+        self.durations: List[float] = []   # seconds per processed frame, this period
         self.updater = diagnostic_updater.Updater()
         self.updater.setHardwareID(hardware_id)
         self.updater.add("%s: frames" % name, self.report)
@@ -22,9 +24,11 @@ class FrameHealth:
         self.timer = rospy.Timer(rospy.Duration(period), lambda _e: self.updater.update())
         rospy.on_shutdown(self.timer.shutdown)
 
-    def processed_frame(self) -> None:
+    def processed_frame(self, seconds: Optional[float] = None) -> None:
         with self.lock:
             self.processed += 1
+            if seconds is not None:
+                self.durations.append(seconds)
 
     def dropped_frame(self, why: str) -> None:
         with self.lock:
@@ -38,6 +42,7 @@ class FrameHealth:
             self.total_dropped += dropped
             self.processed = self.dropped = 0
             problem = self.last_problem
+            durations, self.durations = sorted(self.durations), []
         if processed == 0 and dropped == 0:
             stat.summary(DiagnosticStatus.WARN, "no frames")
         elif dropped:
@@ -50,4 +55,8 @@ class FrameHealth:
         stat.add("frames processed", str(self.total_processed))
         stat.add("frames dropped", str(self.total_dropped))
         stat.add("last problem", problem or "none")
+        if durations:  # nearest-rank percentiles of this period's frame times
+            stat.add("processing ms median", "%.1f" % (1000 * durations[len(durations) // 2]))
+            stat.add("processing ms p95", "%.1f" % (
+                1000 * durations[min(len(durations) - 1, int(0.95 * len(durations)))]))
         return stat

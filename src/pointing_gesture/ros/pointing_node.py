@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+import time
 import traceback
 
 import message_filters
@@ -42,6 +43,9 @@ class PointingNode:
             self.tf_buffer = tf2_ros.Buffer()
             self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
 
+        # Everything a callback touches exists before the first subscriber does.
+        self.health = FrameHealth("pointing_node")
+        self.last_synced = None
         self.gesture_pub = rospy.Publisher("pointing", PointingGesture, queue_size=10)
         self.marker_pub = rospy.Publisher("~markers", MarkerArray, queue_size=2)
         self.cluster_pub = rospy.Publisher("~clusters", PointCloud2, queue_size=2)
@@ -49,16 +53,16 @@ class PointingNode:
         queue = int(rospy.get_param("~sync_queue_size", 10))
         self.slop = float(rospy.get_param("~sync_slop", 0.05))
         types = (Image, CameraInfo, Image, DetectionArray)
-        self.subscribers = [message_filters.Subscriber(t, k, queue_size=queue)
+        # Images get a buffer for a whole 640x480 frame (rospy's default is 64 KiB).
+        self.subscribers = [message_filters.Subscriber(t, k, queue_size=queue,
+                                                       buff_size=2 ** 24)
                             for t, k in zip(INPUTS, types)]
         self.last_arrival = {}
         for topic, sub in zip(INPUTS, self.subscribers):
             sub.registerCallback(self._note_arrival, topic)
         self.sync = message_filters.ApproximateTimeSynchronizer(self.subscribers, queue, self.slop)
         self.sync.registerCallback(self.on_frame)
-        self.last_synced = None
         self.watchdog = rospy.Timer(rospy.Duration(2.0), self._check_sync)
-        self.health = FrameHealth("pointing_node")
         rospy.on_shutdown(self.shutdown)
         rospy.loginfo("pointing_node: %s, hand %s, ground %s (%s); waiting for %s",
                       self.options.keypoints.method, self.options.hand_selection, self.ground,
@@ -87,9 +91,10 @@ class PointingNode:
     def on_frame(self, rgb, info, depth, detections):
         # An exception escaping here would wedge the synchronizer for good.
         self.last_synced = rospy.get_rostime()
+        start = time.perf_counter()
         try:
             self.process(rgb, info, depth, detections)
-            self.health.processed_frame()
+            self.health.processed_frame(time.perf_counter() - start)
         except InputError as why:
             self.log.error("frame dropped: %s" % why)
             self.health.dropped_frame(str(why))
