@@ -18,6 +18,8 @@ MEDIAPIPE := mediapipe==0.10.21
 TOOLS_VENV := $(ROOT)/.tools-venv
 TOOLS_PYTHON ?= /usr/bin/python3
 MODELS := $(ROOT)/.models
+# mediapipe's own pipeline, only for the benchmark's comparison (its own environment).
+BENCH_VENV := $(ROOT)/.bench-venv
 
 SOURCES := $(shell git ls-files 2>/dev/null | grep -E '^(CMakeLists.txt|package.xml|setup.py|msg/|srv/|scripts/|src/)')
 
@@ -83,9 +85,16 @@ rostest: setup
 # Fails when any unit test, rostest or the 3.8 check fails.
 test: lint unit rostest
 
-bench: setup
+$(BENCH_VENV)/.installed: tools/requirements-bench.txt
+	[ -x $(BENCH_VENV)/bin/python ] || /usr/bin/python3 -m venv --system-site-packages $(BENCH_VENV)
+	$(BENCH_VENV)/bin/python -m pip install -q --disable-pip-version-check --no-deps \
+	  -r tools/requirements-bench.txt
+	touch $@
+
+bench: setup $(BENCH_VENV)/.installed
 	$(ROSENV) $(PY) bench/bench_pointing.py
 	$(ROSENV) $(PY) bench/bench_detector.py
+	$(ROSENV) $(PY) bench/bench_system.py
 
 clean:
-	rm -rf $(WS) $(VENV) $(TOOLS_VENV) $(MODELS)
+	rm -rf $(WS) $(VENV) $(TOOLS_VENV) $(MODELS) $(BENCH_VENV)

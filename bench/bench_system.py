@@ -1,0 +1,161 @@
+#!/usr/bin/env python3
+"""The whole chain on two cores: roscore, a publisher playing real D435 frames at 30 Hz
+(d435_pointing forth and back: varied frames), detector_node, pointing_node and
+behaviour_node, all with their defaults, on a private ROS master. Measures, after a
+warm-up, what comes out: detections and gestures per second, the latency from the
+image's stamp to its detections and to its gesture, and the detector's own time per
+frame and drops (from /diagnostics).
+
+Targets: detector >= 29.5 Hz out of 30, image-to-detections p95 <= 40 ms,
+image-to-pointing p95 <= 60 ms, detector pipeline p95 <= 25 ms.
+Run: make bench (needs `make models` and ../shared/testdata)."""
+from __future__ import annotations
+
+import argparse
+import os
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+
+REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Meter:
+    def __init__(self):
+        import rospy
+        from diagnostic_msgs.msg import DiagnosticArray
+
+        from pointing_gesture.msg import DetectionArray, PointingGesture
+
+        self.rospy = rospy
+        self.lock = threading.Lock()
+        self.recording = False
+        self.detections, self.gestures, self.stats = [], [], {}
+        rospy.Subscriber("/detections", DetectionArray, self.on_detections, queue_size=100)
+        rospy.Subscriber("/pointing", PointingGesture, self.on_gesture, queue_size=100)
+        rospy.Subscriber("/diagnostics", DiagnosticArray, self.on_diagnostics, queue_size=10)
+
+    def on_detections(self, msg):
+        now = self.rospy.get_time()
+        with self.lock:
+            if self.recording:
+                self.detections.append((now, now - msg.header.stamp.to_sec()))
+
+    def on_gesture(self, msg):
+        now = self.rospy.get_time()
+        with self.lock:
+            if self.recording:
+                self.gestures.append((msg.header.stamp.to_sec(), now - msg.header.stamp.to_sec()))
+
+    def on_diagnostics(self, msg):
+        with self.lock:
+            if not self.recording:
+                return
+            for status in msg.status:
+                values = {kv.key: kv.value for kv in status.values}
+                self.stats.setdefault(status.name, []).append(values)
+
+
+def column(rows, key):
+    return np.array([float(r[key]) for r in rows if key in r])
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--seconds", type=float, default=40.0)
+    parser.add_argument("--warmup", type=float, default=8.0)
+    parser.add_argument("--testdata", default=os.path.join(REPO, "..", "shared", "testdata"))
+    args = parser.parse_args()
+    folder = os.path.abspath(os.path.join(args.testdata, "d435_pointing"))
+    if not os.path.isdir(folder):
+        print("no test frames at %s" % folder)
+        return 1
+    port = free_port()
+    os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
+    log = open(os.path.expanduser("~/.ros/pointing_gesture_bench_system.log"), "w")
+    launch = subprocess.Popen(["roslaunch", "-p", str(port), os.path.join(REPO, "bench",
+                                                                         "system.launch"),
+                               "folder:=" + folder], stdout=log, stderr=subprocess.STDOUT)
+    try:
+        import rosgraph
+        import rospy
+
+        deadline = time.monotonic() + 30
+        while not rosgraph.is_master_online():
+            if time.monotonic() > deadline:
+                print("the ROS master did not start")
+                return 1
+            time.sleep(0.2)
+        rospy.init_node("bench_system", disable_signals=True)
+        meter = Meter()
+        start = time.monotonic()
+        while not meter.detections and time.monotonic() - start < 60:  # models loading
+            with meter.lock:
+                meter.recording = True
+            time.sleep(0.2)
+        time.sleep(args.warmup)
+        with meter.lock:
+            meter.detections, meter.gestures, meter.stats = [], [], {}
+        time.sleep(args.seconds)
+        with meter.lock:
+            meter.recording = False
+            detections, gestures, stats = meter.detections, meter.gestures, meter.stats
+    finally:
+        launch.send_signal(signal.SIGINT)
+        try:
+            launch.wait(20)
+        except subprocess.TimeoutExpired:
+            launch.kill()
+        log.close()
+    if len(detections) < 2:
+        print("no detections arrived: see ~/.ros/pointing_gesture_bench_system.log")
+        return 1
+    det = next((v for k, v in stats.items() if k.startswith("detector_node")), [])
+    hz = (len(detections) - 1) / (detections[-1][0] - detections[0][0])
+    det_latency = np.array([d[1] for d in detections]) * 1000.0
+    gesture_latency = np.array([g[1] for g in gestures]) * 1000.0
+    processing_p95 = column(det, "processing ms p95")
+    processing_median = column(det, "processing ms median")
+    dropped = column(det, "frames dropped per second")
+    print("whole chain on %d CPU(s): roscore, 30 Hz real frames (varied), detector, pointing "
+          "and behaviour nodes, defaults; %.0f s after %.0f s warm-up\n"
+          % (os.cpu_count(), args.seconds, args.warmup))
+    print("| measure | median | p95 | target | met |")
+    print("|---|---:|---:|---:|:---:|")
+
+    def row(name, median, p95, target, ok):
+        print("| %s | %s | %s | %s | %s |" % (name, median, p95, target, "yes" if ok else "NO"))
+
+    row("detector out, Hz", "%.1f" % hz, "", ">= 29.5", hz >= 29.5)
+    row("image to detections, ms", "%.0f" % np.median(det_latency),
+        "%.0f" % np.percentile(det_latency, 95), "p95 <= 40", np.percentile(det_latency, 95) <= 40)
+    if gestures:
+        row("image to pointing, ms", "%.0f" % np.median(gesture_latency),
+            "%.0f" % np.percentile(gesture_latency, 95), "p95 <= 60",
+            np.percentile(gesture_latency, 95) <= 60)
+    else:
+        row("image to pointing, ms", "no gestures", "", "p95 <= 60", False)
+    if processing_p95.size:
+        # Per-second p95s from /diagnostics: their median, and the worst second.
+        row("detector pipeline per frame, ms (per-second p95: median, worst)",
+            "%.1f" % np.median(processing_p95), "%.1f" % processing_p95.max(), "p95 <= 25",
+            np.median(processing_p95) <= 25)
+        print("\ndetector per-frame median %.1f ms; frames dropped %.2f per second (newest "
+              "frame kept, counted on /diagnostics)" % (np.median(processing_median),
+                                                       dropped.mean() if dropped.size else 0))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,20 @@
+<launch>
+  <!-- Everything running on one machine, for bench/bench_system.py: real D435 frames
+       played forth and back at 30 Hz (varied, not one frame repeated), the detector,
+       pointing and behaviour nodes with their defaults. -->
+  <arg name="folder"/>
+  <node pkg="pointing_gesture" type="frame_player_node" name="frame_player" ns="camera">
+    <param name="folder" value="$(arg folder)"/>
+    <param name="wait_for" value="2"/>
+  </node>
+  <include file="$(find pointing_gesture)/launch/pointing.launch">
+    <arg name="rgb_image" value="camera/rgb/image_rect_color"/>
+    <arg name="rgb_info" value="camera/rgb/camera_info"/>
+    <arg name="depth_image" value="camera/depth_registered/image_rect"/>
+  </include>
+  <node pkg="pointing_gesture" type="behaviour_node" name="behaviour_node">
+    <rosparam command="load" file="$(find pointing_gesture)/config/behaviour.yaml"/>
+    <param name="server_timeout" value="0.5"/>
+    <param name="goal_frame" value="base_footprint"/>
+  </node>
+</launch>
