@@ -98,8 +98,10 @@ class PointingOptions:
     min_reach: float = 0.28              # metres, horizontal
     max_depression: float = math.radians(55.0)
     # Both hands this far out horizontally, to opposite sides: arms out, not pointing.
-    # Measured on d435_pointing: arms out 0.69-0.81 m, a resting hand on a knee 0.3 m.
-    arms_out_reach: float = 0.5          # metres
+    # Tuned on d435_pointing's detector boxes (all frames: no held-out set): the
+    # lower of two outstretched arms is 0.46-0.50 m out, a hand resting on a knee
+    # 0.26-0.31 m.
+    arms_out_reach: float = 0.4          # metres
     max_range: float = 10.0              # metres from the ground frame's origin
     # A "face" within this of a hand, beside a face this many times its width, is a fist.
     face_on_hand_distance: float = 0.2   # metres
