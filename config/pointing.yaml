@@ -2,7 +2,7 @@
 
 # Keypoints from the depth inside each box (pointing_gesture.keypoints)
 outlier_rejection: cobb     # cobb | dbscan
-depth_statistic: median     # mean (the paper's choice) | median | closest
+depth_statistic: mean       # mean (the paper's choice) | median | closest
 cobb_radius: 0.35           # CoBB circle radius, fraction of min(box w, h)
 dbscan_eps: 0.05            # metres: DBSCAN neighbourhood on depth
 dbscan_min_samples: 10      # pixels to make a DBSCAN core point

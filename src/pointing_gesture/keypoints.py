@@ -69,9 +69,7 @@ class DepthImage:
 @dataclass(frozen=True)
 class KeypointOptions:
     outlier_rejection: str = "cobb"
-    # The median, not the paper's mean: a box that has taken in background pulls the
-    # mean away (12 of 14 real pointing frames is_pointing against 10 with the mean).
-    depth_statistic: str = "median"
+    depth_statistic: str = "mean"
     cobb_radius: float = 0.35        # fraction of min(box width, height)
     dbscan_eps: float = 0.05         # metres
     dbscan_min_samples: int = 10
