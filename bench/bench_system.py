@@ -14,7 +14,6 @@ from __future__ import annotations
 import argparse
 import os
 import signal
-import socket
 import subprocess
 import sys
 import threading
@@ -23,12 +22,6 @@ import time
 import numpy as np
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 class Meter:
@@ -81,6 +74,8 @@ def main() -> int:
     if not os.path.isdir(folder):
         print("no test frames at %s" % folder)
         return 1
+    from pointing_gesture.ros.demo import free_port
+
     port = free_port()
     os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
     log = open(os.path.expanduser("~/.ros/pointing_gesture_bench_system.log"), "w")

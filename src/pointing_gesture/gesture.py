@@ -75,6 +75,7 @@ class ArmPose:
     extension: float   # |hand - face|, metres
     reach: float       # horizontal part, metres
     depression: float  # angle of the offset below the horizontal, radians
+    horizontal: Tuple[float, float, float] = (0.0, 0.0, 0.0)  # the horizontal part
 
     @classmethod
     def of(cls, face: np.ndarray, hand: np.ndarray, up: np.ndarray) -> "ArmPose":
@@ -82,7 +83,9 @@ class ArmPose:
         rise = float(np.dot(offset, up))
         extension = float(np.linalg.norm(offset))
         reach = math.sqrt(max(extension * extension - rise * rise, 0.0))
-        return cls(extension, reach, math.atan2(-rise, reach))
+        horizontal = offset - rise * up
+        return cls(extension, reach, math.atan2(-rise, reach),
+                   (float(horizontal[0]), float(horizontal[1]), float(horizontal[2])))
 
 
 @dataclass(frozen=True)
@@ -190,13 +193,15 @@ class GestureEstimator:
         gestures = []
         for face, its_hands in self.assign_hands(faces, hands):
             if its_hands:
-                pointing = [h for h in its_hands if self.arm_points(
-                    ArmPose.of(face.keypoint.position, h.keypoint.position, up))]
+                arms = [ArmPose.of(face.keypoint.position, h.keypoint.position, up)
+                        for h in its_hands]
+                points = [self.arm_points(arm) for arm in arms]
+                pointing = [h for h, p in zip(its_hands, points) if p]
                 # With the default rule a hand that points wins over one that does
                 # not; the paper's and the other rules choose among all hands.
                 choice = (pointing or its_hands) if self.prefer_pointing else its_hands
                 hand = choice[self.select_hand(face, choice, up)]
-                both_out = self.arms_out_both_ways(face, pointing, up)
+                both_out = self.arms_out_both_ways([a for a, p in zip(arms, points) if p])
                 if both_out:
                     problems.append("both arms out to opposite sides: no single pointing "
                                     "gesture")
@@ -245,20 +250,14 @@ class GestureEstimator:
         return (arm.extension >= o.min_extension and arm.reach >= o.min_reach
                 and arm.depression <= o.max_depression)
 
-    def arms_out_both_ways(self, face: Candidate, pointing: Sequence[Candidate],
-                           up: np.ndarray) -> bool:
+    def arms_out_both_ways(self, pointing_arms: Sequence[ArmPose]) -> bool:
         """Two arms stretched out to opposite sides of the face (a stretch, "this
         big"): no one direction is meant. Each hand must be `arms_out_reach` out: a
         seated person's hand resting on a knee is 0.3 m out and can pass for pointing,
         and must not cancel the other arm's real gesture."""
-        f = face.keypoint.position
-        flat = []
-        for h in pointing:
-            offset = h.keypoint.position - f
-            offset = offset - np.dot(offset, up) * up
-            if np.linalg.norm(offset) >= self.options.arms_out_reach:
-                flat.append(offset)
-        return any(float(np.dot(a, b)) < 0.0 for i, a in enumerate(flat) for b in flat[i + 1:])
+        out = [np.array(a.horizontal) for a in pointing_arms
+               if a.reach >= self.options.arms_out_reach]
+        return any(float(np.dot(a, b)) < 0.0 for i, a in enumerate(out) for b in out[i + 1:])
 
     def gesture(self, face: Candidate, hand: Candidate, up: np.ndarray,
                 camera_to_ground: RigidTransform, may_point: bool = True) -> Gesture:

@@ -195,17 +195,17 @@ class MediapipeDetector(Detector):
         scans = self.scan_regions(width, height)
         if not faces:
             return scans, []
-        face_cycle = [self.person_regions(f.box)[0] for f in faces]
-        face_cycle.append(scans[self.frame % len(scans)])
-        start = self.frame * o.face_looks
-        face_regions = [face_cycle[(start + i) % len(face_cycle)]
-                        for i in range(min(o.face_looks, len(face_cycle)))]
-        born = [f for f in faces if f.track_id] or list(faces)
-        hand_cycle = [region for f in born for region in self.person_regions(f.box)[1]]
-        start = self.frame * o.hand_looks
-        hand_regions = [hand_cycle[(start + i) % len(hand_cycle)]
-                        for i in range(min(o.hand_looks, len(hand_cycle)))]
-        return face_regions, hand_regions
+        regions = [self.person_regions(f.box) for f in faces]
+        face_cycle = [face for face, _ in regions] + [scans[self.frame % len(scans)]]
+        born = [r for f, r in zip(faces, regions) if f.track_id] or regions
+        hand_cycle = [hand for _, hands in born for hand in hands]
+        return (self._in_turn(face_cycle, o.face_looks),
+                self._in_turn(hand_cycle, o.hand_looks))
+
+    def _in_turn(self, cycle: List[Region], count: int) -> List[Region]:
+        """This frame's `count` regions of `cycle`, going round it frame by frame."""
+        start = self.frame * count
+        return [cycle[(start + i) % len(cycle)] for i in range(min(count, len(cycle)))]
 
     def detect(self, image: np.ndarray, hints: Sequence[Detection] = ()) -> List[Detection]:
         """Faces and hands, looking where `looks` says (hints: the tracker's boxes)."""
