@@ -29,6 +29,7 @@ import cv2  # noqa: E402
 from pointing_gesture.detection.evaluation import evaluate  # noqa: E402
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
+from pointing_gesture.threads import limit_library_threads  # noqa: E402
 from pointing_gesture.tracking import TrackerBank  # noqa: E402
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
@@ -62,6 +63,7 @@ def main() -> int:
     parser.add_argument("--testdata", default=os.path.join(REPO, "..", "shared", "testdata"))
     parser.add_argument("--no-recall", action="store_true", help="speed table only")
     args = parser.parse_args()
+    limit_library_threads()  # as the nodes do
     detector = MediapipeDetector(MediapipeOptions(models_dir=args.models))
     paths = varied_stream(args.testdata)
     images = [cv2.imread(p) for p in paths]

@@ -16,6 +16,10 @@
   <arg name="ground_frame" default="base_footprint"/>
   <arg name="outlier_rejection" default="cobb"/>
 
+  <!-- One BLAS thread: idle OpenBLAS workers spin (where threadpoolctl is missing,
+       pointing_gesture.threads cannot limit them at run time). -->
+  <env name="OPENBLAS_NUM_THREADS" value="1"/>
+
   <machine name="detector_machine" address="$(arg detector_host)"
            env-loader="$(arg detector_env)" default="never"/>
 

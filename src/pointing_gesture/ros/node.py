@@ -5,11 +5,14 @@ from typing import Callable, Tuple, Type
 
 import rospy
 
+from ..threads import limit_library_threads
+
 
 def run(name: str, make: Callable[[], object],
         fatal: Tuple[Type[BaseException], ...] = (ValueError, TypeError),
         reason: str = "bad parameter") -> None:
     rospy.init_node(name)
+    limit_library_threads()
     try:
         make()
     except fatal as why:
