@@ -18,7 +18,8 @@ import numpy as np
 from .camera import PinholeCamera
 from .detections import FACE, HAND, Box, Detection
 from .geometry import RigidTransform, intersect_ground
-from .keypoints import DepthImage, Keypoint, KeypointOptions, NoKeypoint, estimate_keypoint
+from .keypoints import (DepthImage, Keypoint, KeypointOptions, NoKeypoint, background_behind,
+                        estimate_keypoint)
 
 
 @dataclass(frozen=True)
@@ -28,6 +29,9 @@ class Candidate:
     detection: Detection
     box: Box            # in depth-image pixels
     keypoint: Keypoint
+    # Hands: the fraction of the depth around the box well behind the hand (NaN:
+    # too little depth around it to tell). See keypoints.background_behind.
+    background_behind: float = float("nan")
 
 
 # A hand selector picks the pointing hand of one person: (face, hands, up) -> index,
@@ -100,6 +104,10 @@ class PointingOptions:
     min_extension: float = 0.45          # metres
     min_reach: float = 0.28              # metres, horizontal
     max_depression: float = math.radians(55.0)
+    # A hand resting on a knee or at the chest has the body right behind it; one held
+    # out has background. Drawn boxes on d435_pointing: resting on the knee 0.07-0.14,
+    # pointing 0.51-0.94 (0: no check).
+    min_background_behind: float = 0.3
     # Both hands this far out horizontally, to opposite sides: arms out, not pointing.
     # Tuned on d435_pointing's detector boxes (all frames: no held-out set): the
     # lower of two outstretched arms is 0.46-0.50 m out, a hand resting on a knee
@@ -179,7 +187,9 @@ class GestureEstimator:
                 problems.append("detection %d (%s): %s"
                                 % (index, "face" if det.label == FACE else "hand", why))
                 continue
-            found.append(Candidate(det, box, keypoint))
+            behind = (background_behind(depth, box, float(keypoint.position[2]))
+                      if det.label == HAND else float("nan"))
+            found.append(Candidate(det, box, keypoint, behind))
         return found, problems
 
     def estimate(self, depth: DepthImage, camera: PinholeCamera,
@@ -195,7 +205,7 @@ class GestureEstimator:
             if its_hands:
                 arms = [ArmPose.of(face.keypoint.position, h.keypoint.position, up)
                         for h in its_hands]
-                points = [self.arm_points(arm) for arm in arms]
+                points = [self.arm_points(arm, h) for arm, h in zip(arms, its_hands)]
                 pointing = [h for h, p in zip(its_hands, points) if p]
                 # With the default rule a hand that points wins over one that does
                 # not; the paper's and the other rules choose among all hands.
@@ -244,11 +254,13 @@ class GestureEstimator:
                     owned[nearest].append(hand)
         return list(zip(faces, owned))
 
-    def arm_points(self, arm: ArmPose) -> bool:
-        """The hand is far from the face, well out from the body, and not hanging."""
+    def arm_points(self, arm: ArmPose, hand: Candidate) -> bool:
+        """The hand is far from the face, well out from the body, not hanging, and
+        held out in the air rather than resting on the body."""
         o = self.options
+        held_out = not hand.background_behind < o.min_background_behind  # NaN: no say
         return (arm.extension >= o.min_extension and arm.reach >= o.min_reach
-                and arm.depression <= o.max_depression)
+                and arm.depression <= o.max_depression and held_out)
 
     def arms_out_both_ways(self, pointing_arms: Sequence[ArmPose]) -> bool:
         """Two arms stretched out to opposite sides of the face (a stretch, "this
@@ -265,7 +277,7 @@ class GestureEstimator:
         f, h = face.keypoint.position, hand.keypoint.position
         arm = ArmPose.of(f, h, up)
         direction = (h - f) / arm.extension if arm.extension > 1e-9 else np.zeros(3)
-        is_pointing = may_point and self.arm_points(arm)
+        is_pointing = may_point and self.arm_points(arm, hand)
         hit = intersect_ground(camera_to_ground.apply(f), camera_to_ground.apply(h), o.max_range)
         return Gesture(face, hand, direction, arm, o.keypoints.method, is_pointing,
                        hit.point, hit.valid, hit.reason)

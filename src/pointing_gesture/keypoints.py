@@ -219,3 +219,26 @@ def estimate_keypoint(depth: DepthImage, box: Box, camera: PinholeCamera,
     q = float(np.mean(roi.v[inliers]))
     z = depth_statistic(roi.z[inliers], options.depth_statistic)
     return Keypoint(camera.deproject(p, q, z), (p, q), count, roi)
+
+
+def background_behind(depth: DepthImage, box: Box, z: float, gap: float = 0.25,
+                      ring: float = 2.2, min_pixels: int = 10) -> float:
+    """Fraction of the valid depth pixels around `box` (a square ring out to `ring`
+    times its size) that lie more than `gap` metres behind depth `z`: high for a hand
+    held out in the air, low for one resting on a knee or at the chest, where the
+    body is right behind it. NaN when the ring has fewer than `min_pixels` depths."""
+    outer = Box(box.cx, box.cy, box.width * ring, box.height * ring)
+    bounds = outer.pixel_bounds(depth.width, depth.height)
+    if bounds is None:
+        return float("nan")
+    u0, u1, v0, v1 = bounds
+    window = depth.metres(u0, u1, v0, v1)
+    us = np.arange(u0, u1)
+    vs = np.arange(v0, v1)
+    inside = ((np.abs(vs - box.cy) <= box.height / 2)[:, None]
+              & (np.abs(us - box.cx) <= box.width / 2)[None, :])
+    around = window[~inside]
+    around = around[np.isfinite(around)]
+    if around.size < min_pixels:
+        return float("nan")
+    return float(np.count_nonzero(around > z + gap)) / around.size

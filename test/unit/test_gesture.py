@@ -205,3 +205,25 @@ def test_both_arms_out_to_opposite_sides_is_no_pointing(camera):
     # One of them alone points.
     depth, dets = frame(camera, [(face, [left], 1)], to_ground)
     assert GestureEstimator().estimate(depth, camera, dets, to_ground).gestures[0].is_pointing
+
+
+def test_a_hand_with_the_body_right_behind_it_does_not_point(camera):
+    """The same arm pose, once held out against the room and once resting on
+    something 5 cm behind the hand (a knee, the chest): only the first points."""
+    to_ground = level_camera_to_ground(CAMERA_HEIGHT)
+    face, hand = pointing_pose([2.5, 0.0, 1.55], [1.5, -0.5, 0.0])
+    depth, dets = frame(camera, [(face, [hand], 1)], to_ground)
+    assert GestureEstimator().estimate(depth, camera, dets, to_ground).gestures[0].is_pointing
+    hand_cam = in_camera(to_ground, hand)
+    body = Disc((hand_cam[0], hand_cam[1], hand_cam[2] + 0.05), 0.3, HAND)
+    discs = [Disc(in_camera(to_ground, face), 0.09, FACE, 1),
+             Disc(tuple(hand_cam), 0.05, HAND, 11)]
+    rendered = render_depth_m(camera, discs + [body], background=7.0)
+    resting = DepthImage.from_array(to_millimetres(rendered), "16UC1")
+    result = GestureEstimator().estimate(resting, camera, disc_detections(camera, discs),
+                                         to_ground)
+    g = result.gestures[0]
+    assert g.hand.background_behind < 0.3 and not g.is_pointing
+    off = GestureEstimator(PointingOptions(min_background_behind=0.0))
+    assert off.estimate(resting, camera, disc_detections(camera, discs),
+                        to_ground).gestures[0].is_pointing

@@ -180,3 +180,18 @@ def test_camera_from_matrices_prefers_p_then_k():
     assert PinholeCamera.from_matrices(k, [0.0] * 12, 640, 480).fy == 505.0
     with pytest.raises(ValueError):
         PinholeCamera.from_matrices([0.0] * 9, [0.0] * 12, 640, 480)
+
+
+def test_background_behind_a_hand_in_the_air_and_on_the_body():
+    """A 40 px hand at 2 m with the wall at 4 m around it: all background behind;
+    with the body 5 cm behind it: none; no depth around it: no say (NaN)."""
+    from pointing_gesture.keypoints import background_behind
+
+    box = Box(320.0, 240.0, 40.0, 40.0)
+    mm = np.full((480, 640), 4000, np.uint16)
+    mm[220:261, 300:341] = 2000
+    assert background_behind(DepthImage.from_array(mm, "16UC1"), box, 2.0) == 1.0
+    mm[mm == 4000] = 2050
+    assert background_behind(DepthImage.from_array(mm, "16UC1"), box, 2.0) == 0.0
+    mm[mm == 2050] = 0
+    assert np.isnan(background_behind(DepthImage.from_array(mm, "16UC1"), box, 2.0))
