@@ -94,6 +94,7 @@ $(BENCH_VENV)/.installed: tools/requirements-bench.txt
 bench: setup $(BENCH_VENV)/.installed
 	$(ROSENV) $(PY) bench/bench_pointing.py
 	$(ROSENV) $(PY) bench/bench_detector.py
+	$(ROSENV) $(PY) bench/bench_is_pointing.py
 	$(ROSENV) $(PY) bench/bench_system.py
 
 clean:

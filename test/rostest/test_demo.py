@@ -2,6 +2,7 @@
 """rostest: in the default demo scenario the robot ends at the pointed floor target,
 within tolerance, after exactly one goal."""
 import math
+import os
 import threading
 import unittest
 
@@ -15,6 +16,9 @@ from move_base_msgs.msg import MoveBaseActionGoal, MoveBaseActionResult
 class DemoTest(unittest.TestCase):
     def test_robot_arrives_at_the_pointed_target(self):
         rospy.init_node("test_demo")
+        needs = rospy.get_param("~needs", "")
+        if needs and not os.path.isdir(needs):
+            self.skipTest("%s is absent" % needs)
         target = rospy.get_param("~target")
         tolerance = rospy.get_param("~tolerance")
         buffer = tf2_ros.Buffer()

@@ -76,7 +76,9 @@ class Narrator:
 
     def on_goal(self, msg):
         p = msg.goal.target_pose.pose.position
-        self.say("goal", "The gesture was held steady (30 targets within 1 s): goal sent "
+        if self.target is None:  # real frames: no true target, the goal stands for it
+            self.target = (p.x, p.y)
+        self.say("goal", "The gesture was held steady (30 steady targets): goal sent "
                  "to move_base at (%.2f, %.2f) in %s." % (p.x, p.y,
                                                           msg.goal.target_pose.header.frame_id))
 
@@ -124,10 +126,13 @@ class DemoRun:
 
     def __enter__(self) -> "DemoRun":
         scenario_path = default_scenario()
+        real = False
         for a in self.launch_args:
             if a.startswith("scenario:="):
                 scenario_path = a.split(":=", 1)[1]
-        target = pointed_target(Scenario.from_file(scenario_path))
+            real = real or a == "source:=real"
+        # Recorded frames have no true target: the robot is judged against its goal.
+        target = None if real else pointed_target(Scenario.from_file(scenario_path))
         port = free_port()
         os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
         env = dict(os.environ, **self.extra_env)
@@ -135,16 +140,20 @@ class DemoRun:
         self.log = open(self.log_path, "w")
         self.launch = subprocess.Popen(["roslaunch", "-p", str(port), *LAUNCH, *self.launch_args],
                                        env=env, stdout=self.log, stderr=subprocess.STDOUT)
-        import rosgraph
-        import rospy
+        try:
+            import rosgraph
+            import rospy
 
-        deadline = time.monotonic() + 30.0
-        while not rosgraph.is_master_online():
-            if time.monotonic() > deadline or self.launch.poll() is not None:
-                raise RuntimeError("the ROS master did not start; see %s" % self.log_path)
-            time.sleep(0.2)
-        rospy.init_node("demo_narrator", disable_signals=True)
-        self.narrator = Narrator(target, self.tolerance)
+            deadline = time.monotonic() + 30.0
+            while not rosgraph.is_master_online():
+                if time.monotonic() > deadline or self.launch.poll() is not None:
+                    raise RuntimeError("the ROS master did not start; see %s" % self.log_path)
+                time.sleep(0.2)
+            rospy.init_node("demo_narrator", disable_signals=True)
+            self.narrator = Narrator(target, self.tolerance)
+        except BaseException:
+            self.__exit__()  # roslaunch is running: stop it before giving up
+            raise
         return self
 
     def __exit__(self, *exc) -> None:
@@ -165,8 +174,10 @@ def main(argv=None) -> int:
     parser.add_argument("--log", default=os.path.expanduser("~/.ros/pointing_gesture_demo.log"))
     parser.add_argument("launch_args", nargs="*", help="demo.launch arguments, name:=value")
     args = parser.parse_args(argv)
-    print("Starting the demo (simulated camera, pointing and behaviour nodes, simulated "
-          "robot); node output goes to %s" % args.log, flush=True)
+    camera = ("recorded D435 frames through the real detector"
+              if "source:=real" in args.launch_args else "simulated camera")
+    print("Starting the demo (%s, pointing and behaviour nodes, simulated robot); node "
+          "output goes to %s" % (camera, args.log), flush=True)
     try:
         with DemoRun(args.launch_args, args.tolerance, args.log) as demo:
             if not demo.narrator.done.wait(args.timeout):
