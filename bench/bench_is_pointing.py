@@ -31,8 +31,8 @@ from pointing_gesture.gesture import GestureEstimator, PointingOptions  # noqa: 
 from pointing_gesture.keypoints import DepthImage  # noqa: E402
 from pointing_gesture.threads import limit_library_threads  # noqa: E402
 from pointing_gesture.tracking import TrackerBank  # noqa: E402
-from pointing_gesture.tuning import (StreamFrame, candidates, pointing_fraction, score,  # noqa: E402
-                                     split_episodes, tune)
+from pointing_gesture.tuning import (  # noqa: E402
+    StreamFrame, candidates, pointing_fraction, score, split_episodes, tune)
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 

@@ -45,13 +45,13 @@ class DetectorNodeTest(unittest.TestCase):
                 store.append(msg)
         return append
 
-    def send(self, image, encoding="bgr8", count=8):
+    def send(self, image, encoding="bgr8", count=8, age=0.0):
         with self.lock:
             del self.arrays[:]
         stamps = []
         for i in range(count):
             msg = self.bridge.cv2_to_imgmsg(image, encoding)
-            msg.header.stamp = rospy.Time.now()
+            msg.header.stamp = rospy.Time.now() - rospy.Duration(age)
             msg.header.frame_id = "camera_color_optical_frame"
             stamps.append(msg.header.stamp)
             self.pub.publish(msg)
@@ -90,6 +90,15 @@ class DetectorNodeTest(unittest.TestCase):
             self.assertGreater(len(self.debug), 0)
             self.assertEqual((self.debug[-1].width, self.debug[-1].height), (640, 480))
 
+    def test_4_stale_images_are_dropped_not_processed(self):
+        """Older than max_age (0.25 s) when their turn comes: dropped, then fresh ones
+        are answered again."""
+        _, arrays = self.send(self.image, count=4, age=1.0)
+        self.assertEqual(arrays, [])
+        _, arrays = self.send(self.image, count=4)
+        self.assertGreater(len(arrays), 0)
+
 
 if __name__ == "__main__":
     rostest.rosrun("pointing_gesture", "test_detector_node", DetectorNodeTest)
+

@@ -25,12 +25,12 @@ from .node import run
 
 ENCODINGS = {"bgr8": None, "rgb8": cv2.COLOR_RGB2BGR, "bgra8": cv2.COLOR_BGRA2BGR,
              "rgba8": cv2.COLOR_RGBA2BGR, "mono8": cv2.COLOR_GRAY2BGR}
-SETTINGS = ("backend", "threads", "face_threads", "models_dir", "face_model", "palm_model", "face_threshold",
-            "palm_threshold", "nms_iou", "hand_scale", "tiles", "tile_overlap", "face_crop",
-            "reach_crop", "reach", "drop", "max_people", "face_looks", "hand_looks", "model", "layout", "class_labels",
-            "score_threshold", "yolo_nms_iou", "pad_value", "iou_threshold", "min_hits",
-            "max_misses", "position_noise", "size_noise", "measurement_noise",
-            "miss_score_decay")
+SETTINGS = ("backend", "threads", "face_threads", "models_dir", "face_model", "palm_model",
+            "face_threshold", "palm_threshold", "nms_iou", "hand_scale", "tiles",
+            "tile_overlap", "face_crop", "reach_crop", "reach", "drop", "max_people",
+            "face_looks", "hand_looks", "model", "layout", "class_labels", "score_threshold",
+            "yolo_nms_iou", "pad_value", "iou_threshold", "min_hits", "max_misses",
+            "position_noise", "size_noise", "measurement_noise", "miss_score_decay")
 
 
 def default_models_dir() -> str:
