@@ -19,5 +19,6 @@ max_goal_distance: 10.0       # metres from the robot
 goal_timeout: 120.0           # seconds before a goal is cancelled
 cooldown: 3.0                 # seconds after a goal before the next may be sent
 allow_redirect: false         # a new steady gesture preempts the current goal
-server_timeout: 5.0           # seconds to wait for move_base at start-up
+server_timeout: 5.0           # seconds after start-up before an absent move_base is reported
+server_lost_after: 2.0        # seconds without its status (5 Hz): move_base is gone
 tf_timeout: 0.1               # seconds to wait for a target's transform

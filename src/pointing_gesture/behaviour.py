@@ -5,7 +5,10 @@ As in the paper, the robot keeps the last 30 targets; once a full window is stea
 (its covariance small) its mean is the goal. The window may span up to 3.5 s, so the
 paper's 30 targets work from a 30 Hz stream (1 s) down to the ~10 Hz the paper's own
 system reached far away (3 s); a gap over `max_gap` (0.35 s) clears it, so a stream
-slower than ~3 Hz, or one with holes, never makes a goal of stale targets.
+slower than ~3 Hz, or one with holes, never makes a goal of stale targets. The gap
+is also measured on the wall clock of arrival, so targets that were queued (a stalled
+link, a paused bag) count as a gap too. Stamps or the ROS clock going back (a bag
+looping, a simulator reset) restart everything kept in time.
 After the goal ends the robot observes again. Times are seconds (header stamps).
 """
 from __future__ import annotations
@@ -23,6 +26,7 @@ NAVIGATING = "NAVIGATING"
 # Outcomes of a goal, as actionlib names its terminal states.
 SUCCEEDED, ABORTED, PREEMPTED, REJECTED, TIMED_OUT, CANCELLED = (
     "SUCCEEDED", "ABORTED", "PREEMPTED", "REJECTED", "TIMED_OUT", "CANCELLED")
+SERVER_LOST = "SERVER_LOST"   # the action server stopped answering mid-goal
 
 
 @dataclass(frozen=True)
@@ -64,6 +68,7 @@ class TargetWindow:
     def __init__(self, options: WindowOptions):
         self.options = options
         self.items: Deque[Observation] = deque(maxlen=options.window_size)
+        self.last_arrival: Optional[float] = None   # wall clock, seconds
         self.last_reason = ""
 
     def __len__(self) -> int:
@@ -73,18 +78,24 @@ class TargetWindow:
         self.items.clear()
         self.last_reason = reason
 
-    def add(self, obs: Observation) -> bool:
-        """Adds `obs`; False (and nothing added) if it is older than the newest one."""
+    def add(self, obs: Observation, arrival: Optional[float] = None) -> bool:
+        """Adds `obs`, which came at wall-clock time `arrival` (seconds, any origin);
+        False (and nothing added) if it is older than the newest one."""
         if self.items:
             newest = self.items[-1].stamp
             if obs.stamp < newest:
                 self.last_reason = "target stamped before the newest: ignored"
                 return False
+            waited = (arrival - self.last_arrival
+                      if arrival is not None and self.last_arrival is not None else 0.0)
             if obs.stamp - newest > self.options.max_gap:
                 self.clear("gap of %.2f s" % (obs.stamp - newest))
+            elif waited > self.options.max_gap:
+                self.clear("no target for %.2f s (wall clock)" % waited)
             elif np.hypot(*(np.asarray(obs.target) - self.mean_target())) > self.options.max_jump:
                 self.clear("target jumped")
         self.items.append(obs)
+        self.last_arrival = arrival
         return True
 
     def targets(self) -> np.ndarray:
@@ -175,6 +186,9 @@ class Behaviour:
         self.goal_sent_at: Optional[float] = None
         self.quiet_until = -math.inf
         self._untracked = 0
+        self.newest_stamp = -math.inf
+        self.time_resets = 0          # times stamps or the clock went back
+        self.last_time_reset = ""
 
     # --- people -------------------------------------------------------------------
     def person_of(self, obs: Observation) -> Hashable:
@@ -199,16 +213,39 @@ class Behaviour:
             del self.last_seen[key]
             self.windows.pop(key, None)
 
+    # --- time going back ----------------------------------------------------------
+    def _forget_time(self, why: str) -> None:
+        self.windows.clear()
+        self.last_seen.clear()
+        self.newest_stamp = -math.inf
+        self.time_resets += 1
+        self.last_time_reset = why
+
+    def clock_moved(self, delta: float) -> None:
+        """The node's clock jumped by `delta` seconds (negative: back). Goal and
+        cooldown timings keep the time already elapsed; every window starts again."""
+        if self.goal_sent_at is not None:
+            self.goal_sent_at += delta
+        if math.isfinite(self.quiet_until):
+            self.quiet_until += delta
+        self._forget_time("clock moved %.1f s" % delta)
+
     # --- events -------------------------------------------------------------------
-    def observe(self, obs: Observation, now: float) -> Optional[Goal]:
-        """Adds a target; returns a goal to send now, or None."""
+    def observe(self, obs: Observation, now: float,
+                arrival: Optional[float] = None) -> Optional[Goal]:
+        """Adds a target (arrived at wall-clock `arrival`, seconds); returns a goal to
+        send now, or None."""
         if not obs.is_finite:
             return None
+        if obs.stamp < self.newest_stamp - self.options.window.max_gap:
+            # Far older than a target already seen: a bag looped or a simulator reset.
+            self._forget_time("stamps went back %.1f s" % (self.newest_stamp - obs.stamp))
+        self.newest_stamp = max(self.newest_stamp, obs.stamp)
         self._forget_stale(obs.stamp)
         person = self.person_of(obs)
         self.last_seen[person] = (obs.stamp, obs.face_position)
         window = self.windows.setdefault(person, TargetWindow(self.options.window))
-        window.add(obs)
+        window.add(obs, arrival)
         if now < self.quiet_until:
             return None
         if self.state == NAVIGATING and not self.options.allow_redirect:

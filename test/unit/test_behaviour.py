@@ -158,3 +158,49 @@ def test_goal_checks():
     b = Behaviour()
     assert b.observe(Observation(1.0, (float("nan"), 0.0), 0.0), 1.0) is None
     assert b.windows == {}
+
+
+def test_a_wall_clock_gap_clears_the_window_even_with_contiguous_stamps():
+    """Targets queued behind a stall arrive late with contiguous stamps: a gap too."""
+    obs = list(stream(n=45))
+    b = Behaviour()
+    for i, o in enumerate(obs[:20]):
+        assert b.observe(o, now=o.stamp, arrival=1000.0 + i / 30.0) is None
+    # The next 10 arrive after 3 s of silence on the wall clock, stamps unbroken.
+    goals = [b.observe(o, now=o.stamp, arrival=1003.0 + i / 30.0)
+             for i, o in enumerate(obs[20:30])]
+    assert goals == [None] * 10
+    assert len(b.windows[("track", 1)]) == 10
+    assert "wall clock" in b.windows[("track", 1)].last_reason
+    # Without the stall the same 30 targets make a goal.
+    c = Behaviour()
+    assert any(c.observe(o, now=o.stamp, arrival=1000.0 + i / 30.0) is not None
+               for i, o in enumerate(obs[:30]))
+
+
+def test_stamps_going_back_restart_the_windows_and_a_new_gesture_is_served():
+    b = Behaviour()
+    feed(b, stream(n=20, start=100.0), send=False)
+    assert len(b.windows[("track", 1)]) == 20
+    # A bag loops: stamps 10 s earlier. Without a restart every one would be
+    # "stamped before the newest" and ignored until 100 s came round again.
+    goals = feed(b, stream(n=31, start=90.0), send=False)
+    assert b.time_resets == 1 and "went back" in b.last_time_reset
+    assert len(goals) >= 1 and goals[0].stamp < 100.0
+    # Small reordering (under max_gap) is no time jump.
+    assert b.time_resets == 1
+
+
+def test_the_clock_moving_back_keeps_goal_timeout_and_cooldown_elapsed_times():
+    b = Behaviour(BehaviourOptions(goal_timeout=5.0, cooldown=3.0))
+    goals = feed(b, stream(n=31))
+    assert len(goals) == 1 and b.state == NAVIGATING
+    sent = b.goal_sent_at
+    # 2 s into the goal the clock jumps back 10 s.
+    b.clock_moved(-10.0)
+    assert b.windows == {} and b.time_resets == 1
+    assert not b.timed_out(now=sent - 10.0 + 4.9)
+    assert b.timed_out(now=sent - 10.0 + 5.1)  # not 15 s after the jump
+    b.goal_done(ABORTED, now=sent - 10.0 + 2.0)
+    b.clock_moved(-5.0)
+    assert b.quiet_until == pytest.approx(sent - 15.0 + 2.0 + 3.0)

@@ -3,11 +3,14 @@ from __future__ import annotations
 
 import math
 import threading
+import time
 
 import actionlib
+import diagnostic_updater
 import rospy
 import tf2_ros
-from actionlib_msgs.msg import GoalStatus
+from actionlib_msgs.msg import GoalStatus, GoalStatusArray
+from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import PoseStamped, Quaternion
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from std_msgs.msg import String
@@ -16,8 +19,8 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from pointing_gesture.msg import PointingGesture
 
-from ..behaviour import (ABORTED, CANCELLED, NAVIGATING, PREEMPTED, REJECTED, SUCCEEDED,
-                         TIMED_OUT, Behaviour, BehaviourOptions, Goal, Observation,
+from ..behaviour import (ABORTED, CANCELLED, NAVIGATING, PREEMPTED, REJECTED, SERVER_LOST,
+                         SUCCEEDED, TIMED_OUT, Behaviour, BehaviourOptions, Goal, Observation,
                          WindowOptions, goal_problem)
 from .conversions import transform_from_msg
 from .logging import ThrottledLog
@@ -34,6 +37,11 @@ def yaw_quaternion(yaw: float) -> Quaternion:
 
 
 class BehaviourNode:
+    """Gestures in, one move_base goal per steady gesture out. The action server is
+    watched, never waited for: its status topic (5 Hz from any actionlib server) says
+    whether it is there, so the gesture callback never blocks, a server that appears
+    later is used from then on, and one that dies mid-goal is noticed."""
+
     def __init__(self):
         window = WindowOptions(**fields_from_params(WindowOptions))
         self.options = BehaviourOptions(window=window, **fields_from_params(BehaviourOptions))
@@ -42,28 +50,97 @@ class BehaviourNode:
         self.goal_frame = rospy.get_param("~goal_frame", "map")
         self.robot_frame = rospy.get_param("~robot_frame", "base_footprint")
         self.tf_timeout = rospy.Duration(float(rospy.get_param("~tf_timeout", 0.1)))
+        self.server_timeout = float(rospy.get_param("~server_timeout", 5.0))
+        self.server_lost_after = float(rospy.get_param("~server_lost_after", 2.0))
+        if not (self.server_timeout > 0 and self.server_lost_after > 0):
+            raise ValueError("~server_timeout and ~server_lost_after must be positive")
         self.lock = threading.RLock()  # gestures, action callbacks and timers share state
 
+        # Everything a callback touches exists before the first subscriber does.
+        self.started = time.monotonic()
+        self.last_status = None        # wall clock of the server's last status message
+        self.server_state = "waiting"  # waiting | connected | lost
+        self.last_now = rospy.get_time()
+        self.last_report = -float("inf")
         self.tf_buffer = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
         self.state_pub = rospy.Publisher("~state", String, queue_size=1, latch=True)
         self.goal_pub = rospy.Publisher("~goal", MarkerArray, queue_size=1, latch=True)
         self.client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
         self.action_name = rospy.resolve_name("move_base")
-        self.cancel_srv = rospy.Service("~cancel", Trigger, self.on_cancel)
-        self.publish_state("starting")
-
-        timeout = float(rospy.get_param("~server_timeout", 5.0))
-        if self.client.wait_for_server(rospy.Duration(timeout)):
-            rospy.loginfo("behaviour_node: connected to move_base at %s", self.action_name)
-        else:
-            rospy.logerr("behaviour_node: no move_base action server at %s after %.1f s; "
-                         "gestures will be watched but no goal can be sent until it appears",
-                         self.action_name, timeout)
+        self.updater = diagnostic_updater.Updater()
+        self.updater.setHardwareID("move_base")
+        self.updater.add("behaviour_node: move_base", self.report_server)
         self.publish_state(self.behaviour.state)
+        self.status_sub = rospy.Subscriber("move_base/status", GoalStatusArray,
+                                           self.on_server_status, queue_size=1)
+        self.cancel_srv = rospy.Service("~cancel", Trigger, self.on_cancel)
         self.sub = rospy.Subscriber("pointing", PointingGesture, self.on_gesture, queue_size=30)
-        self.timer = rospy.Timer(rospy.Duration(0.1), self.on_timer)
+        # reset: the timer survives ROS time going back (a bag looping, a sim reset).
+        self.timer = rospy.Timer(rospy.Duration(0.1), self.on_timer, reset=True)
         rospy.on_shutdown(self.shutdown)
+        rospy.loginfo("behaviour_node: watching %s for gestures; move_base at %s",
+                      rospy.resolve_name("pointing"), self.action_name)
+
+    # --- the action server ----------------------------------------------------------
+    def on_server_status(self, _msg):
+        self.last_status = time.monotonic()
+
+    def server_ready(self) -> bool:
+        """The server's status is fresh and its goal, cancel, result and feedback
+        topics are connected: what SimpleActionClient.wait_for_server checks, without
+        waiting (which, under a paused /clock, would wait for ever)."""
+        if self.last_status is None or \
+                time.monotonic() - self.last_status > self.server_lost_after:
+            return False
+        client = self.client.action_client
+        status = client.last_status_msg
+        if status is None:
+            return False
+        server = status._connection_header["callerid"]
+        return (client.pub_goal.impl.has_connection(server)
+                and client.pub_cancel.impl.has_connection(server)
+                and any(c.callerid_pub == server for c in client.result_sub.impl.connections)
+                and any(c.callerid_pub == server for c in client.feedback_sub.impl.connections))
+
+    def watch_server(self) -> None:
+        """Says when the server comes, goes or never came; gives up a goal whose
+        server died (goal_timeout stays the limit for a live, slow one)."""
+        ready = self.server_ready()
+        if ready and self.server_state != "connected":
+            rospy.loginfo("behaviour_node: connected to move_base at %s", self.action_name)
+            self.server_state = "connected"
+        elif not ready and self.server_state == "connected":
+            self.server_state = "lost"
+            silent = (time.monotonic() - self.last_status) if self.last_status else 0.0
+            if self.behaviour.state == NAVIGATING:
+                rospy.logerr("behaviour_node: move_base at %s stopped answering (no status "
+                             "for %.1f s) during a goal: goal given up, observing again",
+                             self.action_name, silent)
+                self.behaviour.goal_done(SERVER_LOST, rospy.get_time())
+                self.client.stop_tracking_goal()
+                self.publish_state(self.behaviour.state)
+            else:
+                rospy.logerr("behaviour_node: move_base at %s stopped answering (no status "
+                             "for %.1f s)", self.action_name, silent)
+        elif not ready and self.server_state == "waiting" and \
+                time.monotonic() - self.started > self.server_timeout:
+            self.log.warn("no move_base action server at %s after %.1f s: waiting for it; "
+                          "gestures are watched, no goal can be sent until it appears"
+                          % (self.action_name, time.monotonic() - self.started))
+
+    def report_server(self, stat):
+        if self.server_state == "connected":
+            stat.summary(DiagnosticStatus.OK, "connected")
+        elif self.server_state == "waiting":
+            stat.summary(DiagnosticStatus.WARN, "waiting for the action server")
+        else:
+            stat.summary(DiagnosticStatus.ERROR, "the action server stopped answering")
+        stat.add("action", self.action_name)
+        stat.add("state", self.behaviour.state)
+        stat.add("seconds since its last status",
+                 "%.1f" % (time.monotonic() - self.last_status) if self.last_status else "never")
+        return stat
 
     # --- input --------------------------------------------------------------------
     def observation(self, msg: PointingGesture):
@@ -95,7 +172,11 @@ class BehaviourNode:
                 self.log.warn("ignored a gesture with NaN")
             return
         with self.lock:
-            goal = self.behaviour.observe(obs, rospy.get_time())
+            self.check_clock()
+            resets = self.behaviour.time_resets
+            goal = self.behaviour.observe(obs, rospy.get_time(), time.monotonic())
+            if self.behaviour.time_resets != resets:
+                self.log.warn("targets kept in time dropped: %s" % self.behaviour.last_time_reset)
             if goal is not None:
                 self.send(goal)
 
@@ -114,9 +195,9 @@ class BehaviourNode:
         if problem:
             self.log.warn("refused goal (%.2f, %.2f): %s" % (goal.x, goal.y, problem))
             return
-        if not self.client.wait_for_server(rospy.Duration(0.05)):
-            self.log.error("steady gesture at (%.2f, %.2f) but no move_base server at %s: "
-                           "no goal sent" % (goal.x, goal.y, self.action_name))
+        if not self.server_ready():
+            self.log.error("steady gesture at (%.2f, %.2f) but no move_base server at %s "
+                           "(waiting for it): no goal sent" % (goal.x, goal.y, self.action_name))
             return
         target = MoveBaseGoal()
         target.target_pose.header.frame_id = self.goal_frame
@@ -141,8 +222,23 @@ class BehaviourNode:
             self.behaviour.goal_done(outcome, rospy.get_time())
             self.publish_state(self.behaviour.state)
 
+    def check_clock(self) -> None:
+        """ROS time going back (use_sim_time: a bag looping, a simulator reset): the
+        windows start again and goal timings keep what had elapsed."""
+        now = rospy.get_time()
+        if now < self.last_now:
+            self.log.warn("ROS time moved back %.1f s: targets dropped, timings kept"
+                          % (self.last_now - now))
+            self.behaviour.clock_moved(now - self.last_now)
+        self.last_now = now
+
     def on_timer(self, _event):
         with self.lock:
+            self.check_clock()
+            self.watch_server()
+            if time.monotonic() - self.last_report >= 1.0:  # wall clock: time may go back
+                self.last_report = time.monotonic()
+                self.updater.force_update()
             if self.behaviour.timed_out(rospy.get_time()):
                 rospy.logwarn("behaviour_node: goal took longer than %.0f s: cancelled",
                               self.options.goal_timeout)
@@ -174,6 +270,7 @@ class BehaviourNode:
 
     def shutdown(self):
         self.timer.shutdown()
+        self.sub.unregister()
         with self.lock:
             if self.behaviour.state == NAVIGATING:
                 self.client.cancel_goal()

@@ -21,7 +21,10 @@ class FrameHealth:
         self.updater.setHardwareID(hardware_id)
         self.updater.add("%s: frames" % name, self.report)
         self.period = period
-        self.timer = rospy.Timer(rospy.Duration(period), lambda _e: self.updater.update())
+        # force_update: our timer paces it, and Updater.update() stalls when ROS time
+        # goes back; reset: the timer itself survives that.
+        self.timer = rospy.Timer(rospy.Duration(period), lambda _e: self.updater.force_update(),
+                                 reset=True)
         rospy.on_shutdown(self.timer.shutdown)
 
     def processed_frame(self, seconds: Optional[float] = None) -> None:

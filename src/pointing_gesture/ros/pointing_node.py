@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+import threading
 import time
 import traceback
 
@@ -15,6 +16,7 @@ from pointing_gesture.msg import DetectionArray, PointingGesture
 
 from ..geometry import level_camera_to_ground
 from ..gesture import GestureEstimator
+from ..latest import LatestOnly
 from . import params
 from .health import FrameHealth
 from .logging import ThrottledLog
@@ -24,9 +26,40 @@ from .conversions import (InputError, camera_from_msg, depth_from_msg, detection
 from .visualization import cluster_cloud, gesture_markers
 
 INPUTS = ("rgb/image_rect_color", "rgb/camera_info", "depth_registered/image_rect", "detections")
+MAX_FUTURE = 1.0   # seconds: a stamp this far ahead of the clock is not a camera's
+
+
+class StaleFrame(Exception):
+    """A frame older than max_age: its gestures would arrive too late to act on."""
+
+
+class StampGate(message_filters.SimpleFilter):
+    """One input of the synchronizer, subscribed here so that each message is seen
+    before the synchronizer keeps it: `admit(topic, msg)` says whether it may pass.
+    (ApproximateTimeSynchronizer keeps its newest stamps; a few stamped in the future
+    would push every real message out of its queues for good.)"""
+
+    def __init__(self, topic, msg_type, admit, queue_size, buff_size=65536):
+        super().__init__()
+        self.topic, self.admit = topic, admit
+        self.sub = rospy.Subscriber(topic, msg_type, self.on_message, queue_size=queue_size,
+                                    buff_size=buff_size)
+
+    def on_message(self, msg):
+        if self.admit(self.topic, msg):
+            self.signalMessage(msg)
+
+    def unregister(self):
+        self.sub.unregister()
 
 
 class PointingNode:
+    """The synchronizer's callback only keeps the newest synced frame; one worker
+    thread turns it into gestures. A frame replaced before the worker got to it, or
+    older than `max_age` when its turn comes or when its gestures are ready (a tf
+    wait, a busy CPU), is dropped and counted on /diagnostics: what is published is
+    never more than `max_age` behind the camera."""
+
     def __init__(self):
         self.log = ThrottledLog("pointing_node")
         self.options = params.pointing_options()
@@ -38,39 +71,74 @@ class PointingNode:
         self.fixed_ground = level_camera_to_ground(
             float(rospy.get_param("~camera_height", 1.0)),
             math.radians(float(rospy.get_param("~camera_pitch_deg", 0.0))))
-        self.tf_timeout = rospy.Duration(float(rospy.get_param("~tf_timeout", 0.05)))
+        self.tf_timeout = float(rospy.get_param("~tf_timeout", 0.05))
+        self.max_age = float(rospy.get_param("~max_age", 0.25))
+        if not (self.max_age > 0 and self.tf_timeout >= 0):
+            raise ValueError("~max_age must be positive and ~tf_timeout not negative")
         if self.ground == "tf":
             self.tf_buffer = tf2_ros.Buffer()
             self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
 
         # Everything a callback touches exists before the first subscriber does.
         self.health = FrameHealth("pointing_node")
+        self.frames = LatestOnly()
         self.last_synced = None
+        self.last_arrival = {}
+        self.newest_stamp = {}
+        self.last_now = rospy.get_rostime()
         self.gesture_pub = rospy.Publisher("pointing", PointingGesture, queue_size=10)
         self.marker_pub = rospy.Publisher("~markers", MarkerArray, queue_size=2)
         self.cluster_pub = rospy.Publisher("~clusters", PointCloud2, queue_size=2)
+        self.worker = threading.Thread(target=self.work, name="pointing", daemon=True)
+        self.worker.start()
 
         queue = int(rospy.get_param("~sync_queue_size", 10))
         self.slop = float(rospy.get_param("~sync_slop", 0.05))
         types = (Image, CameraInfo, Image, DetectionArray)
         # Images get a buffer for a whole 640x480 frame (rospy's default is 64 KiB).
-        self.subscribers = [message_filters.Subscriber(t, k, queue_size=queue,
-                                                       buff_size=2 ** 24)
-                            for t, k in zip(INPUTS, types)]
-        self.last_arrival = {}
-        for topic, sub in zip(INPUTS, self.subscribers):
-            sub.registerCallback(self._note_arrival, topic)
-        self.sync = message_filters.ApproximateTimeSynchronizer(self.subscribers, queue, self.slop)
-        self.sync.registerCallback(self.on_frame)
-        self.watchdog = rospy.Timer(rospy.Duration(2.0), self._check_sync)
+        self.inputs = [StampGate(topic, kind, self.admit, queue,
+                                 2 ** 24 if kind is Image else 65536)
+                       for topic, kind in zip(INPUTS, types)]
+        self.sync = message_filters.ApproximateTimeSynchronizer(self.inputs, queue, self.slop)
+        self.sync.registerCallback(self.on_synced)
+        # reset: the timer survives ROS time going back (a bag looping, a sim reset).
+        self.watchdog = rospy.Timer(rospy.Duration(2.0), self._check_sync, reset=True)
         rospy.on_shutdown(self.shutdown)
         rospy.loginfo("pointing_node: %s, hand %s, ground %s (%s); waiting for %s",
                       self.options.keypoints.method, self.options.hand_selection, self.ground,
                       self.ground_frame, ", ".join(rospy.resolve_name(t) for t in INPUTS))
 
     # --- input health -------------------------------------------------------------
-    def _note_arrival(self, msg, topic):
-        self.last_arrival[topic] = (rospy.get_rostime(), msg.header.stamp)
+    def admit(self, topic, msg) -> bool:
+        """Notes the arrival; restarts the synchronizer when time or a topic's stamps
+        went back; refuses messages stamped in the future."""
+        now = rospy.get_rostime()
+        stamp = msg.header.stamp
+        self.last_arrival[topic] = (now, stamp)
+        if now < self.last_now:
+            self.restart_sync("ROS time moved back %.1f s" % (self.last_now - now).to_sec())
+        self.last_now = now
+        newest = self.newest_stamp.get(topic)
+        if newest is not None and (newest - stamp).to_sec() > 0.5:
+            self.restart_sync("stamps on %s went back %.1f s"
+                              % (rospy.resolve_name(topic), (newest - stamp).to_sec()))
+        if not now.is_zero() and (stamp - now).to_sec() > MAX_FUTURE:
+            self.log.warn("ignored messages on %s stamped in the future (this one %.1f s)"
+                          % (rospy.resolve_name(topic), (stamp - now).to_sec()))
+            self.health.dropped_frame("a message stamped %.1f s in the future"
+                                      % (stamp - now).to_sec())
+            return False
+        self.newest_stamp[topic] = stamp
+        return True
+
+    def restart_sync(self, why: str) -> None:
+        """Drops what the synchronizer holds: held messages newer than every new one
+        would otherwise push each new one out of its queues until time caught up."""
+        self.log.warn("%s: synchronizer restarted" % why)
+        with self.sync.lock:
+            for held in self.sync.queues:
+                held.clear()
+        self.newest_stamp.clear()
 
     def _check_sync(self, _event):
         now = rospy.get_rostime()
@@ -88,13 +156,37 @@ class PointingNode:
             self.log.warn("no messages on %s" % ", ".join(missing))
 
     # --- frames -------------------------------------------------------------------
-    def on_frame(self, rgb, info, depth, detections):
-        # An exception escaping here would wedge the synchronizer for good.
+    def on_synced(self, *frame):
         self.last_synced = rospy.get_rostime()
+        if self.frames.put(frame):
+            self.health.dropped_frame("a newer frame came before this one was processed "
+                                      "(the CPU is busy)")
+
+    def work(self):
+        while not rospy.is_shutdown() and not self.frames.closed:
+            frame = self.frames.take(0.2)
+            if frame is not None:
+                self.on_frame(*frame)
+
+    def age(self, stamp) -> float:
+        """Seconds from `stamp` to now; 0 while the clock (sim time) has not started."""
+        now = rospy.get_rostime()
+        return 0.0 if now.is_zero() or stamp.is_zero() else (now - stamp).to_sec()
+
+    def check_fresh(self, stamp, when: str) -> None:
+        age = self.age(stamp)
+        if age > self.max_age:
+            raise StaleFrame("frame %.2f s old %s (max_age %.2f s)" % (age, when, self.max_age))
+
+    def on_frame(self, rgb, info, depth, detections):
+        # Nothing may escape: the worker thread serves every later frame.
         start = time.perf_counter()
         try:
             self.process(rgb, info, depth, detections)
             self.health.processed_frame(time.perf_counter() - start)
+        except StaleFrame as why:
+            self.log.warn("dropped stale frames: %s" % why)
+            self.health.dropped_frame(str(why))
         except InputError as why:
             self.log.error("frame dropped: %s" % why)
             self.health.dropped_frame(str(why))
@@ -105,8 +197,15 @@ class PointingNode:
     def camera_to_ground(self, frame_id, stamp):
         if self.ground == "fixed":
             return self.fixed_ground
+        # Wait for tf no longer than the frame has left before it goes stale, polling
+        # finely (tf2_ros's own wait sleeps in 50 ms steps, more than a 30 Hz frame).
+        wait = max(0.0, min(self.tf_timeout, self.max_age - self.age(stamp)))
+        deadline = time.monotonic() + wait
+        while (not self.tf_buffer.can_transform(self.ground_frame, frame_id, stamp)
+               and time.monotonic() < deadline and not rospy.is_shutdown()):
+            time.sleep(0.002)
         try:
-            t = self.tf_buffer.lookup_transform(self.ground_frame, frame_id, stamp, self.tf_timeout)
+            t = self.tf_buffer.lookup_transform(self.ground_frame, frame_id, stamp)
         except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
                 tf2_ros.ExtrapolationException, tf2_ros.TransformException) as why:
             raise InputError("no transform %s -> %s at %.3f: %s"
@@ -114,6 +213,7 @@ class PointingNode:
         return transform_from_msg(t.transform)
 
     def process(self, rgb, info, depth_msg, detections_msg):
+        self.check_fresh(rgb.header.stamp, "when its turn came")
         camera = camera_from_msg(info)
         if rgb.width == 0 or rgb.height == 0:
             raise InputError("RGB image is empty")
@@ -136,6 +236,7 @@ class PointingNode:
         problems += result.problems
         if problems:
             self.log.warn("; ".join(problems))
+        self.check_fresh(rgb.header.stamp, "when its gestures were ready")
 
         header = rgb.header
         header.frame_id = frame_id
@@ -154,8 +255,9 @@ class PointingNode:
 
     def shutdown(self):
         self.watchdog.shutdown()
-        for sub in self.subscribers:
-            sub.unregister()
+        for gate in self.inputs:
+            gate.unregister()
+        self.frames.close()
 
 
 def main():

@@ -81,7 +81,7 @@ class SimCameraNode:
             self.thread.start()
         else:
             self.start = rospy.get_time()
-            self.timer = rospy.Timer(rospy.Duration(self.period), self.tick)
+            self.timer = rospy.Timer(rospy.Duration(self.period), self.tick, reset=True)
             rospy.on_shutdown(self.timer.shutdown)
         rospy.loginfo("sim_camera_node: scenario %s, %d person(s), people in %s",
                       os.path.abspath(path), len(self.scenario.actors), self.world_frame)

@@ -42,7 +42,7 @@ class SimRobotNode:
         identity.transform.rotation.w = 1.0
         self.static_tf.sendTransform(identity)  # a perfect localisation: map == odom
         self.odom_pub = rospy.Publisher("odom", Odometry, queue_size=10)
-        self.timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self.publish_pose)
+        self.timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self.publish_pose, reset=True)
         self.server = actionlib.SimpleActionServer("move_base", MoveBaseAction, self.execute,
                                                    auto_start=False)
         self.server.start()
@@ -80,7 +80,7 @@ class SimRobotNode:
             return
         rospy.loginfo("sim_robot_node: driving to (%.2f, %.2f), yaw %.0f deg", gx, gy,
                       math.degrees(gyaw))
-        rate = rospy.Rate(self.rate)
+        rate = rospy.Rate(self.rate, reset=True)
         start = rospy.Time.now()
         moving_from = start + rospy.Duration(self.start_delay)
         while not rospy.is_shutdown():
