@@ -28,7 +28,8 @@ ground_frame: base_footprint
 camera_height: 1.0          # metres, ground: fixed only
 camera_pitch_deg: 0.0       # downward tilt, ground: fixed only
 max_range: 10.0             # metres from the ground frame's origin
-tf_timeout: 0.05            # seconds to wait for the camera's transform
+tf_timeout: 0.05            # seconds to wait for the camera's transform (never past max_age)
+max_age: 0.25               # seconds: frames older than this, waiting or done, are dropped
 
 # Time synchronisation of RGB, camera_info, depth and detections
 sync_slop: 0.05             # seconds

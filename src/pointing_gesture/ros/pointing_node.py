@@ -118,6 +118,10 @@ class PointingNode:
         if now < self.last_now:
             self.restart_sync("ROS time moved back %.1f s" % (self.last_now - now).to_sec())
         self.last_now = now
+        if stamp.is_zero():
+            self.log.warn("ignored unstamped messages on %s" % rospy.resolve_name(topic))
+            self.health.dropped_frame("a message with no stamp")
+            return False
         newest = self.newest_stamp.get(topic)
         if newest is not None and (newest - stamp).to_sec() > 0.5:
             self.restart_sync("stamps on %s went back %.1f s"
