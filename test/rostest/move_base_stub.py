@@ -16,12 +16,18 @@ class MoveBaseStub:
         self.server = actionlib.SimpleActionServer("move_base", MoveBaseAction, self.execute,
                                                    auto_start=False)
         self.server.start()
+        # actionlib's status timer dies when ROS time goes back (the real move_base, in
+        # C++, lives on): give it one that survives, as the stand-in must.
+        inner = self.server.action_server
+        inner.status_timer.shutdown()
+        inner.status_timer = rospy.Timer(rospy.Duration(1.0 / inner.status_frequency),
+                                         inner.publish_status_async, reset=True)
 
     def execute(self, goal):
         mode = rospy.get_param("~mode", "succeed")
         self.received.publish(goal.target_pose)
         self.events.publish(String("goal"))
-        rate = rospy.Rate(50)
+        rate = rospy.Rate(50, reset=True)
         end = rospy.Time.now() + rospy.Duration(float(rospy.get_param("~duration", 0.2)))
         while not rospy.is_shutdown():
             if self.server.is_preempt_requested():

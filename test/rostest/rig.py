@@ -80,7 +80,8 @@ class Rig:
                          queue_size=200)
         rospy.Subscriber("move_base/received", PoseStamped, self._keep(self.goals, stamp=True))
         rospy.Subscriber("/rosout", Log, self._keep(self.logs), queue_size=200)
-        rospy.Subscriber("/diagnostics", DiagnosticArray, self._keep(self.diagnostics))
+        rospy.Subscriber("/diagnostics", DiagnosticArray,
+                         self._keep(self.diagnostics, stamp=True))
         rospy.Subscriber("behaviour_node/state", String,
                          self._keep(self.states, stamp=True, field="data"))
         self.streaming = threading.Event()
@@ -90,7 +91,7 @@ class Rig:
         self.server = None
         self.stopped = False
         for target in (self._stream, self._tf):
-            threading.Thread(target=target, daemon=True).start()
+            threading.Thread(target=self._until_shutdown, args=(target,), daemon=True).start()
 
     def _keep(self, store, stamp=False, field=None):
         def keep(msg):
@@ -100,6 +101,12 @@ class Rig:
         return keep
 
     # --- sources ------------------------------------------------------------------
+    def _until_shutdown(self, loop):
+        try:
+            loop()
+        except rospy.ROSException:   # publishing while rospy shuts down
+            pass
+
     def _stream(self):
         while not rospy.is_shutdown() and not self.stopped:
             start = time.monotonic()
@@ -173,11 +180,17 @@ class Rig:
     def frames_dropped(self, node="pointing_node"):
         """The node's total of dropped frames on /diagnostics (latest report)."""
         with self.lock:
-            for array in reversed(self.diagnostics):
+            for _, array in reversed(self.diagnostics):
                 for status in array.status:
                     if status.name.endswith("%s: frames" % node):
                         return int({v.key: v.value for v in status.values}["frames dropped"])
         return None
+
+    def reported_since(self, node, t):
+        """Whether `node` published on /diagnostics at or after ROS time `t`."""
+        with self.lock:
+            return any(arrived >= t and any(s.name.startswith(node + ":") for s in a.status)
+                       for arrived, a in self.diagnostics)
 
     def wait_until(self, condition, timeout):
         deadline = time.monotonic() + timeout

@@ -32,6 +32,27 @@ OUTCOMES = {GoalStatus.SUCCEEDED: SUCCEEDED, GoalStatus.ABORTED: ABORTED,
             GoalStatus.RECALLED: CANCELLED, GoalStatus.LOST: ABORTED}
 
 
+def keep_goal_ids_increasing(client: actionlib.SimpleActionClient) -> None:
+    """Stamps each goal ID after the last one, even when ROS time went back.
+
+    A SimpleActionServer (move_base's included, C++ and Python) cancels any goal
+    stamped before the goal it last ran, so after a bag loop or a simulator reset
+    every new goal would be cancelled on arrival until time caught up. actionlib
+    offers no way to pass a goal ID, hence the wrapper around its generator."""
+    manager = client.action_client.manager
+    generate = manager._generate_id
+    last = [rospy.Time(0)]
+
+    def generate_after_last():
+        goal_id = generate()
+        if goal_id.stamp <= last[0]:
+            goal_id.stamp = last[0] + rospy.Duration(0, 1000)
+        last[0] = goal_id.stamp
+        return goal_id
+
+    manager._generate_id = generate_after_last
+
+
 def yaw_quaternion(yaw: float) -> Quaternion:
     return Quaternion(0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
 
@@ -67,6 +88,7 @@ class BehaviourNode:
         self.state_pub = rospy.Publisher("~state", String, queue_size=1, latch=True)
         self.goal_pub = rospy.Publisher("~goal", MarkerArray, queue_size=1, latch=True)
         self.client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
+        keep_goal_ids_increasing(self.client)
         self.action_name = rospy.resolve_name("move_base")
         self.updater = diagnostic_updater.Updater()
         self.updater.setHardwareID("move_base")
