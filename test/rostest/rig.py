@@ -8,8 +8,10 @@ import subprocess
 import sys
 import threading
 import time
+from xmlrpc.client import ServerProxy
 
 import numpy as np
+import rosgraph
 import rospy
 import tf2_ros
 from cv_bridge import CvBridge
@@ -211,3 +213,24 @@ def finite(gesture):
               gesture.face.x, gesture.face.y, gesture.face.z,
               gesture.hand.x, gesture.hand.y, gesture.hand.z]
     return bool(np.all(np.isfinite(values)))
+
+
+def node_pid(name, timeout=30.0):
+    """The process id of node `name`, waiting for it to register."""
+    deadline = time.monotonic() + timeout
+    while True:
+        try:
+            uri = rosgraph.Master(rospy.get_name()).lookupNode(name)
+            return ServerProxy(uri).getPid(rospy.get_name())[2]
+        except rosgraph.MasterError:
+            if time.monotonic() > deadline:
+                raise
+            time.sleep(0.2)
+
+
+def rss_mb(pid):
+    with open("/proc/%d/status" % pid) as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return float(line.split()[1]) / 1024.0
+    raise ValueError("no VmRSS for process %d" % pid)

@@ -3,21 +3,18 @@
 (camera dropout, tf loss, move_base absent then appearing, move_base dying mid-goal,
 a garbage burst, three people at 60 Hz). Each test stands alone: it sets up what it
 needs (the server, a rest past the cooldown) itself."""
-import math
 import os
 import random
 import time
 import unittest
-from xmlrpc.client import ServerProxy
 
 import numpy as np
-import rosgraph
 import rosnode
 import rospy
 import rostest
 from sensor_msgs.msg import Image
 
-from rig import OPTICAL, FrameMessages, Rig, finite, scene
+from rig import OPTICAL, FrameMessages, Rig, finite, node_pid, rss_mb, scene
 
 MAX_AGE = 0.25     # pointing_node's default
 COOLDOWN = 3.0     # behaviour_node's default
@@ -171,7 +168,7 @@ class FaultTest(unittest.TestCase):
         rig.frames = FrameMessages(scene(people=3))
         try:
             time.sleep(1.0)
-            pid = pointing_node_pid()
+            pid = node_pid("/pointing_node")
             rss_before = rss_mb(pid)
             dropped_before = rig.frames_dropped()
             start = rospy.get_rostime()
@@ -209,19 +206,6 @@ class FaultTest(unittest.TestCase):
         print("load: %d frames sent, %d answered, %d counted dropped, latency p95 %.1f ms, "
               "RSS +%.1f MB" % (sent, len(by_frame), dropped, 1000 * p95, rss_after - rss_before))
         self.assertGreaterEqual(len(by_frame) + dropped, 0.98 * sent)
-
-
-def pointing_node_pid():
-    uri = rosgraph.Master("/test_faults").lookupNode("/pointing_node")
-    return ServerProxy(uri).getPid("/test_faults")[2]
-
-
-def rss_mb(pid):
-    with open("/proc/%d/status" % pid) as f:
-        for line in f:
-            if line.startswith("VmRSS:"):
-                return float(line.split()[1]) / 1024.0
-    return math.nan
 
 
 if __name__ == "__main__":

@@ -141,3 +141,26 @@ def test_scenario_file_errors():
     assert s.actors[0].at(0.5).target is None
     assert s.actors[0].at(1.5).target == (1, 1)
     assert s.actors[0].at(99.0).target == (1, 1)  # the last phase holds
+
+
+def test_random_pools_stay_bounded_over_many_generators():
+    """One generator per trial (as scripts/evaluate runs them): memory stays flat."""
+    import gc
+    import tracemalloc
+
+    from pointing_gesture.sim.sensor import _RandomPool
+
+    depth = np.full((480, 640), 2.0, np.float32)
+    noise = DepthNoise()
+    noise.apply(depth, np.random.default_rng(0))
+    gc.collect()
+    tracemalloc.start()
+    base, _ = tracemalloc.get_traced_memory()
+    for seed in range(40):
+        noise.apply(depth, np.random.default_rng(seed))
+    gc.collect()
+    grown = tracemalloc.get_traced_memory()[0] - base
+    tracemalloc.stop()
+    assert len(_RandomPool._pools) <= _RandomPool.KEEP
+    # 40 unbounded pools would keep ~390 MB; a bounded set keeps at most KEEP of ~10 MB.
+    assert grown < (_RandomPool.KEEP + 1) * 10e6, grown

@@ -5,6 +5,7 @@ head or fist, jittered, sometimes missed)."""
 from __future__ import annotations
 
 import dataclasses
+from collections import OrderedDict
 from dataclasses import dataclass
 from typing import List, Optional
 
@@ -77,9 +78,12 @@ class DepthNoise:
 
 class _RandomPool:
     """Pre-drawn random numbers, read from a random offset each call: drawing a fresh
-    640x480 field each frame costs more than the rest of the sensor model."""
+    640x480 field each frame costs more than the rest of the sensor model. Pools are
+    kept for the few generators used last (one per simulated camera), so an
+    experiment with a generator per trial keeps memory flat (each pool is ~10 MB)."""
 
-    _pools = {}
+    KEEP = 3
+    _pools: "OrderedDict[int, _RandomPool]" = OrderedDict()
 
     def __init__(self, rng: np.random.Generator, size: int):
         self.rng = rng
@@ -91,6 +95,9 @@ class _RandomPool:
         pool = cls._pools.get(id(rng))
         if pool is None or pool.rng is not rng or pool.normals.size < 4 * size:
             pool = cls._pools[id(rng)] = cls(rng, size)
+        cls._pools.move_to_end(id(rng))
+        while len(cls._pools) > cls.KEEP:
+            cls._pools.popitem(last=False)
         return pool
 
     def _take(self, values: np.ndarray, n: int) -> np.ndarray:
