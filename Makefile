@@ -1,12 +1,19 @@
 # Two commands do everything: `make demo` and `make test`. Both set up what they
-# need first (Debian packages, .venv, the catkin workspace .ws) and are idempotent.
+# need first (Debian packages, .venv, the catkin workspace build/ws) and are idempotent.
 SHELL := /bin/bash
 .SHELLFLAGS := -eo pipefail -c
 .DEFAULT_GOAL := demo
 
 ROOT := $(CURDIR)
 VENV := $(ROOT)/.venv
-WS := $(ROOT)/.ws
+# The catkin workspace's build and devel spaces live under build/ws (rosrun's search
+# of the package skips <package>/build). Its source space, one link to this checkout,
+# lives outside it: a link inside would loop rosrun's `find -L` back into the package
+# and have it find each node nine times.
+WS := $(ROOT)/build/ws
+SRC_SPACE := $(HOME)/.cache/pointing_gesture/$(shell printf %s "$(ROOT)" | md5sum | cut -c1-12)/src
+CATKIN_MAKE := catkin_make --source $(SRC_SPACE) --build $(WS)/build \
+  -DCATKIN_DEVEL_PREFIX=$(WS)/devel
 PY := $(VENV)/bin/python3
 # Nodes started by rosrun/roslaunch/rostest run `#!/usr/bin/env python3`: the venv's.
 export PATH := $(VENV)/bin:$(PATH)
@@ -23,7 +30,7 @@ BENCH_VENV := $(ROOT)/.bench-venv
 
 SOURCES := $(shell git ls-files 2>/dev/null | grep -E '^(CMakeLists.txt|package.xml|setup.py|msg/|srv/|scripts/|src/)')
 
-.PHONY: setup system venv workspace models demo test unit rostest lint bench clean
+.PHONY: setup system venv workspace models demo test unit integration rostest lint bench clean
 
 setup: system venv workspace models
 
@@ -38,13 +45,15 @@ $(VENV)/.installed: requirements.txt constraints.txt
 venv: system $(VENV)/.installed
 
 $(WS)/.built: $(VENV)/.installed $(SOURCES)
-	mkdir -p $(WS)/src
-	ln -sfn $(ROOT) $(WS)/src/pointing_gesture
-	cd $(WS) && catkin_make -DPYTHON_EXECUTABLE=$(PY) -DCATKIN_ENABLE_TESTING=ON \
+	mkdir -p $(WS) $(SRC_SPACE)
+	ln -sfn $(ROOT) $(SRC_SPACE)/pointing_gesture
+	cd $(WS) && $(CATKIN_MAKE) -DPYTHON_EXECUTABLE=$(PY) -DCATKIN_ENABLE_TESTING=ON \
 	  -DCMAKE_BUILD_TYPE=Release > $(WS)/build.log 2>&1 || { tail -40 $(WS)/build.log; exit 1; }
 	touch $@
 
+# The link is made again each time, in case the cache was cleared.
 workspace: venv $(WS)/.built
+	@mkdir -p $(SRC_SPACE) && ln -sfn $(ROOT) $(SRC_SPACE)/pointing_gesture
 
 $(TOOLS_VENV)/.installed: tools/requirements-convert.txt
 	[ -x $(TOOLS_VENV)/bin/python ] || $(TOOLS_PYTHON) -m venv $(TOOLS_VENV)
@@ -71,19 +80,25 @@ lint: venv
 	  --backport dataclasses src scripts test bench
 	@echo "vermin: code is Python 3.8 compatible"
 
-unit: setup
-	$(ROSENV) $(PY) -m pytest -q test/unit test/integration
+# The pure-Python core and the nodes' libraries: no models needed (the tests of the
+# real detector skip without them; `make test` converts them first).
+unit: venv workspace
+	$(ROSENV) $(PY) -m pytest -q test/unit
+
+# Whole programs: rosrun of every node, the rviz picture of the running demo.
+integration: setup
+	$(ROSENV) $(PY) -m pytest -q test/integration
 
 rostest: setup
 	rm -rf $(WS)/build/test_results
 	$(ROSENV) $(PY) scripts/sim_to_bag --duration 12 /tmp/pointing_gesture_replay.bag
-	$(ROSENV) cd $(WS) && catkin_make run_tests > $(WS)/run_tests.log 2>&1 \
+	$(ROSENV) cd $(WS) && $(CATKIN_MAKE) run_tests > $(WS)/run_tests.log 2>&1 \
 	  || { tail -60 $(WS)/run_tests.log; exit 1; }
 	grep -E '^\[ROSTEST\]|SUMMARY|RESULT|FAILURE|ERROR' $(WS)/run_tests.log || true
 	catkin_test_results --verbose $(WS)/build/test_results
 
 # Fails when any unit test, rostest or the 3.8 check fails.
-test: lint unit rostest
+test: lint models unit integration rostest
 
 $(BENCH_VENV)/.installed: tools/requirements-bench.txt
 	[ -x $(BENCH_VENV)/bin/python ] || /usr/bin/python3 -m venv --system-site-packages $(BENCH_VENV)
@@ -98,4 +113,4 @@ bench: setup $(BENCH_VENV)/.installed
 	$(ROSENV) $(PY) bench/bench_system.py
 
 clean:
-	rm -rf $(WS) $(VENV) $(TOOLS_VENV) $(MODELS) $(BENCH_VENV)
+	rm -rf $(ROOT)/build $(dir $(SRC_SPACE)) $(VENV) $(TOOLS_VENV) $(MODELS) $(BENCH_VENV)

@@ -207,13 +207,20 @@ class PointingNodeTest(unittest.TestCase):
         statuses = []
         sub = rospy.Subscriber("/diagnostics", DiagnosticArray,
                                lambda m: statuses.extend(m.status))
+
+        def truncated_depth(s):
+            m = self.frame(s)
+            m["depth"].data = m["depth"].data[:1000]
+            return m
+
+        self.collect(truncated_depth, count=3, wait=0.3)   # dropped, and counted
         self.collect(self.frame, count=15, wait=1.5)
         sub.unregister()
         ours = [s for s in statuses if s.name.endswith("pointing_node: frames")]
         self.assertTrue(ours, [s.name for s in statuses])
         values = {v.key: v.value for v in ours[-1].values}
         self.assertGreater(int(values["frames processed"]), 10)
-        self.assertGreater(int(values["frames dropped"]), 0)  # the malformed ones of test 4
+        self.assertGreater(int(values["frames dropped"]), 0)  # the truncated ones above
         self.assertIn(ours[-1].level, (DiagnosticStatus.OK, DiagnosticStatus.WARN))
 
 
