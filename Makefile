@@ -79,6 +79,8 @@ lint: venv
 	$(VENV)/bin/vermin -q -t=3.8- --no-tips --violations --eval-annotations \
 	  --backport dataclasses src scripts test bench
 	@echo "vermin: code is Python 3.8 compatible"
+	$(VENV)/bin/ruff check --quiet src test bench tools scripts/*
+	@echo "ruff: no findings"
 
 # The pure-Python core and the nodes' libraries: no models needed (the tests of the
 # real detector skip without them; `make test` converts them first).

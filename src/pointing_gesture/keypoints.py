@@ -47,7 +47,8 @@ class DepthImage:
                 % (encoding, ", ".join(sorted(DEPTH_SCALES))))
         data = np.asarray(data)
         if data.ndim != 2 or data.size == 0:
-            raise ValueError("depth image must be a non-empty single-channel 2-D array, got shape %s"
+            raise ValueError("depth image must be a non-empty single-channel 2-D array, "
+                             "got shape %s"
                              % (data.shape,))
         return cls(data, DEPTH_SCALES[encoding])
 

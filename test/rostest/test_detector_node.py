@@ -49,7 +49,7 @@ class DetectorNodeTest(unittest.TestCase):
         with self.lock:
             del self.arrays[:]
         stamps = []
-        for i in range(count):
+        for _ in range(count):
             msg = self.bridge.cv2_to_imgmsg(image, encoding)
             msg.header.stamp = rospy.Time.now() - rospy.Duration(age)
             msg.header.frame_id = "camera_color_optical_frame"

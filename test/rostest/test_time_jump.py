@@ -100,7 +100,7 @@ class TimeJumpTest(unittest.TestCase):
         # The other nodes' timers too: /diagnostics from each after the jump.
         later = jumped + rospy.Duration(1.5)
         for node in ("pointing_node", "detector_node", "behaviour_node"):
-            self.assertTrue(rig.wait_until(lambda: rig.reported_since(node, later), 3.0), node)
+            self.assertTrue(rig.wait_until(lambda n=node: rig.reported_since(n, later), 3.0), node)
         # The detector answers images stamped after the jump.
         after = [m for _, m in self.detector_out if m.header.stamp >= jumped]
         self.assertGreater(len(after), 10, "detector_node silent after the jump")

@@ -30,7 +30,8 @@ def test_target_of_a_pointing_person(camera, method):
     target = np.array([1.6, -0.7, 0.0])
     face, hand = pointing_pose([2.5, 0.2, 1.55], target)
     depth, dets = frame(camera, [(face, [hand], 1)], to_ground)
-    estimator = GestureEstimator(PointingOptions(keypoints=KeypointOptions(outlier_rejection=method)))
+    options = PointingOptions(keypoints=KeypointOptions(outlier_rejection=method))
+    estimator = GestureEstimator(options)
     result = estimator.estimate(depth, camera, dets, to_ground)
     assert len(result.gestures) == 1
     g = result.gestures[0]

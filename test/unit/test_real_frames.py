@@ -47,7 +47,8 @@ def gestures(frames, camera, method, statistic, selection="topmost"):
 
 def test_fixture_covers_every_pointing_rest_and_chest_frame(frames):
     labels = json.load(open(os.path.join(DATA, "labels.json")))["frames"]
-    wanted = {n for n, l in labels.items() if l["state"] in ("pointing", "rest", "hands_at_chest")}
+    wanted = {n for n, label in labels.items()
+              if label["state"] in ("pointing", "rest", "hands_at_chest")}
     assert {f.name for f in frames} == wanted
     assert len(wanted) == 32
 

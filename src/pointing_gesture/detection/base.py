@@ -123,4 +123,4 @@ def onnx_session(path: str, threads: int = 2):
     try:
         return ort.InferenceSession(path, options, providers=["CPUExecutionProvider"])
     except Exception as why:  # onnxruntime raises its own types for a bad file
-        raise ModelError("%s is not a usable ONNX model: %s" % (path, why))
+        raise ModelError("%s is not a usable ONNX model: %s" % (path, why)) from why

@@ -137,7 +137,7 @@ class MediapipeDetector(Detector):
                 manifest = json.load(f)["models"]
         except (OSError, ValueError, KeyError) as why:
             raise ModelError("no model manifest at %s (run `make models`): %s"
-                             % (manifest_path, why))
+                             % (manifest_path, why)) from why
         specs = {"face_detection_full_range_sparse": FACE_FULL_RANGE,
                  "face_detection_short_range": FACE_SHORT_RANGE,
                  "palm_detection_lite": PALM, "palm_detection_full": PALM}

@@ -43,14 +43,14 @@ def depth_from_msg(msg) -> DepthImage:
     try:
         return DepthImage.from_array(data.astype(dtype.newbyteorder("=")), msg.encoding)
     except (UnsupportedEncoding, ValueError) as why:
-        raise InputError(str(why))
+        raise InputError(str(why)) from why
 
 
 def camera_from_msg(msg) -> PinholeCamera:
     try:
         return PinholeCamera.from_matrices(msg.K, msg.P, msg.width, msg.height)
     except InvalidCamera as why:
-        raise InputError("camera_info unusable: %s" % why)
+        raise InputError("camera_info unusable: %s" % why) from why
 
 
 def detections_from_msg(msg) -> Tuple[List[Detection], List[str]]:

@@ -17,5 +17,5 @@ def run(name: str, make: Callable[[], object],
         make()
     except fatal as why:
         rospy.logfatal("%s: %s: %s" % (name, reason, why))
-        raise SystemExit(2)
+        raise SystemExit(2) from None
     rospy.spin()

@@ -213,7 +213,7 @@ class PointingNode:
         except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
                 tf2_ros.ExtrapolationException, tf2_ros.TransformException) as why:
             raise InputError("no transform %s -> %s at %.3f: %s"
-                             % (frame_id, self.ground_frame, stamp.to_sec(), why))
+                             % (frame_id, self.ground_frame, stamp.to_sec(), why)) from why
         return transform_from_msg(t.transform)
 
     def process(self, rgb, info, depth_msg, detections_msg):

@@ -21,7 +21,8 @@ def package_path() -> str:
 
 def free_display() -> int:
     for n in range(90, 200):
-        if not os.path.exists("/tmp/.X11-unix/X%d" % n) and not os.path.exists("/tmp/.X%d-lock" % n):
+        if not (os.path.exists("/tmp/.X11-unix/X%d" % n)
+                or os.path.exists("/tmp/.X%d-lock" % n)):
             return n
     raise RuntimeError("no free X display number")
 

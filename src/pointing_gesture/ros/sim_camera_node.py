@@ -125,4 +125,5 @@ class SimCameraNode:
 
 
 def main():
-    run("sim_camera_node", SimCameraNode, (OSError, ValueError, TypeError, KeyError), "cannot load the scenario")
+    run("sim_camera_node", SimCameraNode, (OSError, ValueError, TypeError, KeyError),
+        "cannot load the scenario")

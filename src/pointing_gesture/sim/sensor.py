@@ -52,7 +52,8 @@ class DepthNoise:
     def missing_probability(self, z: np.ndarray) -> np.ndarray:
         rise = np.clip((z - np.float32(self.rated_range))
                        / np.float32(self.max_range - self.rated_range), 0.0, 1.0)
-        p = np.float32(self.missing_base) + np.float32(self.missing_at_max - self.missing_base) * rise
+        p = (np.float32(self.missing_base)
+             + np.float32(self.missing_at_max - self.missing_base) * rise)
         return np.where(z >= self.max_range, np.float32(1.0), p)
 
     def apply(self, depth: np.ndarray, rng: np.random.Generator) -> np.ndarray:
