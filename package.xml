@@ -26,9 +26,7 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>message_filters</exec_depend>
   <exec_depend>cv_bridge</exec_depend>
-  <exec_depend>image_geometry</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
-  <exec_depend>tf2_geometry_msgs</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>actionlib</exec_depend>
   <exec_depend>actionlib_msgs</exec_depend>
@@ -39,7 +37,8 @@
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rospkg</exec_depend>
-  <exec_depend>rviz</exec_depend>
+  <!-- rviz is optional (rviz:=true in the launch files): a robot without a display
+       installs without it; install ros-noetic-rviz where you watch. -->
   <exec_depend>tf2_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-numpy</exec_depend>
