@@ -49,6 +49,15 @@ install(DIRECTORY launch config rviz
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 )
 
+# The detector's converted models (`make models`), where detector_node looks for them
+# (<package>/.models); without them it says how to make them.
+install(DIRECTORY .models/
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/.models
+  OPTIONAL
+  FILES_MATCHING PATTERN "*.onnx" PATTERN "manifest.json"
+  PATTERN "wheel" EXCLUDE
+)
+
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
