@@ -1,8 +1,7 @@
 """A detector and the tracker bank together: what the detector node runs per frame."""
 from __future__ import annotations
 
-import dataclasses
-from typing import Any, Dict, List, Optional
+from typing import List, Optional
 
 import numpy as np
 
@@ -16,19 +15,12 @@ BACKENDS = {"mediapipe": (MediapipeDetector, MediapipeOptions),
             "yolo": (YoloDetector, YoloOptions)}
 
 
-def make_detector(backend: str, settings: Dict[str, Any]) -> Detector:
-    """A backend from a flat settings dict (parameter names = option fields); settings
-    that belong to no option of the backend are ignored (tracker settings, say)."""
-    if backend not in BACKENDS:
-        raise ModelError("backend must be one of %s, not %r" % (sorted(BACKENDS), backend))
-    cls, options_cls = BACKENDS[backend]
-    fields = {f.name: f for f in dataclasses.fields(options_cls)}
-    values = {}
-    for name, value in settings.items():
-        if name in fields:
-            default = fields[name].default
-            values[name] = tuple(value) if isinstance(default, tuple) else type(default)(value)
-    return cls(options_cls(**values))
+def make_detector(options) -> Detector:
+    """The backend whose options class `options` is."""
+    for detector_cls, options_cls in BACKENDS.values():
+        if isinstance(options, options_cls):
+            return detector_cls(options)
+    raise ModelError("no detector backend takes %s" % type(options).__name__)
 
 
 class DetectionPipeline:
@@ -38,14 +30,12 @@ class DetectionPipeline:
         self.hints: List[Detection] = []
 
     @classmethod
-    def from_settings(cls, backend: str, settings: Dict[str, Any], track: bool = True
-                      ) -> "DetectionPipeline":
-        tracker = None
-        if track:
-            names = {f.name for f in dataclasses.fields(TrackerOptions)}
-            tracker = TrackerBank(TrackerOptions(**{k: v for k, v in settings.items()
-                                                    if k in names}))
-        return cls(make_detector(backend, settings), tracker)
+    def from_options(cls, detector_options, tracker_options: Optional[TrackerOptions] = None
+                     ) -> "DetectionPipeline":
+        """A pipeline of the backend `detector_options` are for, tracked unless
+        `tracker_options` is None."""
+        tracker = TrackerBank(tracker_options) if tracker_options is not None else None
+        return cls(make_detector(detector_options), tracker)
 
     def reset(self) -> None:
         """Forget every track and the detector's schedule (a new stream, time going

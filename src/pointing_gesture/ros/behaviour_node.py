@@ -25,7 +25,7 @@ from ..behaviour import (ABORTED, CANCELLED, NAVIGATING, PREEMPTED, REJECTED, SE
 from .conversions import transform_from_msg
 from .logging import ThrottledLog
 from .node import run
-from .params import fields_from_params
+from .params import ParamError, ParamReader
 
 OUTCOMES = {GoalStatus.SUCCEEDED: SUCCEEDED, GoalStatus.ABORTED: ABORTED,
             GoalStatus.PREEMPTED: PREEMPTED, GoalStatus.REJECTED: REJECTED,
@@ -64,17 +64,19 @@ class BehaviourNode:
     later is used from then on, and one that dies mid-goal is noticed."""
 
     def __init__(self):
-        window = WindowOptions(**fields_from_params(WindowOptions))
-        self.options = BehaviourOptions(window=window, **fields_from_params(BehaviourOptions))
+        reader = ParamReader()
+        self.options = reader.options(BehaviourOptions, window=reader.options(WindowOptions))
         self.behaviour = Behaviour(self.options)
         self.log = ThrottledLog("behaviour_node")
-        self.goal_frame = rospy.get_param("~goal_frame", "map")
-        self.robot_frame = rospy.get_param("~robot_frame", "base_footprint")
-        self.tf_timeout = rospy.Duration(float(rospy.get_param("~tf_timeout", 0.1)))
-        self.server_timeout = float(rospy.get_param("~server_timeout", 5.0))
-        self.server_lost_after = float(rospy.get_param("~server_lost_after", 2.0))
-        if not (self.server_timeout > 0 and self.server_lost_after > 0):
-            raise ValueError("~server_timeout and ~server_lost_after must be positive")
+        self.goal_frame = reader.get("goal_frame", "map")
+        self.robot_frame = reader.get("robot_frame", "base_footprint")
+        self.tf_timeout = rospy.Duration(reader.get("tf_timeout", 0.1))
+        self.server_timeout = reader.get("server_timeout", 5.0)
+        self.server_lost_after = reader.get("server_lost_after", 2.0)
+        for name in ("server_timeout", "server_lost_after"):
+            if not getattr(self, name) > 0:
+                raise ParamError(name, "must be positive, not %r" % getattr(self, name))
+        reader.warn_unused("behaviour_node")
         self.lock = threading.RLock()  # gestures, action callbacks and timers share state
 
         # Everything a callback touches exists before the first subscriber does.

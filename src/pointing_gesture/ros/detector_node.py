@@ -15,22 +15,18 @@ from sensor_msgs.msg import Image
 from pointing_gesture.msg import DetectionArray
 
 from ..detection.base import ModelError
-from ..detection.pipeline import DetectionPipeline
+from ..detection.pipeline import BACKENDS, DetectionPipeline
 from ..detections import FACE
 from ..latest import LatestOnly
+from ..tracking import TrackerOptions
 from .conversions import detections_to_msg
 from .health import FrameHealth
 from .logging import ThrottledLog
 from .node import run
+from .params import ParamError, ParamReader
 
 ENCODINGS = {"bgr8": None, "rgb8": cv2.COLOR_RGB2BGR, "bgra8": cv2.COLOR_BGRA2BGR,
              "rgba8": cv2.COLOR_RGBA2BGR, "mono8": cv2.COLOR_GRAY2BGR}
-SETTINGS = ("backend", "threads", "face_threads", "models_dir", "face_model", "palm_model",
-            "face_threshold", "palm_threshold", "nms_iou", "hand_scale", "tiles",
-            "tile_overlap", "face_crop", "reach_crop", "reach", "drop", "max_people",
-            "face_looks", "hand_looks", "model", "layout", "class_labels", "score_threshold",
-            "yolo_nms_iou", "pad_value", "iou_threshold", "min_hits", "max_misses",
-            "position_noise", "size_noise", "measurement_noise", "miss_score_decay")
 
 
 def default_models_dir() -> str:
@@ -61,16 +57,23 @@ class DetectorNode:
 
     def __init__(self):
         self.log = ThrottledLog("detector_node")
-        settings = {name: rospy.get_param("~" + name) for name in SETTINGS
-                    if rospy.has_param("~" + name)}
-        backend = settings.pop("backend", "mediapipe")
-        if not settings.get("models_dir"):
-            settings["models_dir"] = default_models_dir()
-        self.max_age = float(rospy.get_param("~max_age", 0.25))
+        reader = ParamReader()
+        backend = reader.choice("backend", "mediapipe", sorted(BACKENDS))
+        options_cls = BACKENDS[backend][1]
+        for _, other in BACKENDS.values():   # the other backends' options are known too
+            reader.accept(other)
+        extra = {}
+        if "models_dir" in reader.fields(options_cls) and not reader.get("models_dir", ""):
+            extra["models_dir"] = default_models_dir()
+        detector_options = reader.options(options_cls, **extra)
+        track = reader.get("track", True)
+        tracker_options = reader.options(TrackerOptions) if track else None
+        reader.accept(TrackerOptions)
+        self.max_age = reader.get("max_age", 0.25)
         if not self.max_age > 0:
-            raise ValueError("~max_age must be positive, not %r" % self.max_age)
-        self.pipeline = DetectionPipeline.from_settings(backend, settings,
-                                                        bool(rospy.get_param("~track", True)))
+            raise ParamError("max_age", "must be positive, not %r" % self.max_age)
+        reader.warn_unused("detector_node")
+        self.pipeline = DetectionPipeline.from_options(detector_options, tracker_options)
         self.bridge = CvBridge()
         self.health = FrameHealth("detector_node")
         self.frames = LatestOnly()

@@ -24,6 +24,7 @@ from cv_bridge import CvBridge
 from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import String
 
+from .params import ParamError, ParamReader
 from ..datasets import d435_camera
 from ..geometry import level_camera_to_ground
 from .conversions import camera_info_msg, transform_msg
@@ -48,26 +49,31 @@ def parse_playlist(value, available: List[str]) -> List[Tuple[str, float]]:
 
 class FramePlayerNode:
     def __init__(self):
-        self.folder = rospy.get_param("~folder")
+        reader = ParamReader()
+        self.folder = reader.get("folder", "")
+        if not self.folder:
+            raise ParamError("folder", "must be set (a folder of recorded frames)")
         names = sorted(os.path.splitext(n)[0] for n in os.listdir(
             os.path.join(self.folder, "color")) if n.endswith(".png"))
         if not names:
             raise ValueError("no colour frames in %s/color" % self.folder)
-        self.playlist = parse_playlist(rospy.get_param("~playlist", []), names)
+        self.playlist = parse_playlist(reader.get("playlist", []), names)
         self.sequence = names + names[-2:0:-1]  # forth and back: no jump at the loop
-        self.rate = float(rospy.get_param("~rate", 30.0))
+        self.rate = reader.get("rate", 30.0)
         if not self.rate > 0:
-            raise ValueError("~rate must be positive")
+            raise ParamError("rate", "must be positive, not %r" % self.rate)
+        self.wait_for = reader.get("wait_for", 0)
         labels_path = os.path.join(self.folder, "labels.json")
         self.labels: Dict[str, dict] = {}
         if os.path.isfile(labels_path):
             with open(labels_path) as f:
                 self.labels = json.load(f)["frames"]
         self.camera = d435_camera(self.folder)
-        self.frame_id = rospy.get_param("~camera_frame", "camera_color_optical_frame")
-        base_frame = rospy.get_param("~base_frame", "base_footprint")
-        mount = level_camera_to_ground(float(rospy.get_param("~camera_height", 1.0)),
-                                       math.radians(float(rospy.get_param("~pitch_deg", 0.0))))
+        self.frame_id = reader.get("camera_frame", "camera_color_optical_frame")
+        base_frame = reader.get("base_frame", "base_footprint")
+        mount = level_camera_to_ground(reader.get("camera_height", 1.0),
+                                       math.radians(reader.get("pitch_deg", 0.0)))
+        reader.warn_unused("frame_player_node")
         self.bridge = CvBridge()
         self.cache: Dict[str, Tuple[Image, Image]] = {}
         self.pubs = {"rgb": rospy.Publisher("rgb/image_rect_color", Image, queue_size=2),
@@ -125,7 +131,7 @@ class FramePlayerNode:
         # ~wait_for: start once that many nodes subscribe to the colour image (the
         # detector subscribes only after loading its models), so no frame is lost to
         # start-up.
-        wanted = int(rospy.get_param("~wait_for", 0))
+        wanted = self.wait_for
         while self.pubs["rgb"].get_num_connections() < wanted and not rospy.is_shutdown():
             rospy.loginfo_throttle(5.0, "frame_player_node: waiting for %d subscriber(s) to %s"
                                    % (wanted, self.pubs["rgb"].resolved_name))

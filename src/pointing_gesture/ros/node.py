@@ -6,6 +6,7 @@ from typing import Callable, Tuple, Type
 import rospy
 
 from ..threads import limit_library_threads
+from .params import ParamError
 
 
 def run(name: str, make: Callable[[], object],
@@ -15,6 +16,9 @@ def run(name: str, make: Callable[[], object],
     limit_library_threads()
     try:
         make()
+    except ParamError as why:
+        rospy.logfatal("%s: %s" % (name, why))
+        raise SystemExit(2) from None
     except fatal as why:
         rospy.logfatal("%s: %s: %s" % (name, reason, why))
         raise SystemExit(2) from None

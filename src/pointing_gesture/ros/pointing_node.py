@@ -62,19 +62,24 @@ class PointingNode:
 
     def __init__(self):
         self.log = ThrottledLog("pointing_node")
-        self.options = params.pointing_options()
+        reader = params.ParamReader()
+        self.options = params.pointing_options(reader)
         self.estimator = GestureEstimator(self.options)
-        self.ground = rospy.get_param("~ground", "tf")
-        if self.ground not in ("tf", "fixed"):
-            raise ValueError("~ground must be 'tf' or 'fixed', not %r" % self.ground)
-        self.ground_frame = rospy.get_param("~ground_frame", "base_footprint")
+        self.ground = reader.choice("ground", "tf", ("tf", "fixed"))
+        self.ground_frame = reader.get("ground_frame", "base_footprint")
         self.fixed_ground = level_camera_to_ground(
-            float(rospy.get_param("~camera_height", 1.0)),
-            math.radians(float(rospy.get_param("~camera_pitch_deg", 0.0))))
-        self.tf_timeout = float(rospy.get_param("~tf_timeout", 0.05))
-        self.max_age = float(rospy.get_param("~max_age", 0.25))
-        if not (self.max_age > 0 and self.tf_timeout >= 0):
-            raise ValueError("~max_age must be positive and ~tf_timeout not negative")
+            reader.get("camera_height", 1.0), math.radians(reader.get("camera_pitch_deg", 0.0)))
+        self.tf_timeout = reader.get("tf_timeout", 0.05)
+        self.max_age = reader.get("max_age", 0.25)
+        queue = reader.get("sync_queue_size", 10)
+        self.slop = reader.get("sync_slop", 0.05)
+        for name, value in (("max_age", self.max_age), ("sync_slop", self.slop),
+                            ("sync_queue_size", queue)):
+            if not value > 0:
+                raise params.ParamError(name, "must be positive, not %r" % value)
+        if self.tf_timeout < 0:
+            raise params.ParamError("tf_timeout", "must not be negative")
+        reader.warn_unused("pointing_node")
         if self.ground == "tf":
             self.tf_buffer = tf2_ros.Buffer()
             self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
@@ -92,8 +97,6 @@ class PointingNode:
         self.worker = threading.Thread(target=self.work, name="pointing", daemon=True)
         self.worker.start()
 
-        queue = int(rospy.get_param("~sync_queue_size", 10))
-        self.slop = float(rospy.get_param("~sync_slop", 0.05))
         types = (Image, CameraInfo, Image, DetectionArray)
         # Images get a buffer for a whole 640x480 frame (rospy's default is 64 KiB).
         self.inputs = [StampGate(topic, kind, self.admit, queue,

@@ -16,6 +16,7 @@ from sensor_msgs.msg import CameraInfo, Image
 
 from pointing_gesture.msg import DetectionArray
 
+from .params import ParamError, ParamReader
 from ..sim.scenario import Scenario, SimFrame, SimulatedCamera
 from .conversions import camera_info_msg, detections_to_msg, transform_from_msg, transform_msg
 from .logging import ThrottledLog
@@ -46,12 +47,26 @@ def frame_messages(frame: SimFrame, camera, stamp, camera_frame: str, bridge: Cv
 
 class SimCameraNode:
     def __init__(self):
-        path = rospy.get_param("~scenario", "") or default_scenario()
+        reader = ParamReader()
+        path = reader.get("scenario", "") or default_scenario()
         self.scenario = Scenario.from_file(path)
-        self.sim = SimulatedCamera(self.scenario, seed=int(rospy.get_param("~seed", 0)))
-        self.base_frame = rospy.get_param("~base_frame", "base_footprint")
-        self.camera_frame = rospy.get_param("~camera_frame", "camera_color_optical_frame")
-        self.world_frame = rospy.get_param("~world_frame", self.base_frame)
+        self.sim = SimulatedCamera(self.scenario, seed=reader.get("seed", 0))
+        self.base_frame = reader.get("base_frame", "base_footprint")
+        self.camera_frame = reader.get("camera_frame", "camera_color_optical_frame")
+        self.world_frame = reader.get("world_frame", self.base_frame)
+        rate = reader.get("rate", 30.0)
+        # With ~publish_clock the simulator owns ROS time (run the others with
+        # use_sim_time): each frame advances the clock by one period, so the stream is
+        # 30 Hz in ROS time even when this machine cannot render 30 frames a second.
+        self.publish_clock = reader.get("publish_clock", False)
+        # Below 1, ROS time runs slower than the wall clock: room for slow consumers
+        # (rviz on software GL, say).
+        self.real_time_factor = reader.get("real_time_factor", 1.0)
+        for name, value in (("rate", rate), ("real_time_factor", self.real_time_factor)):
+            if not value > 0:
+                raise ParamError(name, "must be positive, not %r" % value)
+        self.period = 1.0 / rate
+        reader.warn_unused("sim_camera_node")
         self.log = ThrottledLog("sim_camera_node")
         self.bridge = CvBridge()
         types = {"rgb": Image, "info": CameraInfo, "depth": Image, "detections": DetectionArray}
@@ -63,16 +78,6 @@ class SimCameraNode:
         if self.world_frame != self.base_frame:
             self.tf_buffer = tf2_ros.Buffer()
             self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
-        self.period = 1.0 / float(rospy.get_param("~rate", 30.0))
-        # With ~publish_clock the simulator owns ROS time (run the others with
-        # use_sim_time): each frame advances the clock by one period, so the stream is
-        # 30 Hz in ROS time even when this machine cannot render 30 frames a second.
-        self.publish_clock = bool(rospy.get_param("~publish_clock", False))
-        # Below 1, ROS time runs slower than the wall clock: room for slow consumers
-        # (rviz on software GL, say).
-        self.real_time_factor = float(rospy.get_param("~real_time_factor", 1.0))
-        if self.real_time_factor <= 0:
-            raise ValueError("~real_time_factor must be positive")
         if self.publish_clock:
             self.clock_pub = rospy.Publisher("/clock", Clock, queue_size=10)
             self.sim_time = 1.0

@@ -13,6 +13,8 @@ from geometry_msgs.msg import TransformStamped
 from move_base_msgs.msg import MoveBaseAction, MoveBaseFeedback, MoveBaseResult
 from nav_msgs.msg import Odometry
 
+from .node import run
+from .params import ParamError, ParamReader
 from ..sim_robot import UnicycleRobot
 from .logging import ThrottledLog
 
@@ -23,14 +25,19 @@ def yaw_of(q) -> float:
 
 class SimRobotNode:
     def __init__(self):
-        self.robot = UnicycleRobot(max_speed=float(rospy.get_param("~max_speed", 0.5)),
-                                   max_turn_rate=float(rospy.get_param("~max_turn_rate", 1.0)))
-        self.map_frame = rospy.get_param("~map_frame", "map")
-        self.odom_frame = rospy.get_param("~odom_frame", "odom")
-        self.base_frame = rospy.get_param("~base_frame", "base_footprint")
-        self.rate = float(rospy.get_param("~rate", 30.0))
-        self.goal_timeout = float(rospy.get_param("~goal_timeout", 60.0))
-        self.start_delay = float(rospy.get_param("~start_delay", 0.0))  # "planning" time
+        reader = ParamReader()
+        self.robot = UnicycleRobot(max_speed=reader.get("max_speed", 0.5),
+                                   max_turn_rate=reader.get("max_turn_rate", 1.0))
+        self.map_frame = reader.get("map_frame", "map")
+        self.odom_frame = reader.get("odom_frame", "odom")
+        self.base_frame = reader.get("base_frame", "base_footprint")
+        self.rate = reader.get("rate", 30.0)
+        self.goal_timeout = reader.get("goal_timeout", 60.0)
+        self.start_delay = reader.get("start_delay", 0.0)  # "planning" time
+        for name in ("rate", "goal_timeout"):
+            if not getattr(self, name) > 0:
+                raise ParamError(name, "must be positive, not %r" % getattr(self, name))
+        reader.warn_unused("sim_robot_node")
         self.log = ThrottledLog("sim_robot_node")
         self.lock = threading.Lock()
         self.last_stamp = None
@@ -107,6 +114,4 @@ class SimRobotNode:
 
 
 def main():
-    rospy.init_node("sim_robot_node")
-    SimRobotNode()
-    rospy.spin()
+    run("sim_robot_node", SimRobotNode)
