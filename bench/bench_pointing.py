@@ -21,11 +21,11 @@ except ImportError:
     sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "src"))
 
 from pointing_gesture.camera import PinholeCamera
-from pointing_gesture.detections import FACE, HAND
+from pointing_gesture.boxes import FACE, HAND
 from pointing_gesture.geometry import level_camera_to_ground
 from pointing_gesture.gesture import GestureEstimator, PointingOptions
 from pointing_gesture.keypoints import DepthImage, KeypointOptions
-from pointing_gesture.synthetic import Disc, disc_detections, render_depth_m, to_millimetres
+from pointing_gesture.sim.synthetic import Disc, disc_detections, render_depth_m, to_millimetres
 
 TARGETS = {"cobb": 3.0, "dbscan": 10.0}
 

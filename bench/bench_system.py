@@ -74,7 +74,7 @@ def main() -> int:
     if not os.path.isdir(folder):
         print("no test frames at %s" % folder)
         return 1
-    from pointing_gesture.ros.demo import free_port
+    from pointing_gesture.ros.sim.demo import free_port
 
     port = free_port()
     os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port

@@ -11,7 +11,7 @@ import numpy as np
 import yaml
 
 from .camera import PinholeCamera
-from .detections import FACE, HAND, Box, Detection
+from .boxes import FACE, HAND, Box, Detection
 from .keypoints import DepthImage
 
 

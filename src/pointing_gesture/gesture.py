@@ -16,7 +16,7 @@ from typing import Callable, Dict, List, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from .camera import PinholeCamera
-from .detections import FACE, HAND, Box, Detection
+from .boxes import FACE, HAND, Box, Detection
 from .geometry import RigidTransform, intersect_ground
 from .keypoints import (DepthImage, Keypoint, KeypointOptions, NoKeypoint, background_behind,
                         estimate_keypoint)

@@ -13,7 +13,7 @@ from typing import Tuple
 import numpy as np
 
 from .camera import PinholeCamera
-from .detections import Box
+from .boxes import Box
 
 OUTLIER_METHODS = ("cobb", "dbscan")
 DEPTH_STATISTICS = ("mean", "median", "closest")

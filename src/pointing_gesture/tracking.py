@@ -15,7 +15,7 @@ import numpy as np
 from filterpy.kalman import KalmanFilter
 from scipy.optimize import linear_sum_assignment
 
-from .detections import Box, Detection
+from .boxes import Box, Detection
 
 
 @dataclass(frozen=True)

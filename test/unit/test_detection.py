@@ -9,7 +9,7 @@ from pointing_gesture.detection.base import ModelError, Region, nms  # noqa: E40
 from pointing_gesture.detection.mediapipe import (FACE_FULL_RANGE, FACE_SHORT_RANGE,  # noqa: E402
                                                   PALM, decode, ssd_anchor_centres)
 from pointing_gesture.detection.yolo import YoloDetector, YoloOptions  # noqa: E402
-from pointing_gesture.detections import FACE, HAND  # noqa: E402
+from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 
 
 def constant_model(path, output: np.ndarray, size=64):

@@ -3,11 +3,11 @@ import math
 import numpy as np
 import pytest
 
-from pointing_gesture.detections import FACE, HAND, Box, Detection
+from pointing_gesture.boxes import FACE, HAND, Box, Detection
 from pointing_gesture.geometry import RigidTransform, level_camera_to_ground
 from pointing_gesture.gesture import GestureEstimator, PointingOptions, select_pointing
 from pointing_gesture.keypoints import DepthImage, KeypointOptions
-from pointing_gesture.synthetic import (Disc, disc_detections, in_camera, pointing_pose,
+from pointing_gesture.sim.synthetic import (Disc, disc_detections, in_camera, pointing_pose,
                                         render_depth_m, to_millimetres)
 
 CAMERA_HEIGHT = 1.0

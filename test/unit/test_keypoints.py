@@ -3,11 +3,11 @@ import pytest
 from sklearn.cluster import DBSCAN
 
 from pointing_gesture.camera import PinholeCamera
-from pointing_gesture.detections import FACE, HAND, Box
+from pointing_gesture.boxes import FACE, HAND, Box
 from pointing_gesture.keypoints import (DepthImage, KeypointOptions, NoKeypoint,
                                         UnsupportedEncoding, dbscan_1d, dbscan_inliers,
                                         estimate_keypoint)
-from pointing_gesture.synthetic import Disc, disc_box, render_depth_m, to_millimetres
+from pointing_gesture.sim.synthetic import Disc, disc_box, render_depth_m, to_millimetres
 
 ALL_METHODS = [("cobb", s) for s in ("mean", "median", "closest")] + \
               [("dbscan", s) for s in ("mean", "median", "closest")]

@@ -7,12 +7,12 @@ import pytest
 import yaml
 
 from conftest import REPO
-from pointing_gesture.detections import FACE, HAND
+from pointing_gesture.boxes import FACE, HAND
 from pointing_gesture.geometry import RigidTransform
 from pointing_gesture.gesture import GestureEstimator
 from pointing_gesture.keypoints import DepthImage
 from pointing_gesture.sim.scenario import Scenario, SimulatedCamera
-from pointing_gesture.sim.scene import (FLOOR, HEAD, WALL, CameraMount,
+from pointing_gesture.sim.scene import (CameraMount, Surface,
                                         Person, Renderer)
 from pointing_gesture.sim.sensor import DepthNoise, DetectorModel
 from pointing_gesture.sim.shapes import Capsule, Plane, Sphere
@@ -47,13 +47,13 @@ def test_rendered_depth_of_head_and_floor():
     truth = out.truths[0]
     u, v = renderer.camera.project(truth.head.centre)
     z = out.depth[int(round(v)), int(round(u))]
-    assert out.labels[int(round(v)), int(round(u))] == HEAD
+    assert out.labels[int(round(v)), int(round(u))] == Surface.HEAD
     assert z == pytest.approx(truth.head.centre[2] - truth.head.radius, abs=0.01)
     # Floor: a level camera 1 m up sees the floor at depth fy * h / (v - cy).
     row = 470
-    assert out.labels[row, 5] == FLOOR
+    assert out.labels[row, 5] == Surface.FLOOR
     assert out.depth[row, 5] == pytest.approx(mount.fy * 1.0 / (row - mount.cy), rel=1e-3)
-    assert out.labels[100, 5] == WALL
+    assert out.labels[100, 5] == Surface.WALL
 
 
 def test_pointing_line_meets_the_target():

@@ -6,7 +6,7 @@ import pytest
 rosbag = pytest.importorskip("rosbag")
 
 from conftest import REPO  # noqa: E402
-from pointing_gesture.ros.sim_bag import write_bag  # noqa: E402
+from pointing_gesture.ros.sim.bag import write_bag  # noqa: E402
 from pointing_gesture.sim.scenario import Scenario  # noqa: E402
 
 

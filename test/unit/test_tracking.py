@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from pointing_gesture.detections import FACE, HAND, Box, Detection
+from pointing_gesture.boxes import FACE, HAND, Box, Detection
 from pointing_gesture.tracking import TrackerBank, TrackerOptions, iou_matrix
 
 DT = 1.0 / 30.0

@@ -9,7 +9,7 @@ from typing import List, Sequence
 import cv2
 import numpy as np
 
-from ..detections import Detection
+from ..boxes import Detection
 
 
 class ModelError(RuntimeError):

@@ -13,7 +13,7 @@ import cv2
 import numpy as np
 import yaml
 
-from ..detections import FACE, HAND, Box, Detection
+from ..boxes import FACE, HAND, Box, Detection
 from .base import Detector
 from .pipeline import DetectionPipeline
 from ..tracking import TrackerBank

@@ -5,7 +5,7 @@ from typing import List, Optional
 
 import numpy as np
 
-from ..detections import Detection
+from ..boxes import Detection
 from ..tracking import TrackerBank, TrackerOptions
 from .base import Detector, ModelError
 from .mediapipe import MediapipeDetector, MediapipeOptions

@@ -14,7 +14,7 @@ from typing import List, Sequence, Tuple
 
 import numpy as np
 
-from ..detections import FACE, HAND, Box, Detection
+from ..boxes import FACE, HAND, Box, Detection
 from .base import Detector, ModelError, Region, check_image, nms, onnx_session
 
 LABELS = {"hand": HAND, "face": FACE}

@@ -23,7 +23,7 @@ from ..behaviour import (ABORTED, CANCELLED, NAVIGATING, PREEMPTED, REJECTED, SE
                          SUCCEEDED, TIMED_OUT, Behaviour, BehaviourOptions, Goal, Observation,
                          WindowOptions, goal_problem)
 from .conversions import transform_from_msg
-from .logging import ThrottledLog
+from .throttled_log import ThrottledLog
 from .node import run
 from .params import ParamError, ParamReader
 

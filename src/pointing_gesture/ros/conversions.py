@@ -9,7 +9,7 @@ from geometry_msgs.msg import Point, PointStamped, TransformStamped, Vector3
 from sensor_msgs.msg import CameraInfo
 
 from ..camera import InvalidCamera, PinholeCamera
-from ..detections import Box, Detection
+from ..boxes import Box, Detection
 from ..geometry import RigidTransform
 from ..keypoints import DEPTH_SCALES, DepthImage, UnsupportedEncoding
 from ..gesture import Gesture

@@ -16,12 +16,12 @@ from pointing_gesture.msg import DetectionArray
 
 from ..detection.base import ModelError
 from ..detection.pipeline import BACKENDS, DetectionPipeline
-from ..detections import FACE
+from ..boxes import FACE
 from ..latest import LatestOnly
 from ..tracking import TrackerOptions
 from .conversions import detections_to_msg
 from .health import FrameHealth
-from .logging import ThrottledLog
+from .throttled_log import ThrottledLog
 from .node import run
 from .params import ParamError, ParamReader
 

@@ -19,7 +19,7 @@ from ..gesture import GestureEstimator
 from ..latest import LatestOnly
 from . import params
 from .health import FrameHealth
-from .logging import ThrottledLog
+from .throttled_log import ThrottledLog
 from .node import run
 from .conversions import (InputError, camera_from_msg, depth_from_msg, detections_from_msg,
                           gesture_to_msg, is_finite_msg, transform_from_msg)

@@ -10,7 +10,7 @@ import subprocess
 import sys
 import time
 
-from .demo import DemoRun
+from .sim.demo import DemoRun
 
 
 def package_path() -> str:

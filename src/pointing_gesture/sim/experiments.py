@@ -74,7 +74,7 @@ def experiment_b_trials(distances=DISTANCES, heights=HEIGHTS) -> List[Trial]:
 
 
 @dataclass
-class FrameResult:
+class TrialFrame:
     found: bool                      # a pointing vector (is_pointing) was measured
     pitch_error: float = math.nan    # degrees, absolute
     yaw_error: float = math.nan
@@ -87,14 +87,14 @@ def _angles(v: np.ndarray) -> Tuple[float, float]:
 
 
 def run_trial(trial: Trial, scenario: Scenario, methods: Dict[str, KeypointOptions],
-              frames: int, seed: int = 0) -> Dict[str, List[FrameResult]]:
+              frames: int, seed: int = 0) -> Dict[str, List[TrialFrame]]:
     """Renders `frames` frames of one person pointing and measures every method on
     each (the same frames for all methods)."""
     sim = SimulatedCamera(scenario, seed)
     person = Person(trial.position, trial.height, trial.target)
     to_ground = scenario.mount.optical_to_base
     estimators = {m: GestureEstimator(PointingOptions(keypoints=k)) for m, k in methods.items()}
-    results: Dict[str, List[FrameResult]] = {m: [] for m in methods}
+    results: Dict[str, List[TrialFrame]] = {m: [] for m in methods}
     truth_pitch = truth_yaw = None
     for i in range(frames):
         frame = sim.frame(i / 30.0, people=[person])
@@ -110,13 +110,13 @@ def run_trial(trial: Trial, scenario: Scenario, methods: Dict[str, KeypointOptio
             # Only what the system reports as pointing counts: a resting hand (say,
             # when the pointing fist leaves the image) is no pointing vector.
             if not out.gestures or not out.gestures[0].is_pointing:
-                results[method].append(FrameResult(False, seconds=seconds))
+                results[method].append(TrialFrame(False, seconds=seconds))
                 continue
             g = out.gestures[0]
             pitch, yaw = _angles(to_ground.apply_vector(g.direction))
             ground = (float(np.linalg.norm(g.target[:2] - np.asarray(trial.target)))
                       if g.target_valid else math.nan)
-            results[method].append(FrameResult(
+            results[method].append(TrialFrame(
                 True, abs(math.degrees(pitch - truth_pitch)),
                 abs(math.degrees(math.remainder(yaw - truth_yaw, 2 * math.pi))), ground,
                 seconds))
@@ -125,7 +125,7 @@ def run_trial(trial: Trial, scenario: Scenario, methods: Dict[str, KeypointOptio
 
 def run(trials: Sequence[Trial], scenario: Scenario, methods=METHODS, frames: int = 60,
         progress: Optional[Callable[[Iterable], Iterable]] = None):
-    """Every trial; returns [(trial, {method: [FrameResult]})]."""
+    """Every trial; returns [(trial, {method: [TrialFrame]})]."""
     progress = progress or (lambda x: x)
     return [(t, run_trial(t, scenario, methods, frames, seed=i))
             for i, t in enumerate(progress(trials))]

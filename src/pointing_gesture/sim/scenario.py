@@ -10,7 +10,7 @@ from typing import List, Optional, Sequence, Tuple
 import numpy as np
 import yaml
 
-from ..detections import Detection
+from ..boxes import Detection
 from ..geometry import RigidTransform
 from .scene import CameraMount, Person, Renderer, Room, Truth
 from .sensor import DepthNoise, DetectorModel, rgb_picture

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from enum import IntEnum
 from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
@@ -13,8 +14,11 @@ from ..camera import PinholeCamera
 from ..geometry import RigidTransform, level_camera_to_ground
 from .shapes import Capsule, Plane, Sphere
 
-# Surface labels of the label image.
-NOTHING, FLOOR, WALL, HEAD, HAND, BODY = 0, 1, 2, 3, 4, 5
+class Surface(IntEnum):
+    """What each pixel of the label image shows (HAND: the fist's surface, not the
+    detector's HAND label of pointing_gesture.boxes)."""
+
+    NOTHING, FLOOR, WALL, HEAD, HAND, BODY = range(6)
 
 
 @dataclass(frozen=True)
@@ -85,12 +89,13 @@ class Person:
         neck = feet + np.array([0.0, 0.0, 0.84 * h])
         pelvis = feet + np.array([0.0, 0.0, 0.52 * h])
         shoulder_w = 0.13 * h
-        parts = [(Sphere(head, head_r), HEAD),
-                 (Capsule(neck - [0, 0, 0.06], pelvis + [0, 0, 0.05], 0.16 * h / 1.75), BODY)]
+        parts = [(Sphere(head, head_r), Surface.HEAD),
+                 (Capsule(neck - [0, 0, 0.06], pelvis + [0, 0, 0.05], 0.16 * h / 1.75),
+                  Surface.BODY)]
         for side in (1.0, -1.0):
             hip = pelvis + side * 0.055 * h * left
             parts.append((Capsule(hip, feet + side * 0.06 * h * left + [0, 0, 0.05],
-                                  0.065 * h / 1.75), BODY))
+                                  0.065 * h / 1.75), Surface.BODY))
         fist_r = 0.045
         pointing_side = 0.0
         fist_front = None
@@ -114,8 +119,8 @@ class Person:
                 elbow = shoulder - [0, 0, 0.30 * h / 1.75] + side * 0.02 * left
                 fist = elbow - [0, 0, 0.27 * h / 1.75] + 0.05 * front
             hand = Sphere(fist, fist_r)
-            parts += [(Capsule(shoulder, elbow, 0.045), BODY), (Capsule(elbow, fist, 0.04), BODY),
-                      (hand, HAND)]
+            parts += [(Capsule(shoulder, elbow, 0.045), Surface.BODY),
+                      (Capsule(elbow, fist, 0.04), Surface.BODY), (hand, Surface.HAND)]
             hands.append((hand, side == pointing_side))
         return Body(parts, parts[0][0], eye, hands, fist_front)
 
@@ -146,8 +151,8 @@ class Room:
     def planes(self, world_to_optical: RigidTransform):
         """Floor z = 0 and wall x = wall_distance (world), in the optical frame."""
         out = []
-        for normal, offset, label in (((0.0, 0.0, 1.0), 0.0, FLOOR),
-                                      ((1.0, 0.0, 0.0), self.wall_distance, WALL)):
+        for normal, offset, label in (((0.0, 0.0, 1.0), 0.0, Surface.FLOOR),
+                                      ((1.0, 0.0, 0.0), self.wall_distance, Surface.WALL)):
             n = world_to_optical.rotation @ np.array(normal)
             point = world_to_optical.apply(np.array(normal) * offset)
             out.append((Plane(n, float(n @ point)), label))

@@ -14,8 +14,8 @@ import numpy as np
 import yaml
 
 from ..camera import PinholeCamera
-from ..detections import FACE, HAND, Box, Detection
-from .scene import BODY, FLOOR, HAND as HAND_SURFACE, HEAD, WALL, Rendered
+from ..boxes import FACE, HAND, Box, Detection
+from .scene import Rendered, Surface
 
 @dataclass(frozen=True)
 class DepthNoise:
@@ -132,8 +132,8 @@ class DetectorModel:
                rng: np.random.Generator) -> List[Detection]:
         out = []
         for truth in rendered.truths:
-            objects = [(FACE, truth.head, HEAD, truth.track_id)]
-            objects += [(HAND, fist, HAND_SURFACE, truth.track_id * 10 + i + 1)
+            objects = [(FACE, truth.head, Surface.HEAD, truth.track_id)]
+            objects += [(HAND, fist, Surface.HAND, truth.track_id * 10 + i + 1)
                         for i, (fist, _) in enumerate(truth.hands)]
             for label, sphere, surface, track in objects:
                 box = self.box(rendered, camera, sphere, surface, rng)
@@ -159,8 +159,9 @@ class DetectorModel:
 
 
 # Colours (BGR) of the RGB picture, by surface label.
-_COLOURS = {0: (0, 0, 0), FLOOR: (60, 90, 120), WALL: (200, 210, 215), HEAD: (150, 180, 225),
-            HAND_SURFACE: (130, 170, 220), BODY: (110, 60, 40)}
+_COLOURS = {Surface.NOTHING: (0, 0, 0), Surface.FLOOR: (60, 90, 120),
+            Surface.WALL: (200, 210, 215), Surface.HEAD: (150, 180, 225),
+            Surface.HAND: (130, 170, 220), Surface.BODY: (110, 60, 40)}
 
 
 _LUT = np.array([_COLOURS.get(i, (0, 0, 0)) for i in range(256)],

@@ -16,33 +16,12 @@ from sensor_msgs.msg import CameraInfo, Image
 
 from pointing_gesture.msg import DetectionArray
 
-from .params import ParamError, ParamReader
-from ..sim.scenario import Scenario, SimFrame, SimulatedCamera
-from .conversions import camera_info_msg, detections_to_msg, transform_from_msg, transform_msg
-from .logging import ThrottledLog
-from .node import run
-
-
-
-def default_scenario() -> str:
-    import rospkg
-
-    return os.path.join(rospkg.RosPack().get_path("pointing_gesture"), "config", "scenarios",
-                        "demo.yaml")
-
-
-TOPICS = {"rgb": "rgb/image_rect_color", "info": "rgb/camera_info",
-          "depth": "depth_registered/image_rect", "detections": "detections"}
-
-
-def frame_messages(frame: SimFrame, camera, stamp, camera_frame: str, bridge: CvBridge) -> dict:
-    """The four input messages of the pointing node for one simulated frame."""
-    rgb = bridge.cv2_to_imgmsg(frame.rgb, "bgr8")
-    depth = bridge.cv2_to_imgmsg(frame.depth_mm, "16UC1")
-    for msg in (rgb, depth):
-        msg.header.stamp, msg.header.frame_id = stamp, camera_frame
-    return {"rgb": rgb, "info": camera_info_msg(camera, rgb.header), "depth": depth,
-            "detections": detections_to_msg(frame.detections, rgb.header)}
+from ...sim.scenario import Scenario, SimulatedCamera
+from ..conversions import transform_from_msg, transform_msg
+from ..node import run
+from ..params import ParamError, ParamReader
+from ..throttled_log import ThrottledLog
+from .messages import TOPICS, default_scenario, frame_messages
 
 
 class SimCameraNode:

@@ -8,9 +8,9 @@ from typing import Optional, Sequence, Tuple
 
 import numpy as np
 
-from .camera import PinholeCamera
-from .detections import Box, Detection
-from .geometry import RigidTransform
+from ..camera import PinholeCamera
+from ..boxes import Box, Detection
+from ..geometry import RigidTransform
 
 
 @dataclass(frozen=True)

@@ -13,10 +13,10 @@ from geometry_msgs.msg import TransformStamped
 from move_base_msgs.msg import MoveBaseAction, MoveBaseFeedback, MoveBaseResult
 from nav_msgs.msg import Odometry
 
-from .node import run
-from .params import ParamError, ParamReader
-from ..sim_robot import UnicycleRobot
-from .logging import ThrottledLog
+from ..node import run
+from ..params import ParamError, ParamReader
+from ...sim.robot import UnicycleRobot
+from ..throttled_log import ThrottledLog
 
 
 def yaw_of(q) -> float:

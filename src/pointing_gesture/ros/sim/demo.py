@@ -13,8 +13,8 @@ import sys
 import threading
 import time
 
-from ..sim.scenario import Scenario
-from .sim_camera_node import default_scenario
+from ...sim.scenario import Scenario
+from .messages import default_scenario
 
 LAUNCH = ("pointing_gesture", "demo.launch")
 

@@ -9,9 +9,9 @@ import rospy
 from cv_bridge import CvBridge
 from tf2_msgs.msg import TFMessage
 
-from ..sim.scenario import Scenario, SimulatedCamera
-from .conversions import transform_msg
-from .sim_camera_node import TOPICS, default_scenario, frame_messages
+from ...sim.scenario import Scenario, SimulatedCamera
+from ..conversions import transform_msg
+from .messages import TOPICS, default_scenario, frame_messages
 
 
 def write_bag(scenario: Scenario, path: str, duration: float, rate: float = 30.0,
