@@ -29,13 +29,13 @@ def clean_shell(script, timeout, **kwargs):
 
 
 @pytest.fixture(scope="module")
-def install_space():
+def install_space(tmp_path_factory):
     source_space = os.path.dirname(subprocess.run(
         ["rospack", "find", "pointing_gesture"], capture_output=True, text=True,
         check=True).stdout.strip())
-    root = os.path.join(REPO, "build", "install-test")
-    shutil.rmtree(root, ignore_errors=True)
-    os.makedirs(root)
+    # Outside the package: roslaunch and rosrun search the package's folder for files
+    # and would find the installed copies too.
+    root = str(tmp_path_factory.mktemp("install-test"))
     built = clean_shell(
         "cd %s && catkin_make --source %s --build %s/build -DCATKIN_DEVEL_PREFIX=%s/devel "
         "-DCMAKE_INSTALL_PREFIX=%s/install -DPYTHON_EXECUTABLE=%s -DCMAKE_BUILD_TYPE=Release "
