@@ -28,3 +28,9 @@ flying_probability: 0.3
 
 # Depth is stored as 16UC1 millimetres, as the RealSense driver publishes it.
 quantisation: 0.001
+
+# Spatially correlated noise and a depth-scale error: off here (the default sensor);
+# config/sim_depth_noise_realistic.yaml, the accuracy evaluation's, turns them on.
+correlated_fraction: 0.0
+correlation_px: 16.0
+scale_error: 0.0

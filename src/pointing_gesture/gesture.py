@@ -10,7 +10,7 @@ ray runs from the face keypoint through the hand keypoint and is met with the fl
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
@@ -18,6 +18,7 @@ import numpy as np
 from .camera import PinholeCamera
 from .boxes import FACE, HAND, Box, Detection
 from .geometry import RigidTransform, intersect_ground
+from .smoothing import KeypointSmoother
 from .keypoints import (DepthImage, Keypoint, KeypointOptions, NoKeypoint, background_behind,
                         estimate_keypoint)
 
@@ -103,7 +104,10 @@ class PointingOptions:
     # pointing hands are 0.43-0.79 m out at 20-52 deg (test/unit/test_real_frames.py).
     min_extension: float = 0.45          # metres
     min_reach: float = 0.28              # metres, horizontal
-    max_depression: float = math.radians(55.0)
+    # 60, not 55, since the default depth statistic became the median: a low point
+    # (00032) then hangs 56.5 deg, and no rest or chest frame passes the other cues at
+    # any depression (measured on all frames' detector boxes; no held-out set).
+    max_depression: float = math.radians(60.0)
     # A hand resting on a knee or at the chest has the body right behind it; one held
     # out has background. Drawn boxes on d435_pointing: resting on the knee 0.07-0.14,
     # pointing 0.51-0.94 (0: no check).
@@ -117,6 +121,10 @@ class PointingOptions:
     # A "face" within this of a hand, beside a face this many times its width, is a fist.
     face_on_hand_distance: float = 0.2   # metres
     fist_face_ratio: float = 0.8
+    # Per-track smoothing of face and hand keypoints (pointing_gesture.smoothing),
+    # where frames come with stamps and the detector's track ids; 0: off.
+    smoothing_window: float = 0.6        # seconds
+    smoothing_jump: float = 0.5          # metres: a keypoint this far off starts again
 
     def __post_init__(self):
         if self.hand_selection not in HAND_SELECTORS:
@@ -124,6 +132,8 @@ class PointingOptions:
                              % (sorted(HAND_SELECTORS), self.hand_selection))
         if self.max_hand_face_distance <= 0 or self.max_range <= 0:
             raise ValueError("max_hand_face_distance and max_range must be positive")
+        if self.smoothing_window < 0 or self.smoothing_jump <= 0:
+            raise ValueError("smoothing_window must not be negative, smoothing_jump positive")
 
 
 @dataclass(frozen=True)
@@ -140,6 +150,7 @@ class Gesture:
     target: Optional[np.ndarray]
     target_valid: bool
     target_reason: str
+    may_point: bool = True     # False: both arms out, no single gesture
 
     @property
     def face_position(self) -> np.ndarray:
@@ -155,6 +166,7 @@ class FrameResult:
     gestures: List[Gesture]
     candidates: List[Candidate]          # every detection that got a keypoint
     problems: List[str]                  # why the others did not
+    raw_gestures: List[Gesture] = field(default_factory=list)  # before smoothing
 
 
 class GestureEstimator:
@@ -165,6 +177,7 @@ class GestureEstimator:
         self.select_hand: HandSelector = (HAND_SELECTORS[selector] if isinstance(selector, str)
                                           else selector)
         self.prefer_pointing = self.select_hand is select_pointing
+        self.smoother = KeypointSmoother(options.smoothing_window, options.smoothing_jump)
 
     def candidates(self, depth: DepthImage, camera: PinholeCamera,
                    detections: Sequence[Detection]) -> Tuple[List[Candidate], List[str]]:
@@ -182,7 +195,8 @@ class GestureEstimator:
                 continue
             box = det.box if (sx, sy) == (1.0, 1.0) else det.box.scaled(sx, sy)
             try:
-                keypoint = estimate_keypoint(depth, box, depth_camera, self.options.keypoints)
+                keypoint = estimate_keypoint(depth, box, depth_camera, self.options.keypoints,
+                                             is_hand=det.label == HAND)
             except NoKeypoint as why:
                 problems.append("detection %d (%s): %s"
                                 % (index, "face" if det.label == FACE else "hand", why))
@@ -194,7 +208,41 @@ class GestureEstimator:
 
     def estimate(self, depth: DepthImage, camera: PinholeCamera,
                  detections: Sequence[Detection],
-                 camera_to_ground: RigidTransform) -> FrameResult:
+                 camera_to_ground: RigidTransform,
+                 stamp: Optional[float] = None) -> FrameResult:
+        """This frame's gestures; with the frame's `stamp` (seconds), tracked people's
+        keypoints are smoothed over `smoothing_window` (the unsmoothed gestures are in
+        `raw_gestures`)."""
+        result = self.estimate_frame(depth, camera, detections, camera_to_ground)
+        result.raw_gestures = list(result.gestures)
+        if stamp is not None and self.options.smoothing_window > 0:
+            up = camera_to_ground.rotation.T @ np.array([0.0, 0.0, 1.0])
+            result.gestures = [self.smoothed(g, stamp, up, camera_to_ground)
+                               for g in result.gestures]
+            self.smoother.forget_before(stamp - 4 * self.options.smoothing_window)
+        return result
+
+    def smoothed(self, g: Gesture, stamp: float, up: np.ndarray,
+                 camera_to_ground: RigidTransform) -> Gesture:
+        face_id, hand_id = g.face.detection.track_id, g.hand.detection.track_id
+        if not (face_id and hand_id):
+            return g   # untracked: nothing to average over
+        f, h, n = self.smoother.smooth((face_id, hand_id), stamp, g.face_position,
+                                       g.hand_position)
+        if n < 2:
+            return g
+        face = replace(g.face, keypoint=replace(g.face.keypoint, position=f))
+        hand = replace(g.hand, keypoint=replace(g.hand.keypoint, position=h))
+        out = self.gesture(face, hand, up, camera_to_ground, g.may_point)
+        return replace(out, method=g.method + "+smoothed")
+
+    def reset(self) -> None:
+        """Forget every track's history (a new stream, time going back)."""
+        self.smoother.reset()
+
+    def estimate_frame(self, depth: DepthImage, camera: PinholeCamera,
+                       detections: Sequence[Detection],
+                       camera_to_ground: RigidTransform) -> FrameResult:
         candidates, problems = self.candidates(depth, camera, detections)
         hands = [c for c in candidates if c.detection.label == HAND]
         faces = self.real_faces([c for c in candidates if c.detection.label == FACE], hands,
@@ -280,4 +328,4 @@ class GestureEstimator:
         is_pointing = may_point and self.arm_points(arm, hand)
         hit = intersect_ground(camera_to_ground.apply(f), camera_to_ground.apply(h), o.max_range)
         return Gesture(face, hand, direction, arm, o.keypoints.method, is_pointing,
-                       hit.point, hit.valid, hit.reason)
+                       hit.point, hit.valid, hit.reason, may_point)

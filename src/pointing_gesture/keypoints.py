@@ -4,6 +4,14 @@ The paper's two outlier filters: CoBB keeps the pixels in a circle of radius
 ``cobb_radius * min(w, h)`` at the box centre; DBSCAN clusters the ROI's depths and
 keeps one cluster. The keypoint is the inliers' mean pixel with their mean, median or
 closest depth, deprojected through the camera.
+
+Ours, ``robust``, knows what it looks for. A pointing hand is the nearest compact
+thing in its box: start from a low percentile of the box's depths, keep the depths
+within a band around it, and move to their median until it settles. A face is read
+from its inner part (a circle of ``face_radius`` of the box), whose depths' median,
+refined the same way, ignores the background a jittered box takes in. Either way the
+keypoint's pixel is the kept pixels' mean, not the box centre, so box jitter does not
+move it.
 """
 from __future__ import annotations
 
@@ -15,7 +23,7 @@ import numpy as np
 from .camera import PinholeCamera
 from .boxes import Box
 
-OUTLIER_METHODS = ("cobb", "dbscan")
+OUTLIER_METHODS = ("cobb", "dbscan", "robust")
 DEPTH_STATISTICS = ("mean", "median", "closest")
 CLUSTER_CHOICES = ("largest", "closest")
 
@@ -70,7 +78,7 @@ class DepthImage:
 @dataclass(frozen=True)
 class KeypointOptions:
     outlier_rejection: str = "cobb"
-    depth_statistic: str = "mean"
+    depth_statistic: str = "median"
     cobb_radius: float = 0.35        # fraction of min(box width, height)
     dbscan_eps: float = 0.05         # metres
     dbscan_min_samples: int = 10
@@ -78,6 +86,10 @@ class KeypointOptions:
     min_points: int = 5              # fewer inliers than this: no keypoint
     min_depth: float = 0.2           # metres; depths outside [min, max] are no data
     max_depth: float = 10.0
+    # robust only
+    hand_percentile: float = 20.0    # where the nearest compact thing starts
+    band: float = 0.08               # metres either side of the kept depths' median
+    face_radius: float = 0.25        # fraction of min(box width, height)
 
     def __post_init__(self):
         if self.outlier_rejection not in OUTLIER_METHODS:
@@ -89,8 +101,10 @@ class KeypointOptions:
         if self.dbscan_cluster not in CLUSTER_CHOICES:
             raise ValueError("dbscan_cluster must be one of %s, not %r"
                              % (CLUSTER_CHOICES, self.dbscan_cluster))
-        if not 0.0 < self.cobb_radius <= 1.0:
-            raise ValueError("cobb_radius must be in (0, 1]")
+        if not (0.0 < self.cobb_radius <= 1.0 and 0.0 < self.face_radius <= 1.0):
+            raise ValueError("cobb_radius and face_radius must be in (0, 1]")
+        if not (0.0 <= self.hand_percentile <= 100.0 and self.band > 0):
+            raise ValueError("hand_percentile must be in [0, 100] and band positive")
         if self.dbscan_eps <= 0 or self.dbscan_min_samples < 1 or self.min_points < 1:
             raise ValueError("dbscan_eps, dbscan_min_samples and min_points must be positive")
         if not 0.0 <= self.min_depth < self.max_depth:
@@ -201,12 +215,45 @@ def depth_statistic(z: np.ndarray, statistic: str) -> float:
     return float(np.min(z))  # closest
 
 
+def settle(z: np.ndarray, start: float, band: float, rounds: int = 4) -> np.ndarray:
+    """The depths within `band` of a centre that starts at `start` and moves to their
+    median until it stops moving (mean-shift with a flat kernel)."""
+    centre = start
+    keep = np.abs(z - centre) <= band
+    for _ in range(rounds):
+        if not np.any(keep):
+            break
+        new = float(np.median(z[keep]))
+        if abs(new - centre) < 1e-3:
+            break
+        centre = new
+        keep = np.abs(z - centre) <= band
+    return keep
+
+
+def robust_inliers(roi: RoiPoints, box: Box, options: KeypointOptions,
+                   is_hand: bool) -> np.ndarray:
+    if is_hand:
+        start = float(np.percentile(roi.z, options.hand_percentile))
+        return settle(roi.z, start, options.band)
+    inner = cobb_inliers(roi.u, roi.v, box, options.face_radius)
+    if not np.any(inner):
+        return inner
+    keep = settle(roi.z[inner], float(np.median(roi.z[inner])), options.band)
+    out = np.zeros(roi.z.shape, dtype=bool)
+    out[np.flatnonzero(inner)[keep]] = True
+    return out
+
+
 def estimate_keypoint(depth: DepthImage, box: Box, camera: PinholeCamera,
-                      options: KeypointOptions) -> Keypoint:
+                      options: KeypointOptions, is_hand: bool = False) -> Keypoint:
     """The 3D keypoint behind `box` (given in depth-image pixels; `camera` is the
-    depth image's). Raises NoKeypoint with the reason when there is none."""
+    depth image's); `is_hand` says what is in the box, for the robust method. Raises
+    NoKeypoint with the reason when there is none."""
     roi = roi_points(depth, box, options)
-    if options.outlier_rejection == "cobb":
+    if options.outlier_rejection == "robust":
+        inliers = robust_inliers(roi, box, options, is_hand)
+    elif options.outlier_rejection == "cobb":
         inliers = cobb_inliers(roi.u, roi.v, box, options.cobb_radius)
     else:
         inliers = dbscan_inliers(roi.z, options.dbscan_eps, options.dbscan_min_samples,

@@ -113,7 +113,7 @@ class PointingNodeTest(unittest.TestCase):
             self.assertTrue(g.is_pointing and g.target_valid)
             self.assertEqual(g.header.frame_id, OPTICAL)
             self.assertEqual(g.target.header.frame_id, "base_footprint")
-            self.assertEqual(g.method, "cobb/mean")
+            self.assertIn(g.method, ("cobb/median", "cobb/median+smoothed"))  # the defaults
             self.assertEqual(g.face_track_id, 1)
             self.assertIn(g.hand_track_id, (11, 12))
             self.assertGreater(g.face_points, 50)

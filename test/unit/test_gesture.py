@@ -38,7 +38,7 @@ def test_target_of_a_pointing_person(camera, method):
     assert g.target_valid and g.is_pointing
     assert np.linalg.norm(g.target - target) < 0.03
     assert np.isclose(np.linalg.norm(g.direction), 1.0)
-    assert g.method == method + "/mean"
+    assert g.method == method + "/median"   # the default statistic
     assert (g.face.detection.track_id, g.hand.detection.track_id) == (1, 11)
 
 

@@ -92,6 +92,7 @@ class PointingNode:
         self.newest_stamp = {}
         self.last_now = rospy.get_rostime()
         self.gesture_pub = rospy.Publisher("pointing", PointingGesture, queue_size=10)
+        self.raw_pub = rospy.Publisher("~raw", PointingGesture, queue_size=10)
         self.marker_pub = rospy.Publisher("~markers", MarkerArray, queue_size=2)
         self.cluster_pub = rospy.Publisher("~clusters", PointCloud2, queue_size=2)
         self.worker = threading.Thread(target=self.work, name="pointing", daemon=True)
@@ -146,6 +147,7 @@ class PointingNode:
             for held in self.sync.queues:
                 held.clear()
         self.newest_stamp.clear()
+        self.estimator.reset()   # the keypoint tracks belong to another time
 
     def _check_sync(self, _event):
         now = rospy.get_rostime()
@@ -239,7 +241,8 @@ class PointingNode:
         detections, problems = detections_from_msg(detections_msg)
         frame_id = rgb.header.frame_id or depth_msg.header.frame_id
         to_ground = self.camera_to_ground(frame_id, rgb.header.stamp)
-        result = self.estimator.estimate(depth, camera, detections, to_ground)
+        result = self.estimator.estimate(depth, camera, detections, to_ground,
+                                         rgb.header.stamp.to_sec())
         problems += result.problems
         if problems:
             self.log.warn("; ".join(problems))
@@ -247,12 +250,16 @@ class PointingNode:
 
         header = rgb.header
         header.frame_id = frame_id
-        for gesture in result.gestures:
-            msg = gesture_to_msg(gesture, header, self.ground_frame)
-            if is_finite_msg(msg):
-                self.gesture_pub.publish(msg)
-            else:
-                self.log.error("dropped a gesture with NaN")
+        for gestures, pub in ((result.gestures, self.gesture_pub),
+                              (result.raw_gestures, self.raw_pub)):
+            if pub is self.raw_pub and not pub.get_num_connections():
+                continue
+            for gesture in gestures:
+                msg = gesture_to_msg(gesture, header, self.ground_frame)
+                if is_finite_msg(msg):
+                    pub.publish(msg)
+                else:
+                    self.log.error("dropped a gesture with NaN")
         if self.marker_pub.get_num_connections():
             self.marker_pub.publish(gesture_markers(result.gestures, header, self.ground_frame,
                                                     to_ground))

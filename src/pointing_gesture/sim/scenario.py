@@ -98,6 +98,9 @@ class SimulatedCamera:
         self.scenario = scenario
         self.renderer = Renderer(scenario.mount, scenario.room)
         self.rng = np.random.default_rng(seed)
+        # A depth-scale calibration error, fixed for the camera.
+        error = scenario.noise.scale_error
+        self.depth_scale = 1.0 + (float(self.rng.normal(0.0, error)) if error > 0 else 0.0)
 
     @property
     def camera(self):
@@ -107,7 +110,7 @@ class SimulatedCamera:
               people: Sequence[Person] = None) -> SimFrame:
         people = list(people) if people is not None else [a.at(t) for a in self.scenario.actors]
         rendered = self.renderer.render(people, base_to_world)
-        depth = self.scenario.noise.apply(rendered.depth, self.rng)
+        depth = self.scenario.noise.apply(rendered.depth, self.rng, self.depth_scale)
         np.multiply(depth, 1000.0, out=depth)
         np.nan_to_num(depth, copy=False, nan=0.0)
         depth_mm = np.clip(np.rint(depth, out=depth), 0, 65535, out=depth).astype(np.uint16)

@@ -30,6 +30,10 @@ class DepthNoise:
     edge_jump: float = 0.1
     flying_probability: float = 0.3
     quantisation: float = 0.001
+    # Off by default; config/sim_depth_noise_realistic.yaml turns them on.
+    correlated_fraction: float = 0.0   # of the axial variance, smooth over correlation_px
+    correlation_px: float = 16.0
+    scale_error: float = 0.0           # sd of a per-camera depth-scale error
 
     @classmethod
     def from_file(cls, path: str) -> "DepthNoise":
@@ -43,7 +47,7 @@ class DepthNoise:
 
     @classmethod
     def none(cls) -> "DepthNoise":
-        return cls(0.0, 0.0, 1e9, 1e9 + 1, 0.0, 1e9, 0.0, 0.0)
+        return cls(0.0, 0.0, 1e9, 1e9 + 1, 0.0, 1e9, 0.0, 0.0, 0.0, 16.0, 0.0)
 
     def scaled(self, factor: float) -> "DepthNoise":
         """The same sensor with `factor` times the axial noise."""
@@ -56,8 +60,19 @@ class DepthNoise:
              + np.float32(self.missing_at_max - self.missing_base) * rise)
         return np.where(z >= self.max_range, np.float32(1.0), p)
 
-    def apply(self, depth: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-        """Noisy depth in metres (float32), NaN where the sensor gives nothing."""
+    def correlated_field(self, shape, rng: np.random.Generator) -> np.ndarray:
+        """Unit-variance noise, smooth over about correlation_px pixels (stereo
+        matching errors come in patches of the matching window's size)."""
+        cell = max(self.correlation_px, 1.0)
+        small = rng.standard_normal((int(shape[0] / cell) + 3, int(shape[1] / cell) + 3))
+        field = cv2.resize(small.astype(np.float32), None, fx=cell, fy=cell,
+                           interpolation=cv2.INTER_CUBIC)[:shape[0], :shape[1]]
+        return field / np.float32(max(float(field.std()), 1e-6))
+
+    def apply(self, depth: np.ndarray, rng: np.random.Generator,
+              scale: float = 1.0) -> np.ndarray:
+        """Noisy depth in metres (float32), NaN where the sensor gives nothing;
+        `scale` is the camera's depth-scale error (1 + e, e ~ N(0, scale_error))."""
         z = np.where(np.isfinite(depth), depth, np.float32(self.max_range)).astype(np.float32)
         pool = _RandomPool.of(rng, z.size)
         if self.flying_probability > 0:
@@ -69,7 +84,13 @@ class DepthNoise:
             lo, hi = low.reshape(-1)[edge], high.reshape(-1)[edge]
             flat[edge] = lo + pool.uniform(edge.size) * (hi - lo)
         if self.axial_coefficient > 0:
-            z += pool.normal(z.size).reshape(z.shape) * np.float32(self.axial_coefficient) * z * z
+            noise = pool.normal(z.size).reshape(z.shape)
+            if self.correlated_fraction > 0:
+                f = np.float32(self.correlated_fraction)
+                noise = np.sqrt(1 - f) * noise + np.sqrt(f) * self.correlated_field(z.shape, rng)
+            z += noise * np.float32(self.axial_coefficient) * z * z
+        if scale != 1.0:
+            z *= np.float32(scale)
         missing = pool.uniform(z.size).reshape(z.shape) < self.missing_probability(z)
         z[missing | ~(z > 0)] = np.nan
         if self.quantisation > 0:
@@ -114,19 +135,29 @@ class _RandomPool:
 
 @dataclass(frozen=True)
 class DetectorModel:
-    """Boxes as a CNN gives them: `scale` times the object's extent, centre and size
-    jittered by `jitter` of the size, missed with `miss_rate` (and always when less
-    than `min_visible` of the object shows)."""
+    """Boxes as a CNN gives them: `scale` times the object's extent, centre jittered
+    by `jitter` and size by `size_jitter` (default: `jitter`) of the size, missed with
+    `miss_rate` (and always when less than `min_visible` of the object shows), and
+    with probability `false_hand_rate` a false hand box per person (on the body or
+    beside it, where a palm detector finds knees and pouches)."""
 
     scale: float = 1.15
     jitter: float = 0.04
     miss_rate: float = 0.03
     min_visible: float = 0.3
     score: float = 0.9
+    size_jitter: float = -1.0          # negative: the same as jitter
+    false_hand_rate: float = 0.0
 
     @classmethod
     def perfect(cls) -> "DetectorModel":
         return cls(1.15, 0.0, 0.0, 0.3, 1.0)
+
+    @classmethod
+    def cnn(cls) -> "DetectorModel":
+        """As a CNN's boxes were measured against ours: centre jitter 8 % and size
+        jitter 10 % of the size, 3 % misses, a false hand box in 10 % of frames."""
+        return cls(1.15, 0.08, 0.03, 0.3, 0.9, 0.10, 0.10)
 
     def detect(self, rendered: Rendered, camera: PinholeCamera,
                rng: np.random.Generator) -> List[Detection]:
@@ -139,7 +170,23 @@ class DetectorModel:
                 box = self.box(rendered, camera, sphere, surface, rng)
                 if box is not None:
                     out.append(Detection(label, box, self.score, track))
+            if self.false_hand_rate > 0 and rng.random() < self.false_hand_rate:
+                false = self.false_hand(truth, camera, rng)
+                if false is not None:
+                    out.append(Detection(HAND, false, self.score * 0.8, truth.track_id * 10 + 9))
         return out
+
+    def false_hand(self, truth, camera: PinholeCamera, rng: np.random.Generator
+                   ) -> Optional[Box]:
+        """A hand-sized box 0.3-0.9 m below the head and up to 0.4 m to a side."""
+        c = truth.head.centre + np.array([rng.uniform(-0.4, 0.4), rng.uniform(0.3, 0.9), 0.0])
+        if c[2] <= 0.3:
+            return None
+        u, v = camera.project(c)
+        size = 2.0 * camera.fx * 0.06 / c[2] * self.scale
+        if not (0 <= u < camera.width and 0 <= v < camera.height):
+            return None
+        return Box(float(u), float(v), float(size), float(size))
 
     def box(self, rendered: Rendered, camera: PinholeCamera, sphere, surface: int,
             rng: np.random.Generator) -> Optional[Box]:
@@ -154,7 +201,9 @@ class DetectorModel:
         if visible < self.min_visible * np.pi * r * r or rng.random() < self.miss_rate:
             return None
         size = 2.0 * r * self.scale
-        du, dv, ds = rng.normal(0.0, self.jitter, 3) * size if self.jitter > 0 else (0, 0, 0)
+        size_jitter = self.jitter if self.size_jitter < 0 else self.size_jitter
+        du, dv = rng.normal(0.0, self.jitter, 2) * size if self.jitter > 0 else (0.0, 0.0)
+        ds = rng.normal(0.0, size_jitter) * size if size_jitter > 0 else 0.0
         return Box(float(u + du), float(v + dv), float(size + ds), float(size + ds))
 
 

@@ -1,0 +1,23 @@
+# A realistic, harder sensor for the accuracy evaluation (pointing_gesture.sim.accuracy):
+# the ZR300-class stereo camera of the paper rather than a well-tuned D435. The form of
+# each term is cited in sim_depth_noise.yaml; the sizes below were calibrated so that
+# the paper's own CoBB + mean lands near the paper's Table I (floor error 16.1 / 18.1 /
+# 14.5 / 22.4 / 48.4 cm at 1.5-5.5 m) on the tuning seeds (see README, "Accuracy").
+
+# Axial noise sigma = axial_coefficient * z^2. Calibrated (a ZR300 at its 480p IR
+# resolution and 70 mm baseline, with a subpixel error of ~0.1-0.2).
+axial_coefficient: 0.008
+# Half the axial variance comes in patches of a stereo matching window (assumed 16 px).
+correlated_fraction: 0.5
+correlation_px: 16.0
+# A 1 % depth-scale calibration error per camera (Intel's D400 BKM white paper puts a
+# well-calibrated unit within 2 % of true depth at range).
+scale_error: 0.01
+
+missing_base: 0.02
+rated_range: 2.8            # the ZR300's rated indoor range (datasheet, 2017)
+max_range: 8.0
+missing_at_max: 0.9
+edge_jump: 0.1
+flying_probability: 0.5     # assumed: more flying pixels than the default sensor
+quantisation: 0.001

@@ -1,0 +1,190 @@
+"""Accuracy where it is hard: short gestures on a realistic sensor, scored as a user
+sees them through the pointing node.
+
+A person at 1.5-5.5 m, three bearings, pointing with either arm at the floor; a level
+camera 1.10 m up and one 1.30 m up tilted 6 degrees down; the sensor of
+config/sim_depth_noise_realistic.yaml and CNN-like boxes (DetectorModel.cnn()). Each
+scene is 6 frames at 10 Hz with fresh noise; the last 3 are scored, after the
+estimator (and its per-track smoothing) has seen the first 3. Per method and distance:
+the median and 90th percentile of the angle between the measured and the true
+pointing direction, the median floor-target error, and the fraction of frames with a
+gesture. Seeds are split: TUNING_SEEDS for choosing parameters, HELD_OUT_SEEDS for
+what is reported.
+"""
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from typing import Callable, Dict, Iterable, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from ..gesture import GestureEstimator, PointingOptions
+from ..keypoints import DepthImage, KeypointOptions
+from .scenario import Scenario, SimulatedCamera
+from .scene import CameraMount, Person
+from .sensor import DepthNoise, DetectorModel
+
+DISTANCES = (1.5, 2.5, 3.5, 4.5, 5.5)
+BEARINGS_DEG = (-15.0, 0.0, 15.0)
+MOUNTS = (CameraMount(camera_height=1.10, pitch_deg=0.0),
+          CameraMount(camera_height=1.30, pitch_deg=6.0))
+# Floor targets (ahead, left) in the person's frame, metres: either arm, level-ish rays.
+TARGET_OFFSETS = ((0.6, 1.7), (0.6, -1.7))
+FRAMES, SCORED, RATE = 6, 3, 10.0
+TUNING_SEEDS = tuple(range(0, 4))
+HELD_OUT_SEEDS = tuple(range(1000, 1004))
+REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", ".."))
+REALISTIC_NOISE = os.path.join(REPO, "config", "sim_depth_noise_realistic.yaml")
+
+# The paper's variants, by the names of pointing_node's parameters.
+PAPER_METHODS: Dict[str, KeypointOptions] = {
+    "cobb/mean (paper)": KeypointOptions("cobb", "mean"),
+    "cobb/median (paper)": KeypointOptions("cobb", "median"),
+    "cobb/closest (paper)": KeypointOptions("cobb", "closest"),
+    "dbscan/median (paper)": KeypointOptions("dbscan", "median"),
+}
+
+
+@dataclass(frozen=True)
+class Scene:
+    distance: float
+    bearing_deg: float
+    target_offset: Tuple[float, float]
+    mount: CameraMount
+    height: float = 1.75
+
+    def person(self) -> Person:
+        b = math.radians(self.bearing_deg)
+        position = np.array([self.distance * math.cos(b), self.distance * math.sin(b)])
+        front = -position / np.linalg.norm(position)
+        left = np.array([-front[1], front[0]])
+        ahead, side = self.target_offset
+        target = position + ahead * front + side * left
+        return Person(tuple(position), self.height, (float(target[0]), float(target[1])))
+
+
+def scenes(distances: Sequence[float] = DISTANCES) -> List[Scene]:
+    return [Scene(d, b, t, m) for m in MOUNTS for d in distances for b in BEARINGS_DEG
+            for t in TARGET_OFFSETS]
+
+
+def realistic_scenario(mount: CameraMount) -> Scenario:
+    noise = DepthNoise.from_file(REALISTIC_NOISE) if os.path.isfile(REALISTIC_NOISE) \
+        else DepthNoise()
+    return Scenario(mount=mount, noise=noise, detector=DetectorModel.cnn())
+
+
+@dataclass
+class Score:
+    found: bool
+    angle: float = math.nan         # degrees between measured and true direction
+    floor: float = math.nan         # metres, where the target is valid
+    in_view: bool = True            # the face and the pointing hand are in the image
+
+
+EstimatorFactory = Callable[[], "FrameEstimator"]
+
+
+class FrameEstimator:
+    """One method as the pointing node runs it: a fresh one per scene (its tracks)."""
+
+    def __init__(self, options: PointingOptions):
+        self.estimator = GestureEstimator(options)
+
+    def estimate(self, depth, camera, detections, to_ground, stamp: float):
+        return self.estimator.estimate(depth, camera, detections, to_ground, stamp)
+
+
+def run_scene(scene: Scene, methods: Dict[str, EstimatorFactory], seed: int
+              ) -> Dict[str, List[Score]]:
+    scenario = realistic_scenario(scene.mount)
+    sim = SimulatedCamera(scenario, seed)
+    person = scene.person()
+    to_ground = scenario.mount.optical_to_base
+    estimators = {m: make() for m, make in methods.items()}
+    out: Dict[str, List[Score]] = {m: [] for m in methods}
+    for i in range(FRAMES):
+        frame = sim.frame(i / RATE, people=[person])
+        truth = frame.truths[0]
+        eye = to_ground.apply(truth.eye)
+        true_direction = np.array([*person.target, 0.0]) - eye
+        true_direction /= np.linalg.norm(true_direction)
+        depth = DepthImage.from_array(frame.depth_mm, "16UC1")
+        fist = next(f for f, pointing in truth.hands if pointing)
+        in_view = all(_in_image(sim.camera, c) for c in (truth.head.centre, fist.centre))
+        for method, estimator in estimators.items():
+            result = estimator.estimate(depth, sim.camera, frame.detections, to_ground,
+                                        i / RATE)
+            if i < FRAMES - SCORED:
+                continue
+            gestures = [g for g in result.gestures if g.is_pointing]
+            if not gestures:
+                out[method].append(Score(False, in_view=in_view))
+                continue
+            g = gestures[0]
+            d = to_ground.apply_vector(g.direction)
+            angle = math.degrees(math.acos(float(np.clip(np.dot(d, true_direction), -1, 1))))
+            floor = (float(np.linalg.norm(g.target[:2] - np.asarray(person.target)))
+                     if g.target_valid else math.nan)
+            out[method].append(Score(True, angle, floor, in_view))
+    return out
+
+
+def _in_image(camera, point, margin: float = 10.0) -> bool:
+    if point[2] <= 0.1:
+        return False
+    u, v = camera.project(point)
+    return margin <= u < camera.width - margin and margin <= v < camera.height - margin
+
+
+def run(methods: Dict[str, EstimatorFactory], seeds: Iterable[int],
+        distances: Sequence[float] = DISTANCES,
+        progress: Optional[Callable[[Iterable], Iterable]] = None):
+    """[(scene, seed, {method: [Score]})] for every scene and seed."""
+    progress = progress or (lambda x: x)
+    jobs = [(s, seed) for seed in seeds for s in scenes(distances)]
+    return [(s, seed, run_scene(s, methods, seed)) for s, seed in progress(jobs)]
+
+
+def summarise(runs, methods: Iterable[str]) -> Dict[str, Dict[float, dict]]:
+    table: Dict[str, Dict[float, dict]] = {}
+    distances = sorted({s.distance for s, _, _ in runs})
+    for m in methods:
+        table[m] = {}
+        for d in distances:
+            scores = [x for s, _, res in runs if s.distance == d for x in res[m]]
+            angles = np.array([x.angle for x in scores if x.found])
+            floors = np.array([x.floor for x in scores if x.found and np.isfinite(x.floor)])
+            table[m][d] = {
+                "median": float(np.median(angles)) if angles.size else math.nan,
+                "p90": float(np.percentile(angles, 90)) if angles.size else math.nan,
+                "floor": float(np.median(floors)) if floors.size else math.nan,
+                # of the frames where face and pointing hand are in view
+                "found": (sum(x.found for x in scores if x.in_view)
+                          / max(sum(x.in_view for x in scores), 1)),
+            }
+    return table
+
+
+TARGET = {1.5: (2.0, 0.08), 2.5: (1.5, 0.06), 3.5: (1.5, 0.06), 4.5: (2.0, 0.08),
+          5.5: (3.0, 0.15)}   # median angle (deg), median floor error (m); p90 <= 5
+
+
+def table(summary) -> str:
+    distances = sorted(next(iter(summary.values())))
+    head = " / ".join("%.1f" % d for d in distances)
+    lines = ["| method | median angle, deg, %s m | p90 angle, deg | median floor error, m "
+             "| frames with a gesture |" % head, "|---|---|---|---|---|"]
+    for m, by_d in summary.items():
+        cell = lambda key, fmt: " / ".join(fmt % by_d[d][key] for d in distances)  # noqa: E731
+        lines.append("| %s | %s | %s | %s | %s |" % (
+            m, cell("median", "%.1f"), cell("p90", "%.1f"), cell("floor", "%.2f"),
+            " / ".join("%d%%" % round(100 * by_d[d]["found"]) for d in distances)))
+    return "\n".join(lines)
+
+
+def meets_target(by_distance: Dict[float, dict]) -> Dict[float, bool]:
+    return {d: (v["median"] <= TARGET[d][0] and v["p90"] <= 5.0 and v["floor"] <= TARGET[d][1]
+                and v["found"] >= 0.95) for d, v in by_distance.items() if d in TARGET}
