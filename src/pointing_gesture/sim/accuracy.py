@@ -177,10 +177,13 @@ def table(summary) -> str:
     head = " / ".join("%.1f" % d for d in distances)
     lines = ["| method | median angle, deg, %s m | p90 angle, deg | median floor error, m "
              "| frames with a gesture |" % head, "|---|---|---|---|---|"]
+    def cells(by_d, key, fmt):
+        return " / ".join(fmt % by_d[d][key] for d in distances)
+
     for m, by_d in summary.items():
-        cell = lambda key, fmt: " / ".join(fmt % by_d[d][key] for d in distances)  # noqa: E731
         lines.append("| %s | %s | %s | %s | %s |" % (
-            m, cell("median", "%.1f"), cell("p90", "%.1f"), cell("floor", "%.2f"),
+            m, cells(by_d, "median", "%.1f"), cells(by_d, "p90", "%.1f"),
+            cells(by_d, "floor", "%.2f"),
             " / ".join("%d%%" % round(100 * by_d[d]["found"]) for d in distances)))
     return "\n".join(lines)
 
@@ -188,3 +191,36 @@ def table(summary) -> str:
 def meets_target(by_distance: Dict[float, dict]) -> Dict[float, bool]:
     return {d: (v["median"] <= TARGET[d][0] and v["p90"] <= 5.0 and v["floor"] <= TARGET[d][1]
                 and v["found"] >= 0.95) for d, v in by_distance.items() if d in TARGET}
+
+
+def methods() -> Dict[str, EstimatorFactory]:
+    """The paper's variants exactly (no smoothing), our robust keypoints, and the
+    pointing node's defaults."""
+    out: Dict[str, EstimatorFactory] = {
+        name: (lambda k=k: FrameEstimator(PointingOptions(keypoints=k, smoothing_window=0.0)))
+        for name, k in PAPER_METHODS.items()}
+    out["robust/median+smoothed"] = lambda: FrameEstimator(
+        PointingOptions(keypoints=KeypointOptions("robust", "median")))
+    default = PointingOptions()
+    out["default (%s+smoothed)" % default.keypoints.method] = lambda: FrameEstimator(default)
+    return out
+
+
+def report(seeds: Sequence[int] = HELD_OUT_SEEDS, distances: Sequence[float] = DISTANCES,
+           progress=None) -> Tuple[str, Dict[str, Dict[float, dict]]]:
+    chosen = methods()
+    summary = summarise(run(chosen, seeds, distances, progress), chosen)
+    default = [m for m in summary if m.startswith("default")][0]
+    met = meets_target(summary[default])
+    text = ("# Accuracy where it is hard (simulated, realistic sensor)\n\n"
+            "%d scenes x %d seeds (%s: %s), 6 frames each at 10 Hz, the last 3 scored; "
+            "sensor config/sim_depth_noise_realistic.yaml, CNN-like boxes. The paper's "
+            "variants run exactly as the paper (no smoothing).\n\n%s\n\n"
+            "Target (issue 10): median angle <= 2 / 1.5 / 1.5 / 2 / 3 deg, p90 <= 5 deg, "
+            "median floor error <= 0.08 / 0.06 / 0.06 / 0.08 / 0.15 m, >= 95 %% of frames "
+            "in view with a gesture. The default meets it at: %s.\n"
+            % (len(scenes(distances)), len(seeds),
+               "held-out" if tuple(seeds) == HELD_OUT_SEEDS else "seeds",
+               ", ".join(map(str, seeds)), table(summary),
+               ", ".join("%.1f m" % d for d, ok in met.items() if ok) or "no distance"))
+    return text, summary

@@ -3,6 +3,7 @@ frames), prints the tables and writes them, with figures, to a results folder.
 
     scripts/evaluate results/            # full: 200 + 30 gestures of 2 s at 30 Hz
     scripts/evaluate results/ --quick    # a few minutes less: 3 distances, 10 frames
+    scripts/evaluate results/ --accuracy-only   # the accuracy experiment (held-out seeds)
 """
 from __future__ import annotations
 
@@ -126,8 +127,19 @@ def main(argv=None) -> int:
     parser.add_argument("--testdata", default=os.path.join(REPO, "..", "shared", "testdata"))
     parser.add_argument("--boxes", default=os.path.join(REPO, "test", "fixtures",
                                                         "d435_boxes.yaml"))
+    parser.add_argument("--accuracy-only", action="store_true",
+                        help="only the accuracy experiment on the held-out seeds")
     args = parser.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
+    from . import accuracy
+
+    text_c, _ = accuracy.report(progress=progress_bar("accuracy"))
+    with open(os.path.join(args.out, "accuracy.md"), "w") as f:
+        f.write(text_c)
+    print(text_c)
+    if args.accuracy_only:
+        print("written to %s" % os.path.abspath(args.out))
+        return 0
     scenario = Scenario(noise=DepthNoise().scaled(args.noise_scale))
     if args.quick:
         distances, heights, frames = (1.5, 3.5, 5.5), (1.75,), min(args.frames, 10)
