@@ -16,7 +16,7 @@ face_radius: 0.25           # robust: face read inside this fraction of min(box 
 
 # Per-track smoothing of the keypoints (pointing_gesture.smoothing); ~raw has the unsmoothed
 smoothing_window: 0.6       # seconds of frames averaged per tracked face and hand; 0: off
-smoothing_jump: 0.5         # metres: a keypoint this far from its track's mean starts it again
+smoothing_jump: 0.15        # metres across the image (4x that in depth) from its track's mean: start again
 
 # People and gestures (pointing_gesture.gesture)
 hand_selection: pointing    # pointing (farthest out) | topmost (paper) | highest | farthest

@@ -124,7 +124,7 @@ class PointingOptions:
     # Per-track smoothing of face and hand keypoints (pointing_gesture.smoothing),
     # where frames come with stamps and the detector's track ids; 0: off.
     smoothing_window: float = 0.6        # seconds
-    smoothing_jump: float = 0.5          # metres: a keypoint this far off starts again
+    smoothing_jump: float = 0.15         # metres across the image (x 4 in depth): start again
 
     def __post_init__(self):
         if self.hand_selection not in HAND_SELECTORS:

@@ -2,9 +2,11 @@
 
 The detector tracks each face and hand (`track_id`), so the same person's keypoints
 can be averaged over a short window: depth noise is fresh each frame, and at 4-5 m
-one frame's depth is off by 10-20 cm. A keypoint that jumps farther than `jump` from
-its track's mean (the arm moved), a gap over `window`, or time going back starts the
-track again, so a new gesture is never averaged with an old one.
+one frame's depth is off by 10-20 cm. A keypoint that moves across the image farther
+than `jump` from its track's mean (the arm moved; measured on the optical frame's x
+and y, which depth noise hardly moves), or along the depth axis four times that, a
+gap over `window`, or time going back starts the track again, so a new gesture is
+never averaged with an old one.
 """
 from __future__ import annotations
 
@@ -30,8 +32,7 @@ class KeypointSmoother:
             f_mean = np.mean([f for _, f, _ in history], axis=0)
             h_mean = np.mean([h for _, _, h in history], axis=0)
             if (stamp < last or stamp - last > self.window
-                    or np.linalg.norm(hand - h_mean) > self.jump
-                    or np.linalg.norm(face - f_mean) > self.jump):
+                    or self.moved(hand, h_mean) or self.moved(face, f_mean)):
                 history.clear()
         history.append((stamp, np.asarray(face, float), np.asarray(hand, float)))
         while history and history[0][0] < stamp - self.window + 1e-9 and len(history) > 1:
@@ -39,6 +40,10 @@ class KeypointSmoother:
         faces = np.array([f for _, f, _ in history])
         hands = np.array([h for _, _, h in history])
         return faces.mean(axis=0), hands.mean(axis=0), len(history)
+
+    def moved(self, point: np.ndarray, mean: np.ndarray) -> bool:
+        step = np.asarray(point, float) - mean
+        return bool(np.hypot(step[0], step[1]) > self.jump or abs(step[2]) > 4 * self.jump)
 
     def forget_before(self, stamp: float) -> None:
         """Drops tracks not seen since `stamp` (people who left)."""

@@ -161,6 +161,7 @@ def summarise(runs, methods: Iterable[str]) -> Dict[str, Dict[float, dict]]:
                 "median": float(np.median(angles)) if angles.size else math.nan,
                 "p90": float(np.percentile(angles, 90)) if angles.size else math.nan,
                 "floor": float(np.median(floors)) if floors.size else math.nan,
+                "floor_mean": float(np.mean(floors)) if floors.size else math.nan,
                 # of the frames where face and pointing hand are in view
                 "found": (sum(x.found for x in scores if x.in_view)
                           / max(sum(x.in_view for x in scores), 1)),
