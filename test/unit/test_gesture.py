@@ -228,3 +228,30 @@ def test_a_hand_with_the_body_right_behind_it_does_not_point(camera):
     off = GestureEstimator(PointingOptions(min_background_behind=0.0))
     assert off.estimate(resting, camera, disc_detections(camera, discs),
                         to_ground).gestures[0].is_pointing
+
+
+def test_stamped_frames_of_a_tracked_person_are_smoothed_and_the_raw_kept(camera):
+    """With stamps, depth noise on the hand averages out over the track's frames."""
+    to_ground = level_camera_to_ground(CAMERA_HEIGHT)
+    target = np.array([1.6, -0.7, 0.0])
+    face, hand = pointing_pose([2.5, 0.2, 1.55], target)
+    estimator = GestureEstimator()
+    smoothed_errors, raw_errors = [], []
+    for i in range(12):
+        depth, dets = frame(camera, [(face, [hand], 1)], to_ground, noise=0.01)
+        # Shift the whole hand's depth by a frame-to-frame offset: noise that pixel
+        # averaging cannot remove, only averaging over frames.
+        data = depth.data.astype(np.int32)
+        box = [d.box for d in dets if d.label == HAND][0]
+        u0, u1, v0, v1 = box.pixel_bounds(depth.width, depth.height)
+        offset = int(80 * (-1) ** i)    # +-8 cm
+        data[v0:v1, u0:u1] = np.where(data[v0:v1, u0:u1] > 0,
+                                      data[v0:v1, u0:u1] + offset, 0)
+        result = estimator.estimate(DepthImage(data.astype(np.uint16), 0.001), camera, dets,
+                                    to_ground, stamp=i / 30.0)
+        g, raw = result.gestures[0], result.raw_gestures[0]
+        if i >= 2:
+            assert g.method == "cobb/median+smoothed" and raw.method == "cobb/median"
+            smoothed_errors.append(np.linalg.norm(g.target - target))
+            raw_errors.append(np.linalg.norm(raw.target - target))
+    assert np.mean(smoothed_errors) < 0.5 * np.mean(raw_errors)
