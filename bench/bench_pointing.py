@@ -27,7 +27,7 @@ from pointing_gesture.gesture import GestureEstimator, PointingOptions
 from pointing_gesture.keypoints import DepthImage, KeypointOptions
 from pointing_gesture.sim.synthetic import Disc, disc_detections, render_depth_m, to_millimetres
 
-TARGETS = {"cobb": 3.0, "dbscan": 10.0}
+TARGETS = {"cobb": 3.0, "dbscan": 10.0, "robust": 3.0}
 
 
 def scene(camera, rng):
@@ -53,27 +53,30 @@ def main():
     print("pointing stage, 640x480, %s; %d frames per method, %d CPU(s)"
           % (sizes, args.frames, os.cpu_count()))
     print()
-    print("| method          | median ms | p95 ms | target p95 ms | met |")
-    print("|-----------------|----------:|-------:|--------------:|:---:|")
-    for method in ("cobb", "dbscan"):
-        for statistic in ("mean", "median", "closest"):
-            estimator = GestureEstimator(PointingOptions(keypoints=KeypointOptions(
-                outlier_rejection=method, depth_statistic=statistic)))
-            for depth, dets in frames[:3]:  # warm-up
-                estimator.estimate(depth, camera, dets, to_ground)
-            times = []
-            for i in range(args.frames):
-                depth, dets = frames[i % len(frames)]
-                t0 = time.perf_counter()
-                result = estimator.estimate(depth, camera, dets, to_ground)
-                times.append((time.perf_counter() - t0) * 1000.0)
-                assert len(result.gestures) == 1
-            median, p95 = np.percentile(times, [50, 95])
-            target = TARGETS[method]
-            print("| %-15s | %9.2f | %6.2f | %13.1f | %s |"
-                  % (method + "/" + statistic, median, p95, target,
-                     "yes" if p95 <= target else "NO"))
-
+    print("| method           | median ms | p95 ms | target p95 ms | met |")
+    print("|------------------|----------:|-------:|--------------:|:---:|")
+    variants = [("%s/%s" % (m, st), PointingOptions(keypoints=KeypointOptions(
+        outlier_rejection=m, depth_statistic=st), smoothing_window=0.0), False)
+        for m in ("cobb", "dbscan") for st in ("mean", "median", "closest")]
+    variants += [("robust/median", PointingOptions(keypoints=KeypointOptions(
+        outlier_rejection="robust", depth_statistic="median"), smoothing_window=0.0), False),
+                 ("default+smoothed", PointingOptions(), True)]
+    for name, options, stamped in variants:
+        estimator = GestureEstimator(options)
+        for j, (depth, dets) in enumerate(frames[:3]):  # warm-up
+            estimator.estimate(depth, camera, dets, to_ground, j / 30.0 if stamped else None)
+        times = []
+        for i in range(args.frames):
+            depth, dets = frames[i % len(frames)]
+            stamp = (3 + i) / 30.0 if stamped else None
+            t0 = time.perf_counter()
+            result = estimator.estimate(depth, camera, dets, to_ground, stamp)
+            times.append((time.perf_counter() - t0) * 1000.0)
+            assert len(result.gestures) == 1
+        median, p95 = np.percentile(times, [50, 95])
+        target = TARGETS[name.split("/")[0]] if "/" in name else TARGETS["cobb"]
+        print("| %-16s | %9.2f | %6.2f | %13.1f | %s |"
+              % (name, median, p95, target, "yes" if p95 <= target else "NO"))
 
 if __name__ == "__main__":
     main()
