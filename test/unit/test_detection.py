@@ -125,3 +125,33 @@ def test_mediapipe_without_models_says_how_to_get_them(tmp_path):
 
     with pytest.raises(ModelError, match="make models"):
         MediapipeDetector(MediapipeOptions(models_dir=str(tmp_path)))
+
+
+def test_a_hand_not_yet_confirmed_keeps_its_crop_for_a_few_frames():
+    """The palm model goes round the hand crops one a frame; a crop holding a hand the
+    tracker has seen but not confirmed is looked at again, up to PENDING_LOOKS frames
+    in a row, then the round resumes (so a flickering false hand cannot hog it)."""
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import (PENDING_LOOKS, MediapipeDetector,
+                                                      MediapipeOptions)
+
+    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    detector.options, detector.frame, detector.pending_streak = MediapipeOptions(), 0, 0
+    face = Detection(FACE, Box(320.0, 200.0, 40.0, 40.0), 0.9, 1)
+    left, right = detector.person_regions(face.box)[1]
+    new_hand = Detection(HAND, Box(right.cx, right.cy, 30.0, 30.0), 0.8, 0)
+    chosen = []
+    for _ in range(PENDING_LOOKS + 2):
+        _, hands = detector.looks(640, 480, [face], [new_hand])
+        detector.frame += 1
+        chosen.append("right" if hands[0] == right else "left")
+    assert chosen[:PENDING_LOOKS] == ["right"] * PENDING_LOOKS
+    assert "left" in chosen[PENDING_LOOKS:]
+    # Once confirmed (an id), the crops are taken in turn again.
+    born = Detection(HAND, new_hand.box, 0.8, 7)
+    turns = []
+    for _ in range(4):
+        _, hands = detector.looks(640, 480, [face], [born])
+        detector.frame += 1
+        turns.append(hands[0])
+    assert left in turns and right in turns

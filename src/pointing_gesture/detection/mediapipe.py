@@ -98,6 +98,9 @@ class SsdModel:
         return region.to_image(boxes), scores
 
 
+PENDING_LOOKS = 4   # frames in a row a not-yet-confirmed hand's crop may take
+
+
 @dataclass(frozen=True)
 class MediapipeOptions:
     models_dir: str = ""                # .models from `make models`
@@ -151,9 +154,11 @@ class MediapipeDetector(Detector):
                                    threads))
         self.face, self.palm = models
         self.frame = 0
+        self.pending_streak = 0   # frames in a row spent confirming a new hand
 
     def reset(self) -> None:
         self.frame = 0  # the round-robin of crops and scans starts again
+        self.pending_streak = 0
 
     # --- where to look ----------------------------------------------------------------
     def scan_regions(self, width: int, height: int) -> List[Region]:
@@ -180,15 +185,19 @@ class MediapipeDetector(Detector):
         return face_region, hands
 
     # --- detection --------------------------------------------------------------------
-    def looks(self, width: int, height: int, faces: Sequence[Detection]
-              ) -> Tuple[List[Region], List[Region]]:
+    def looks(self, width: int, height: int, faces: Sequence[Detection],
+              hands: Sequence[Detection] = ()) -> Tuple[List[Region], List[Region]]:
         """This frame's face and palm regions, within a fixed budget of model runs.
 
         With nobody tracked: the whole frame and the tiles, for faces (hands only
         matter beside a face). With tracked faces: `face_looks` face-model runs per
         frame, taken in turn from each face's crop and the scan regions (newcomers),
         and `hand_looks` palm-model runs taken in turn from the two hand crops of each
-        born face. The palm model costs three times the face model, so this budget,
+        born face, except that a crop holding a hand the tracker has seen but not yet
+        confirmed (`hands`, id 0) is looked at again on the next frames, so a raised
+        hand is confirmed in `min_hits` frames rather than twice that (for at most
+        `PENDING_LOOKS` frames in a row, so a flickering false hand cannot starve the
+        other crop). The palm model costs three times the face model, so this budget,
         not the number of tracks, sets the frame time; the tracker carries boxes
         between looks."""
         o = self.options
@@ -198,9 +207,17 @@ class MediapipeDetector(Detector):
         regions = [self.person_regions(f.box) for f in faces]
         face_cycle = [face for face, _ in regions] + [scans[self.frame % len(scans)]]
         born = [r for f, r in zip(faces, regions) if f.track_id] or regions
-        hand_cycle = [hand for _, hands in born for hand in hands]
-        return (self._in_turn(face_cycle, o.face_looks),
-                self._in_turn(hand_cycle, o.hand_looks))
+        hand_cycle = [crop for _, crops in born for crop in crops]
+        pending = [crop for crop in hand_cycle
+                   if any(h.track_id == 0 and abs(h.box.cx - crop.cx) <= crop.side / 2
+                          and abs(h.box.cy - crop.cy) <= crop.side / 2 for h in hands)]
+        if pending and self.pending_streak < PENDING_LOOKS:
+            self.pending_streak += 1
+            hand_regions = pending[:o.hand_looks]
+        else:
+            self.pending_streak = 0
+            hand_regions = self._in_turn(hand_cycle, o.hand_looks)
+        return self._in_turn(face_cycle, o.face_looks), hand_regions
 
     def _in_turn(self, cycle: List[Region], count: int) -> List[Region]:
         """This frame's `count` regions of `cycle`, going round it frame by frame."""
@@ -214,7 +231,8 @@ class MediapipeDetector(Detector):
         height, width = image.shape[:2]
         faces = sorted((h for h in hints if h.label == FACE),
                        key=lambda d: (d.track_id == 0, -d.box.width))[:o.max_people]
-        face_regions, hand_regions = self.looks(width, height, faces)
+        face_regions, hand_regions = self.looks(width, height, faces,
+                                                [h for h in hints if h.label == HAND])
         self.frame += 1
         kept = {}
         for label, model, threshold, regions in (
