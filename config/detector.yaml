@@ -12,7 +12,8 @@ face_threshold: 0.5
 palm_threshold: 0.35
 nms_iou: 0.3
 hand_scale: 1.3               # palm box to hand box
-tiles: 2                      # tiles per side of the scan for small (far) faces; 0: none
+tiles: -1                     # tiles per side of the scan for far faces; 0: none; -1: from
+max_tile: 512.0               # the image size: tiles of at most max_tile px, 2x2 at least
 tile_overlap: 0.25
 face_crop: 4.0                # face crop side, in face sizes
 reach_crop: 3.8               # hand crop side, in face sizes

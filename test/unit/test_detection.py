@@ -155,3 +155,21 @@ def test_a_hand_not_yet_confirmed_keeps_its_crop_for_a_few_frames():
         detector.frame += 1
         turns.append(hands[0])
     assert left in turns and right in turns
+
+
+def test_scan_tiles_follow_the_image_size():
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    def regions(width, height, **options):
+        detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+        detector.options = MediapipeOptions(**options)
+        return detector.scan_regions(width, height)
+
+    assert len(regions(640, 480)) == 1 + 4        # the whole frame and 2x2, as before
+    assert len(regions(256, 192)) == 1 + 4        # small images still get 2x2
+    big = regions(1280, 720)
+    assert len(big) == 1 + 9 and max(r.side for r in big[1:]) <= 512.0
+    assert len(regions(1920, 1080)) == 1 + 25
+    assert len(regions(1280, 720, tiles=0)) == 1 and len(regions(640, 480, tiles=3)) == 10
+    with pytest.raises(ValueError):
+        MediapipeOptions(tiles=-2)

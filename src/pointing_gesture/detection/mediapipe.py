@@ -113,7 +113,13 @@ class MediapipeOptions:
     # The face model is small: one thread runs it faster than two (3.0 against 3.4 ms).
     face_threads: int = 1
     hand_scale: float = 1.3             # palm box to hand box
-    tiles: int = 2                      # tiles per side for far faces (0: none)
+    # Tiles per side of the scan for small (far) faces; 0: none; -1: from the image
+    # size, the fewest whose side is at most max_tile pixels. The full-range face model
+    # finds faces down to ~15 px of its 192 px input, so a 512 px tile finds 40 px faces
+    # (women 4.7 m away in 1280x720 frames: 93 % with 3x3 tiles, 70 % with 2x2, which
+    # are 853 px). Up to 896 px wide 2x2 (as before), 1280x720 3x3, 1920x1080 5x5.
+    tiles: int = -1
+    max_tile: float = 512.0
     tile_overlap: float = 0.25
     # Measured on d435_pointing: pointing fists lie 1.3-2.5 face sizes beside the face
     # and 1.2-2.8 below it.
@@ -129,6 +135,19 @@ class MediapipeOptions:
     def __post_init__(self):
         if self.face_looks < 1 or self.hand_looks < 1 or self.max_people < 1:
             raise ValueError("face_looks, hand_looks and max_people must be at least 1")
+        if self.tiles < -1 or self.max_tile < 64 or not 0.0 <= self.tile_overlap < 1.0:
+            raise ValueError("tiles must be -1 (auto), 0 or more, max_tile at least 64 and "
+                             "tile_overlap in [0, 1)")
+
+    def tiles_for(self, width: int, height: int) -> int:
+        """Tiles per side for an image of this size."""
+        if self.tiles >= 0:
+            return self.tiles
+        # side = longest / (n - (n - 1) * overlap) <= max_tile, and 2x2 at least: in
+        # small images the tiles still enlarge far faces for the model.
+        longest = max(width, height)
+        need = (longest / self.max_tile - self.tile_overlap) / (1.0 - self.tile_overlap)
+        return max(2, math.ceil(need - 1e-9))
 
 
 class MediapipeDetector(Detector):
@@ -164,7 +183,7 @@ class MediapipeDetector(Detector):
     def scan_regions(self, width: int, height: int) -> List[Region]:
         """The whole frame and overlapping tiles, for new and far-away faces."""
         regions = [Region.whole(width, height)]
-        n = self.options.tiles
+        n = self.options.tiles_for(width, height)
         if n >= 2:
             side = max(width, height) / (n - (n - 1) * self.options.tile_overlap)
             for i in range(n):
