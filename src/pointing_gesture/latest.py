@@ -5,7 +5,7 @@ instead of queueing them."""
 from __future__ import annotations
 
 import threading
-from typing import Any, Optional
+from typing import Any, Callable, Optional
 
 
 class LatestOnly:
@@ -46,3 +46,29 @@ class LatestOnly:
     @property
     def closed(self) -> bool:
         return self._closed
+
+
+class LatestWorker:
+    """A LatestOnly mailbox and the one thread that serves it: `offer` from any
+    callback, `handle(item)` runs on the newest item in the worker thread (it must not
+    raise), `on_replaced()` runs for each item replaced before its turn."""
+
+    def __init__(self, handle: Callable[[Any], None], on_replaced: Callable[[], None],
+                 name: str):
+        self.mailbox = LatestOnly()
+        self.handle, self.on_replaced = handle, on_replaced
+        self.thread = threading.Thread(target=self._serve, name=name, daemon=True)
+        self.thread.start()
+
+    def offer(self, item: Any) -> None:
+        if self.mailbox.put(item):
+            self.on_replaced()
+
+    def close(self) -> None:
+        self.mailbox.close()
+
+    def _serve(self) -> None:
+        while not self.mailbox.closed:
+            item = self.mailbox.take(0.2)
+            if item is not None:
+                self.handle(item)

@@ -32,3 +32,25 @@ def test_close_wakes_a_waiting_worker():
     box.close()
     worker.join(2.0)
     assert not worker.is_alive() and got == [None] and box.closed
+
+
+def test_the_worker_serves_the_newest_item_and_reports_the_replaced():
+    from pointing_gesture.latest import LatestWorker
+
+    handled, replaced, gate = [], [], threading.Event()
+
+    def handle(item):
+        gate.wait(2.0)          # busy with the first item while more arrive
+        handled.append(item)
+
+    worker = LatestWorker(handle, lambda: replaced.append(1), "test")
+    worker.offer(1)
+    time.sleep(0.05)            # the worker took 1 and is busy
+    for item in (2, 3, 4):
+        worker.offer(item)
+    gate.set()
+    deadline = time.monotonic() + 2.0
+    while len(handled) < 2 and time.monotonic() < deadline:
+        time.sleep(0.01)
+    worker.close()
+    assert handled == [1, 4] and len(replaced) == 2

@@ -137,17 +137,15 @@ class BehaviourNode:
         elif not ready and self.server_state == "connected":
             self.server_state = "lost"
             silent = (time.monotonic() - self.last_status) if self.last_status else 0.0
-            if self.behaviour.state == NAVIGATING:
-                rospy.logerr("behaviour_node: move_base at %s stopped answering (its "
-                             "connections closed or its last status came %.1f s ago) during "
-                             "a goal: goal given up, observing again", self.action_name, silent)
+            during_goal = self.behaviour.state == NAVIGATING
+            rospy.logerr("behaviour_node: move_base at %s stopped answering (its connections "
+                         "closed or its last status came %.1f s ago)%s", self.action_name,
+                         silent, " during a goal: goal given up, observing again"
+                         if during_goal else "")
+            if during_goal:
                 self.behaviour.goal_done(SERVER_LOST, rospy.get_time())
                 self.client.stop_tracking_goal()
                 self.publish_state(self.behaviour.state)
-            else:
-                rospy.logerr("behaviour_node: move_base at %s stopped answering (its "
-                             "connections closed or its last status came %.1f s ago)",
-                             self.action_name, silent)
         elif not ready and self.server_state == "waiting" and \
                 time.monotonic() - self.started > self.server_timeout:
             self.log.warn("no move_base action server at %s after %.1f s: waiting for it; "

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import os
-import threading
 import time
 import traceback
 
@@ -17,7 +16,7 @@ from pointing_gesture.msg import DetectionArray
 from ..detection.base import ModelError
 from ..detection.pipeline import BACKENDS, DetectionPipeline
 from ..boxes import FACE
-from ..latest import LatestOnly
+from ..latest import LatestWorker
 from ..tracking import TrackerOptions
 from .conversions import detections_to_msg
 from .health import FrameHealth
@@ -63,7 +62,7 @@ class DetectorNode:
         for _, other in BACKENDS.values():   # the other backends' options are known too
             reader.accept(other)
         extra = {}
-        if "models_dir" in reader.fields(options_cls) and not reader.get("models_dir", ""):
+        if hasattr(options_cls, "models_dir") and not reader.get("models_dir", ""):
             extra["models_dir"] = default_models_dir()
         detector_options = reader.options(options_cls, **extra)
         track = reader.get("track", True)
@@ -76,13 +75,11 @@ class DetectorNode:
         self.pipeline = DetectionPipeline.from_options(detector_options, tracker_options)
         self.bridge = CvBridge()
         self.health = FrameHealth("detector_node")
-        self.frames = LatestOnly()
         self.last_stamp = None
         self.pub = rospy.Publisher("detections", DetectionArray, queue_size=2)
         self.debug_pub = rospy.Publisher("~debug_image", Image, queue_size=1)
         # Everything above exists before the first callback can run.
-        self.worker = threading.Thread(target=self.work, name="detector", daemon=True)
-        self.worker.start()
+        self.worker = LatestWorker(self.process, self.health.replaced_frame, "detector")
         self.sub = rospy.Subscriber("rgb/image_rect_color", Image, self.on_image, queue_size=1,
                                     buff_size=2 ** 24)
         rospy.on_shutdown(self.shutdown)
@@ -90,15 +87,7 @@ class DetectorNode:
                       rospy.resolve_name("rgb/image_rect_color"))
 
     def on_image(self, msg: Image):
-        if self.frames.put(msg):
-            self.health.dropped_frame("a newer image came before this one was processed "
-                                      "(the CPU is busy)")
-
-    def work(self):
-        while not rospy.is_shutdown() and not self.frames.closed:
-            msg = self.frames.take(0.2)
-            if msg is not None:
-                self.process(msg)
+        self.worker.offer(msg)
 
     def is_stale(self, msg: Image) -> bool:
         now = rospy.get_rostime()
@@ -153,7 +142,7 @@ class DetectorNode:
 
     def shutdown(self):
         self.sub.unregister()
-        self.frames.close()
+        self.worker.close()
 
 
 def main():

@@ -33,6 +33,10 @@ class FrameHealth:
             if seconds is not None:
                 self.durations.append(seconds)
 
+    def replaced_frame(self) -> None:
+        self.dropped_frame("a newer frame came before this one was processed "
+                           "(the CPU is busy)")
+
     def dropped_frame(self, why: str) -> None:
         with self.lock:
             self.dropped += 1

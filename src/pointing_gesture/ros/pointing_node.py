@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import math
-import threading
 import time
 import traceback
 
@@ -16,7 +15,7 @@ from pointing_gesture.msg import DetectionArray, PointingGesture
 
 from ..geometry import level_camera_to_ground
 from ..gesture import GestureEstimator
-from ..latest import LatestOnly
+from ..latest import LatestWorker
 from . import params
 from .health import FrameHealth
 from .throttled_log import ThrottledLog
@@ -86,7 +85,7 @@ class PointingNode:
 
         # Everything a callback touches exists before the first subscriber does.
         self.health = FrameHealth("pointing_node")
-        self.frames = LatestOnly()
+        self.reset_tracks = False   # set by the subscriber threads, done by the worker
         self.last_synced = None
         self.last_arrival = {}
         self.newest_stamp = {}
@@ -95,8 +94,8 @@ class PointingNode:
         self.raw_pub = rospy.Publisher("~raw", PointingGesture, queue_size=10)
         self.marker_pub = rospy.Publisher("~markers", MarkerArray, queue_size=2)
         self.cluster_pub = rospy.Publisher("~clusters", PointCloud2, queue_size=2)
-        self.worker = threading.Thread(target=self.work, name="pointing", daemon=True)
-        self.worker.start()
+        self.worker = LatestWorker(lambda frame: self.on_frame(*frame),
+                                   self.health.replaced_frame, "pointing")
 
         types = (Image, CameraInfo, Image, DetectionArray)
         # Images get a buffer for a whole 640x480 frame (rospy's default is 64 KiB).
@@ -147,7 +146,7 @@ class PointingNode:
             for held in self.sync.queues:
                 held.clear()
         self.newest_stamp.clear()
-        self.estimator.reset()   # the keypoint tracks belong to another time
+        self.reset_tracks = True   # the keypoint tracks belong to another time
 
     def _check_sync(self, _event):
         now = rospy.get_rostime()
@@ -167,15 +166,7 @@ class PointingNode:
     # --- frames -------------------------------------------------------------------
     def on_synced(self, *frame):
         self.last_synced = rospy.get_rostime()
-        if self.frames.put(frame):
-            self.health.dropped_frame("a newer frame came before this one was processed "
-                                      "(the CPU is busy)")
-
-    def work(self):
-        while not rospy.is_shutdown() and not self.frames.closed:
-            frame = self.frames.take(0.2)
-            if frame is not None:
-                self.on_frame(*frame)
+        self.worker.offer(frame)
 
     def age(self, stamp) -> float:
         """Seconds from `stamp` to now; 0 while the clock (sim time) has not started."""
@@ -189,6 +180,9 @@ class PointingNode:
 
     def on_frame(self, rgb, info, depth, detections):
         # Nothing may escape: the worker thread serves every later frame.
+        if self.reset_tracks:   # here, so the estimator is only ever used by the worker
+            self.reset_tracks = False
+            self.estimator.reset()
         start = time.perf_counter()
         try:
             self.process(rgb, info, depth, detections)
@@ -250,10 +244,10 @@ class PointingNode:
 
         header = rgb.header
         header.frame_id = frame_id
-        for gestures, pub in ((result.gestures, self.gesture_pub),
-                              (result.raw_gestures, self.raw_pub)):
-            if pub is self.raw_pub and not pub.get_num_connections():
-                continue
+        outputs = [(result.gestures, self.gesture_pub)]
+        if self.raw_pub.get_num_connections():
+            outputs.append((result.raw_gestures, self.raw_pub))
+        for gestures, pub in outputs:
             for gesture in gestures:
                 msg = gesture_to_msg(gesture, header, self.ground_frame)
                 if is_finite_msg(msg):
@@ -271,7 +265,7 @@ class PointingNode:
         self.watchdog.shutdown()
         for gate in self.inputs:
             gate.unregister()
-        self.frames.close()
+        self.worker.close()
 
 
 def main():

@@ -13,6 +13,7 @@ what is reported.
 """
 from __future__ import annotations
 
+import functools
 import math
 import os
 from dataclasses import dataclass
@@ -70,10 +71,14 @@ def scenes(distances: Sequence[float] = DISTANCES) -> List[Scene]:
             for t in TARGET_OFFSETS]
 
 
-def realistic_scenario(mount: CameraMount) -> Scenario:
-    noise = DepthNoise.from_file(REALISTIC_NOISE) if os.path.isfile(REALISTIC_NOISE) \
+@functools.lru_cache(maxsize=None)
+def realistic_noise() -> DepthNoise:
+    return DepthNoise.from_file(REALISTIC_NOISE) if os.path.isfile(REALISTIC_NOISE) \
         else DepthNoise()
-    return Scenario(mount=mount, noise=noise, detector=DetectorModel.cnn())
+
+
+def realistic_scenario(mount: CameraMount) -> Scenario:
+    return Scenario(mount=mount, noise=realistic_noise(), detector=DetectorModel.cnn())
 
 
 @dataclass
