@@ -69,6 +69,8 @@ def main() -> int:
     parser.add_argument("--seconds", type=float, default=40.0)
     parser.add_argument("--warmup", type=float, default=8.0)
     parser.add_argument("--testdata", default=os.path.join(REPO, "..", "shared", "testdata"))
+    parser.add_argument("--body", default="true", choices=("true", "false"),
+                        help="the detector's body stage (default: on, as the node's default)")
     args = parser.parse_args()
     folder = os.path.abspath(os.path.join(args.testdata, "d435_pointing"))
     if not os.path.isdir(folder):
@@ -81,7 +83,7 @@ def main() -> int:
     log = open(os.path.expanduser("~/.ros/pointing_gesture_bench_system.log"), "w")
     launch = subprocess.Popen(["roslaunch", "-p", str(port), os.path.join(REPO, "bench",
                                                                          "system.launch"),
-                               "folder:=" + folder], stdout=log, stderr=subprocess.STDOUT)
+                               "folder:=" + folder, "body:=" + args.body], stdout=log, stderr=subprocess.STDOUT)
     try:
         import rosgraph
         import rospy
@@ -116,16 +118,17 @@ def main() -> int:
     if len(detections) < 2:
         print("no detections arrived: see ~/.ros/pointing_gesture_bench_system.log")
         return 1
-    det = next((v for k, v in stats.items() if k.startswith("detector_node")), [])
+    det = next((v for k, v in stats.items() if k.endswith("detector_node: frames")), [])
+    body = next((v for k, v in stats.items() if k.endswith("detector_node body: frames")), [])
     hz = (len(detections) - 1) / (detections[-1][0] - detections[0][0])
     det_latency = np.array([d[1] for d in detections]) * 1000.0
     gesture_latency = np.array([g[1] for g in gestures]) * 1000.0
     processing_p95 = column(det, "processing ms p95")
     processing_median = column(det, "processing ms median")
     dropped = column(det, "frames dropped per second")
-    print("whole chain on %d CPU(s): roscore, 30 Hz real frames (varied), detector, pointing "
-          "and behaviour nodes, defaults; %.0f s after %.0f s warm-up\n"
-          % (os.cpu_count(), args.seconds, args.warmup))
+    print("whole chain on %d CPU(s): roscore, 30 Hz real frames (varied), detector (body "
+          "stage %s), pointing and behaviour nodes, defaults; %.0f s after %.0f s warm-up\n"
+          % (os.cpu_count(), "on" if args.body == "true" else "off", args.seconds, args.warmup))
     print("| measure | median | p95 | target | met |")
     print("|---|---:|---:|---:|:---:|")
 
@@ -149,6 +152,11 @@ def main() -> int:
         print("\ndetector per-frame median %.1f ms; frames dropped %.2f per second (newest "
               "frame kept, counted on /diagnostics)" % (np.median(processing_median),
                                                        dropped.mean() if dropped.size else 0))
+    if body:
+        print("body stage (own thread): %.1f runs per second, %.1f ms median, per-second p95 "
+              "median %.1f ms" % (np.median(column(body, "frames processed per second")),
+                                  np.median(column(body, "processing ms median")),
+                                  np.median(column(body, "processing ms p95"))))
     return 0
 
 

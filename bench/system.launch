@@ -3,6 +3,7 @@
        played forth and back at 30 Hz (varied, not one frame repeated), the detector,
        pointing and behaviour nodes with their defaults. -->
   <arg name="folder"/>
+  <arg name="body" default="true"/>
   <node pkg="pointing_gesture" type="frame_player_node" name="frame_player" ns="camera">
     <param name="folder" value="$(arg folder)"/>
     <param name="wait_for" value="2"/>
@@ -11,6 +12,7 @@
     <arg name="rgb_image" value="camera/rgb/image_rect_color"/>
     <arg name="rgb_info" value="camera/rgb/camera_info"/>
     <arg name="depth_image" value="camera/depth_registered/image_rect"/>
+    <arg name="body" value="$(arg body)"/>
   </include>
   <node pkg="pointing_gesture" type="behaviour_node" name="behaviour_node">
     <rosparam command="load" file="$(find pointing_gesture)/config/behaviour.yaml"/>

@@ -23,6 +23,24 @@ max_people: 4                 # tracked faces that get crops, biggest first
 face_looks: 2                 # face-model runs per frame while someone is tracked
 hand_looks: 1                 # palm-model runs per frame (each costs ~3 face runs)
 
+# Body stage (BlazePose, models from `make models`): in a thread of its own, it gives
+# the hands the palm model misses (every pointing hand of d435_pointing on the first
+# frame, to 5.4 m) and drops palm boxes far from a person's hands.
+body: true
+body_rate: 10.0               # Hz at most; each run costs ~26 ms of one core
+body_max_age: 0.25            # s: older landmarks give no hands
+body_threads: 1
+pose_detector_model: pose_detection
+pose_landmark_model: pose_landmark_full
+pose_threshold: 0.5           # person detector score
+pose_presence: 0.5            # the landmark model's person-present flag
+body_people: 2                # people read per run
+redetect_period: 1.0          # s: look for newcomers this often while tracking
+wrist_visibility: 0.5         # least wrist visibility that gives a hand
+hand_size: 0.076              # landmark hand box side, fraction of the body crop
+hand_score: 0.6               # score of a landmark hand
+hand_reach: 2.0               # palm boxes farther than this (hand sizes) from a hand: dropped
+
 # yolo backend
 model: ""                     # path to a YOLOv5 / YOLOv8 / YOLO11 ONNX export
 layout: auto                  # auto | v5 | v8

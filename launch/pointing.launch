@@ -10,6 +10,7 @@
   <arg name="detections" default="detections"/>
   <arg name="detector" default="true"/>          <!-- false: detections come from elsewhere -->
   <arg name="detector_backend" default="mediapipe"/>
+  <arg name="body" default="true"/>              <!-- false: no BlazePose body stage -->
   <arg name="detector_host" default="localhost"/> <!-- run the detector on another machine -->
   <arg name="detector_env" default="$(optenv ROS_ENV_LOADER /opt/ros/noetic/env.sh)"/>
   <arg name="ground" default="tf"/>
@@ -27,6 +28,7 @@
         output="screen" machine="detector_machine">
     <rosparam command="load" file="$(find pointing_gesture)/config/detector.yaml"/>
     <param name="backend" value="$(arg detector_backend)"/>
+    <param name="body" value="$(arg body)"/>
     <remap from="rgb/image_rect_color" to="$(arg rgb_image)"/>
     <remap from="detections" to="$(arg detections)"/>
   </node>

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Converts the face and palm detection models shipped in the mediapipe wheel from
-TFLite to ONNX, and checks each against the TFLite interpreter.
+"""Converts the face and palm detectors, BlazePose and the hand landmark model shipped in
+the mediapipe wheel from TFLite to ONNX, and checks each against the TFLite interpreter.
 
 Run in the tools environment that `make models` builds (.tools-venv: tflite, onnx,
 ai-edge-litert; numpy 2 is fine there), never in the ROS venv:
@@ -33,6 +33,11 @@ MODELS = {
     "face_detection/face_detection_short_range.tflite": ((-1.0, 1.0), "face, short range"),
     "palm_detection/palm_detection_lite.tflite": ((0.0, 1.0), "palm, lite"),
     "palm_detection/palm_detection_full.tflite": ((0.0, 1.0), "palm, full"),
+    # BlazePose (issue 9): a person detector, and 33 body landmarks on its crop.
+    "pose_detection/pose_detection.tflite": ((-1.0, 1.0), "pose, detector"),
+    "pose_landmark/pose_landmark_full.tflite": ((0.0, 1.0), "pose, landmarks"),
+    # 21 hand landmarks and a hand-presence score on a palm box's crop.
+    "hand_landmark/hand_landmark_lite.tflite": ((0.0, 1.0), "hand, landmarks lite"),
 }
 OPSET = 13
 OPS = {v: k for k, v in tflite.BuiltinOperator.__dict__.items() if not k.startswith("_")}
@@ -264,6 +269,32 @@ class Converter:
                              self.init(np.array([n, c, h, w], np.int64), "sizes")], [out_name],
                   mode="linear", coordinate_transformation_mode=mode)
 
+    def op_logistic(self, op, ins, out, out_name):
+        self.node("Sigmoid", [self.value(ins[0])], [out_name])
+
+    def op_mean(self, op, ins, out, out_name):
+        o = self.options(op, tflite.ReducerOptions)
+        axes = [int(a) for a in np.atleast_1d(self.constant[ins[1]])]
+        if self.layout[ins[0]] == "nchw":
+            axes = [[0, 2, 3, 1][a] for a in axes]
+        self.node("ReduceMean", [self.value(ins[0])], [out_name], axes=sorted(axes),
+                  keepdims=int(bool(o.KeepDims())))
+        if o.KeepDims() and len(self.shape(out)) == 4 and self.layout[ins[0]] != "nchw":
+            raise NotImplementedError("MEAN keeping dims of a plain tensor")
+
+    def op_fully_connected(self, op, ins, out, out_name):
+        o = self.options(op, tflite.FullyConnectedOptions)
+        weights = self.constant[ins[1]]  # [out, in]
+        x = self.node("Reshape", [self.as_nhwc(ins[0]),
+                                  self.init(np.array([-1, weights.shape[1]], np.int64), "shape")])
+        inputs = [x, self.init(weights, "w")]
+        if len(ins) > 2 and ins[2] >= 0:
+            inputs.append(self.init(self.constant[ins[2]].reshape(-1), "b"))
+        y = self.node("Gemm", inputs, transB=1)
+        if self.shape(out) != [int(self.shape(ins[0])[0]), weights.shape[0]]:
+            y = self.node("Reshape", [y, self.init(np.array(self.shape(out), np.int64), "shape")])
+        self.activation(y, o.FusedActivationFunction(), out_name)
+
     def op_depth_to_space(self, op, ins, out, out_name):
         o = self.options(op, tflite.DepthToSpaceOptions)
         self.node("DepthToSpace", [self.value(ins[0])], [out_name], blocksize=o.BlockSize(),
@@ -283,7 +314,9 @@ class Converter:
 
 
 def verify(tflite_path: str, onnx_path: str, trials: int = 3) -> float:
-    """Largest absolute difference of the outputs over random inputs."""
+    """Largest difference of the outputs over random inputs, relative to each output's
+    scale where that is above 1 (landmarks come in input pixels, up to 256, and the
+    pose segmentation logits reach 1e3: float32 rounding there is not a mismatch)."""
     import onnxruntime as ort
     from ai_edge_litert.interpreter import Interpreter
 
@@ -301,7 +334,8 @@ def verify(tflite_path: str, onnx_path: str, trials: int = 3) -> float:
         ours = session.run(None, {"input": x.transpose(0, 3, 1, 2)})
         for ref_detail, got in zip(outputs, ours):
             ref = interp.get_tensor(ref_detail["index"])
-            worst = max(worst, float(np.max(np.abs(ref - got))))
+            scale = max(1.0, float(np.max(np.abs(ref))))
+            worst = max(worst, float(np.max(np.abs(ref - got))) / scale)
     return worst
 
 
@@ -324,11 +358,11 @@ def main(argv=None) -> int:
             onnx.save(model, onnx_path)
             error = verify(tflite_path, onnx_path)
             status = "ok" if error <= args.tolerance else "MISMATCH"
-            print("%-36s %-18s max |onnx - tflite| = %.2e  %s" % (name, what, error, status))
+            print("%-34s %-20s max |onnx - tflite| / scale = %.2e  %s" % (name, what, error, status))
             if error > args.tolerance:
                 return 1
             manifest["models"][name] = {
-                "input_range": value_range, "max_abs_error": error,
+                "input_range": value_range, "max_scaled_error": error,
                 "sha256": hashlib.sha256(open(onnx_path, "rb").read()).hexdigest()}
             os.remove(tflite_path)
     with open(os.path.join(args.out, "manifest.json"), "w") as f:

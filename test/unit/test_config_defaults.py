@@ -52,3 +52,7 @@ def test_detector_yaml():
     check(values, YoloOptions, skip=("model", "class_labels"))
     assert tuple(values["class_labels"]) == YoloOptions().class_labels
     check(values, TrackerOptions)
+    from pointing_gesture.detection.body import BodyOptions
+
+    assert {f.name for f in dataclasses.fields(BodyOptions)} <= set(values)
+    check(values, BodyOptions)

@@ -10,6 +10,7 @@ from conftest import REPO, TESTDATA
 
 pytest.importorskip("onnxruntime")
 pytest.importorskip("filterpy")
+from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.detection.evaluation import evaluate  # noqa: E402
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 
@@ -22,11 +23,13 @@ pytestmark = [
                        reason="no converted models: run `make models`"),
 ]
 
-# factor: (face recall, pointing-fist recall, two faces seen, false hands per frame)
-FLOORS = {1.0: (0.96, 0.92, 0.94, 0.25),
-          1.5: (0.96, 0.85, 0.94, 0.25),
-          2.0: (0.96, 0.85, 0.94, 0.25),
-          2.5: (0.93, 0.78, 0.70, 0.35)}
+# The detector as detector_node runs it by default: with the body stage at its rate.
+# factor: (face recall, pointing-fist recall, two faces seen, false hands per frame),
+# each frame a 0.5 s stream. Measured: fists 93-100 %, false hands 0-0.09.
+FLOORS = {1.0: (0.96, 0.92, 0.94, 0.1),
+          1.5: (0.96, 0.92, 0.94, 0.1),
+          2.0: (0.96, 0.92, 0.94, 0.1),
+          2.5: (0.93, 0.92, 0.70, 0.15)}
 
 
 @pytest.fixture(scope="module")
@@ -34,9 +37,14 @@ def detector():
     return MediapipeDetector(MediapipeOptions(models_dir=MODELS))
 
 
+@pytest.fixture(scope="module")
+def body():
+    return BodyTracker(BodyOptions(), MODELS)
+
+
 @pytest.mark.parametrize("factor", sorted(FLOORS))
-def test_recall_at_simulated_distance(detector, factor):
-    row = evaluate(lambda: detector, TESTDATA, BOXES, factor, frames=15).row()
+def test_recall_at_simulated_distance(detector, body, factor):
+    row = evaluate(lambda: detector, TESTDATA, BOXES, factor, frames=15, body=body).row()
     face, fist, two, false_hands = FLOORS[factor]
     assert row["face_recall"] >= face, row
     assert row["fist_recall"] >= fist, row
@@ -44,7 +52,16 @@ def test_recall_at_simulated_distance(detector, factor):
     assert row["false_hands_per_frame"] <= false_hands, row
 
 
-def test_detected_boxes_give_the_labelled_gestures(detector):
+@pytest.mark.parametrize("factor", sorted(FLOORS))
+def test_a_pointing_hand_is_reported_within_six_frames(detector, body, factor):
+    """Issue 9's acquisition target (>= 85 % within 6 frames), here from a cold start
+    (nobody tracked yet), which is harder. Measured: 100 % at every factor with the
+    body stage; the palm model alone 57 % to 4.3 m, 79 % at 5.4 m."""
+    row = evaluate(lambda: detector, TESTDATA, BOXES, factor, frames=6, body=body).row()
+    assert row["fist_recall"] >= 0.85, row
+
+
+def test_detected_boxes_give_the_labelled_gestures(detector, body):
     """The whole pipeline on real frames: detector (0.5 s stream) then the pointing
     core. Measured: the side agrees on all 14 pointing frames, 10 of them are
     is_pointing, and 1 of the 18 rest and chest frames is called pointing (00012: the
@@ -69,7 +86,8 @@ def test_detected_boxes_give_the_labelled_gestures(detector):
     for name, label in sorted(labels.items()):
         if label["state"] not in ("pointing", "rest", "hands_at_chest"):
             continue
-        dets = stream(detector, cv2.imread(os.path.join(folder, "color", name + ".png")), 15)
+        dets = stream(detector, cv2.imread(os.path.join(folder, "color", name + ".png")), 15,
+                      body)
         depth = cv2.imread(os.path.join(folder, "depth", name + ".png"), cv2.IMREAD_UNCHANGED)
         out = estimator.estimate(DepthImage.from_array(depth, "16UC1"), camera, dets,
                                  level_camera_to_ground(1.0))
@@ -81,6 +99,7 @@ def test_detected_boxes_give_the_labelled_gestures(detector):
             pointing += int(g.is_pointing)
         else:
             false_pointing += int(g.is_pointing)
+    print("sides %d/14, is_pointing %d/14, false %d" % (sides, pointing, false_pointing))
     assert sides == 14
     assert pointing >= 10
     assert false_pointing <= 1

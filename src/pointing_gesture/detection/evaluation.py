@@ -7,7 +7,7 @@ import json
 import os
 import time
 from dataclasses import dataclass, field
-from typing import Callable, Dict, List
+from typing import Callable, Dict, List, Optional
 
 import cv2
 import numpy as np
@@ -15,6 +15,7 @@ import yaml
 
 from ..boxes import FACE, HAND, Box, Detection
 from .base import Detector
+from .body import BodyOptions, BodyTracker
 from .pipeline import DetectionPipeline
 from ..tracking import TrackerBank
 
@@ -47,14 +48,24 @@ def found(truth: Box, detections: List[Detection], label: int) -> bool:
                and abs(d.box.cy - truth.cy) <= truth.height / 2 for d in detections)
 
 
-def stream(detector: Detector, image: np.ndarray, frames: int) -> List[Detection]:
+def stream(detector: Detector, image: np.ndarray, frames: int,
+           body: Optional[BodyTracker] = None) -> List[Detection]:
     """What a tracking pipeline reports after `frames` frames of the same image, as
-    when a person holds a pose in front of the camera."""
+    when a person holds a pose in front of the camera. With a body stage, as the
+    detector node runs it: at its rate from the first frame, each result used from the
+    frame after the one it was read from (it runs beside the detector)."""
     detector.reset()
-    pipeline = DetectionPipeline(detector, TrackerBank())
+    if body is not None:
+        body.reset()
+    options = body.options if body is not None else BodyOptions()
+    pipeline = DetectionPipeline(detector, TrackerBank(), options)
+    every = max(1, int(round(30.0 / options.body_rate)))
     out: List[Detection] = []
+    bodies: list = []
     for i in range(frames):
-        out = pipeline.process(image, i / 30.0)
+        out = pipeline.process(image, i / 30.0, bodies)
+        if body is not None and i % every == 0:
+            bodies = body.update(image, i / 30.0)
     return out
 
 
@@ -83,7 +94,7 @@ class Recall:
 
 
 def evaluate(detector_factory: Callable[[], Detector], testdata: str, boxes_path: str,
-             factor: float, frames: int = 6) -> Recall:
+             factor: float, frames: int = 6, body: Optional[BodyTracker] = None) -> Recall:
     """Face recall and pointing-fist recall on d435_pointing, two-face recall on
     d435_two_people, and false hands per frame, at one shrink factor."""
     with open(boxes_path) as f:
@@ -95,7 +106,7 @@ def evaluate(detector_factory: Callable[[], Detector], testdata: str, boxes_path
     for name, boxes in sorted(drawn["d435_pointing"]["frames"].items()):
         image, transform = shrink(cv2.imread(os.path.join(folder, "color", name + ".png")), factor)
         t0 = time.perf_counter()
-        out = stream(detector_factory(), image, frames)
+        out = stream(detector_factory(), image, frames, body)
         result.times.append((time.perf_counter() - t0) / frames)
         hands = {k: moved(Box.from_corners(*v), transform) for k, v in boxes["hands"].items()}
         result.frames += 1
@@ -112,7 +123,7 @@ def evaluate(detector_factory: Callable[[], Detector], testdata: str, boxes_path
         if len(faces) < 2:
             continue
         image, transform = shrink(cv2.imread(os.path.join(folder, "color", name + ".png")), factor)
-        out = stream(detector_factory(), image, frames)
+        out = stream(detector_factory(), image, frames, body)
         result.both_faces_frames += 1
         result.both_faces += all(found(moved(b, transform), out, FACE) for b in faces)
     return result

@@ -1,13 +1,15 @@
 """A detector and the tracker bank together: what the detector node runs per frame."""
 from __future__ import annotations
 
-from typing import List, Optional
+from typing import List, Optional, Sequence
 
 import numpy as np
 
 from ..boxes import Detection
 from ..tracking import TrackerBank, TrackerOptions
 from .base import Detector, ModelError
+from .body import BodyOptions, with_body_hands
+from .landmarks import BodyLandmarks
 from .mediapipe import MediapipeDetector, MediapipeOptions
 from .yolo import YoloDetector, YoloOptions
 
@@ -24,18 +26,20 @@ def make_detector(options) -> Detector:
 
 
 class DetectionPipeline:
-    def __init__(self, detector: Detector, tracker: Optional[TrackerBank] = None):
+    def __init__(self, detector: Detector, tracker: Optional[TrackerBank] = None,
+                 body_options: BodyOptions = BodyOptions()):
         self.detector = detector
         self.tracker = tracker
+        self.body_options = body_options
         self.hints: List[Detection] = []
 
     @classmethod
-    def from_options(cls, detector_options, tracker_options: Optional[TrackerOptions] = None
-                     ) -> "DetectionPipeline":
+    def from_options(cls, detector_options, tracker_options: Optional[TrackerOptions] = None,
+                     body_options: BodyOptions = BodyOptions()) -> "DetectionPipeline":
         """A pipeline of the backend `detector_options` are for, tracked unless
         `tracker_options` is None."""
         tracker = TrackerBank(tracker_options) if tracker_options is not None else None
-        return cls(make_detector(detector_options), tracker)
+        return cls(make_detector(detector_options), tracker, body_options)
 
     def reset(self) -> None:
         """Forget every track and the detector's schedule (a new stream, time going
@@ -45,9 +49,14 @@ class DetectionPipeline:
         if self.tracker is not None:
             self.tracker = TrackerBank(self.tracker.options)
 
-    def process(self, image: np.ndarray, stamp: float) -> List[Detection]:
-        """This frame's detections: tracked (smoothed, with ids) when tracking."""
+    def process(self, image: np.ndarray, stamp: float,
+                bodies: Sequence[BodyLandmarks] = ()) -> List[Detection]:
+        """This frame's detections: tracked (smoothed, with ids) when tracking.
+        `bodies`: the body stage's newest landmarks (of this frame or a recent one),
+        whose hands are added where the detector found none."""
         found = self.detector.detect(image, self.hints)
+        if bodies:
+            found = with_body_hands(found, bodies, self.body_options)
         if self.tracker is None:
             return found
         tracks = self.tracker.update(found, stamp)

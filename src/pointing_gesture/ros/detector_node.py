@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import os
+import threading
 import time
 import traceback
 
@@ -14,6 +15,7 @@ from sensor_msgs.msg import Image
 from pointing_gesture.msg import DetectionArray
 
 from ..detection.base import ModelError
+from ..detection.body import BodyOptions, BodyTracker
 from ..detection.pipeline import BACKENDS, DetectionPipeline
 from ..boxes import FACE
 from ..latest import LatestWorker
@@ -71,11 +73,16 @@ class DetectorNode:
         self.max_age = reader.get("max_age", 0.25)
         if not self.max_age > 0:
             raise ParamError("max_age", "must be positive, not %r" % self.max_age)
+        body_options = reader.options(BodyOptions)
         reader.warn_unused("detector_node")
-        self.pipeline = DetectionPipeline.from_options(detector_options, tracker_options)
+        self.pipeline = DetectionPipeline.from_options(detector_options, tracker_options,
+                                                       body_options)
         self.bridge = CvBridge()
         self.health = FrameHealth("detector_node")
         self.last_stamp = None
+        self.body = BodyStage(body_options, getattr(detector_options, "models_dir", "")
+                              or default_models_dir(), self.health, self.log) \
+            if body_options.body else None
         self.pub = rospy.Publisher("detections", DetectionArray, queue_size=2)
         self.debug_pub = rospy.Publisher("~debug_image", Image, queue_size=1)
         # Everything above exists before the first callback can run.
@@ -106,6 +113,8 @@ class DetectorNode:
             self.log.warn("image stamps went back %.1f s: tracks reset"
                           % (self.last_stamp - stamp))
             self.pipeline.reset()
+            if self.body is not None:
+                self.body.reset()
         self.last_stamp = stamp
 
     def process(self, msg: Image):
@@ -122,9 +131,14 @@ class DetectorNode:
             image = self.bridge.imgmsg_to_cv2(msg, "passthrough")
             if ENCODINGS[msg.encoding] is not None:
                 image = cv2.cvtColor(image, ENCODINGS[msg.encoding])
-            self.restart_on_time_jump(msg.header.stamp.to_sec())
-            detections = self.pipeline.process(np.ascontiguousarray(image),
-                                               msg.header.stamp.to_sec())
+            stamp = msg.header.stamp.to_sec()
+            self.restart_on_time_jump(stamp)
+            image = np.ascontiguousarray(image)
+            bodies = ()
+            if self.body is not None:
+                self.body.offer(image, stamp)
+                bodies = self.body.newest(stamp)
+            detections = self.pipeline.process(image, stamp, bodies)
         except (ValueError, CvBridgeError, TypeError) as why:
             self.log.error("frame skipped: %s" % why)
             self.health.dropped_frame(str(why))
@@ -142,6 +156,71 @@ class DetectorNode:
 
     def shutdown(self):
         self.sub.unregister()
+        self.worker.close()
+        if self.body is not None:
+            self.body.close()
+
+
+class BodyStage:
+    """BlazePose in a thread of its own, at most `body_rate` times a second, on the
+    newest image the detector has decoded; the detector takes its newest landmarks
+    while they are at most `body_max_age` older than the frame."""
+
+    def __init__(self, options: BodyOptions, models_dir: str, health: FrameHealth,
+                 log: ThrottledLog):
+        try:
+            self.tracker = BodyTracker(options, models_dir)
+        except ModelError as why:
+            raise ModelError("%s (or set ~body false to run without the body stage)"
+                             % why) from why
+        self.options, self.log = options, log
+        self.health = FrameHealth("detector_node body", beside=health)
+        self.lock = threading.Lock()
+        self.result = (None, [])       # (stamp, bodies) of the newest run
+        self.last_offer = None
+        self.reset_wanted = False
+        self.worker = LatestWorker(self.read, lambda: None, "body")
+
+    def offer(self, image: np.ndarray, stamp: float) -> None:
+        """Hands the image to the stage if a run is due (image not copied: the
+        detector does not write to it)."""
+        if self.last_offer is not None and 0 <= stamp - self.last_offer < \
+                1.0 / self.options.body_rate:
+            return
+        self.last_offer = stamp
+        self.worker.offer((image, stamp))
+
+    def newest(self, stamp: float):
+        with self.lock:
+            body_stamp, bodies = self.result
+        if body_stamp is None or not 0 <= stamp - body_stamp <= self.options.body_max_age:
+            return ()
+        return bodies
+
+    def reset(self) -> None:
+        with self.lock:
+            self.result = (None, [])
+            self.last_offer = None
+            self.reset_wanted = True   # the tracker is the worker's: it resets it
+
+    def read(self, item) -> None:
+        image, stamp = item
+        start = time.perf_counter()
+        try:
+            if self.reset_wanted:
+                self.reset_wanted = False
+                self.tracker.reset()
+            bodies = self.tracker.update(image, stamp)
+        except Exception as why:  # noqa: BLE001 - the detector goes on without it
+            self.log.error("body stage skipped a frame:\n%s" % traceback.format_exc())
+            self.health.dropped_frame("error: %s" % why)
+            return
+        self.health.processed_frame(time.perf_counter() - start)
+        with self.lock:
+            if not self.reset_wanted:
+                self.result = (stamp, bodies)
+
+    def close(self) -> None:
         self.worker.close()
 
 

@@ -11,16 +11,22 @@ from diagnostic_msgs.msg import DiagnosticStatus
 
 
 class FrameHealth:
-    def __init__(self, name: str, hardware_id: str = "rgbd_camera", period: float = 1.0):
+    def __init__(self, name: str, hardware_id: str = "rgbd_camera", period: float = 1.0,
+                 beside: Optional["FrameHealth"] = None):
+        """`beside`: a stage of the same node, reported by that one's updater."""
         self.lock = threading.Lock()
         self.processed = self.dropped = 0
         self.total_processed = self.total_dropped = 0
         self.last_problem = ""
         self.durations: List[float] = []   # seconds per processed frame, this period
+        self.period = period
+        if beside is not None:
+            self.updater = beside.updater
+            self.updater.add("%s: frames" % name, self.report)
+            return
         self.updater = diagnostic_updater.Updater()
         self.updater.setHardwareID(hardware_id)
         self.updater.add("%s: frames" % name, self.report)
-        self.period = period
         # force_update: our timer paces it, and Updater.update() stalls when ROS time
         # goes back; reset: the timer itself survives that.
         self.timer = rospy.Timer(rospy.Duration(period), lambda _e: self.updater.force_update(),

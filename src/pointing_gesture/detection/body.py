@@ -1,0 +1,153 @@
+"""The body stage: BlazePose landmarks of each person, and the hands they give.
+
+The palm model misses sideways fists and index-finger points and takes time to find a
+hand that has just been raised; BlazePose places both wrists and index fingers of a
+person it sees on the first frame, at every distance we have (d435_pointing shrunk to
+stand for 5.4 m: all 14 pointing hands, first frame). Its landmark model costs about
+26 ms a run on one core, too much for every frame of a 30 Hz stream on two cores, so
+the detector node runs this stage in a thread of its own at `body_rate` and the
+detection pipeline adds the newest result's hands to each frame's palm boxes (a palm
+box near a landmark hand wins: it is of this frame).
+"""
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from typing import List, Optional, Sequence
+
+import numpy as np
+
+from ..boxes import HAND, Box, Detection
+from .landmarks import LANDMARK, BodyLandmarks, PoseDetector, PoseLandmarker, RotatedSquare
+
+
+@dataclass(frozen=True)
+class BodyOptions:
+    body: bool = True                  # run the body stage at all
+    body_rate: float = 10.0            # Hz, at most: each run costs ~26 ms of one core
+    body_max_age: float = 0.25         # s: older landmarks give no hands
+    body_threads: int = 1
+    pose_detector_model: str = "pose_detection"
+    pose_landmark_model: str = "pose_landmark_full"
+    pose_threshold: float = 0.5        # the person detector's score
+    pose_presence: float = 0.5         # the landmark model's own person-present flag
+    body_people: int = 2               # people whose landmarks are read, per run
+    redetect_period: float = 1.0       # s: look for newcomers this often while tracking
+    wrist_visibility: float = 0.5      # least visibility of a wrist that gives a hand
+    # Hand box side as a fraction of the body crop (0.076 on the d435_pointing man:
+    # the hand-drawn boxes, IQR 0.073-0.079).
+    hand_size: float = 0.076
+    hand_score: float = 0.6            # the score given to a landmark hand
+    # A detected hand farther than this many hand sizes from both wrists and index
+    # fingers of the person it lies on is not a hand.
+    hand_reach: float = 2.0
+
+    def __post_init__(self):
+        if not self.body_rate > 0 or not self.body_max_age > 0 or self.body_people < 1:
+            raise ValueError("body_rate and body_max_age must be positive, body_people >= 1")
+        if not 0.0 < self.hand_size < 1.0:
+            raise ValueError("hand_size must be in (0, 1)")
+
+
+class BodyTracker:
+    """BlazePose as mediapipe runs it: the person detector finds people, the landmark
+    model reads each, and each person's next crop comes from their own landmarks, so
+    the detector runs again only when someone is lost, or every `redetect_period` for
+    newcomers."""
+
+    def __init__(self, options: BodyOptions, models_dir: str):
+        self.options = options
+        path = lambda name: os.path.join(models_dir, name + ".onnx")  # noqa: E731
+        self.detector = PoseDetector(path(options.pose_detector_model), options.body_threads,
+                                     options.pose_threshold)
+        self.landmarker = PoseLandmarker(path(options.pose_landmark_model),
+                                         options.body_threads)
+        self.crops: List[RotatedSquare] = []
+        self.last_detect: Optional[float] = None
+
+    def reset(self) -> None:
+        self.crops = []
+        self.last_detect = None
+
+    def update(self, image: np.ndarray, stamp: float) -> List[BodyLandmarks]:
+        """Landmarks of each person in this image."""
+        o = self.options
+        crops = list(self.crops)
+        due = (self.last_detect is None or stamp - self.last_detect >= o.redetect_period
+               or stamp < self.last_detect)
+        if not crops or (due and len(crops) < o.body_people):
+            self.last_detect = stamp
+            found = [self.detector.crop_of(k) for _, _, k in self.detector.detect(image)]
+            crops = merge_crops(crops, found)
+        people = []
+        for crop in crops[:o.body_people]:
+            body = self.landmarker.landmarks(image, crop)
+            if body.score >= o.pose_presence:
+                people.append(body)
+        self.crops = merge_crops([], [b.crop for b in people])
+        return people
+
+
+def merge_crops(tracked: Sequence[RotatedSquare], found: Sequence[RotatedSquare]
+                ) -> List[RotatedSquare]:
+    """Tracked crops first, then each found one whose centre is in none of them (the
+    same person found again)."""
+    crops = list(tracked)
+    for f in found:
+        if all(math.hypot(f.cx - c.cx, f.cy - c.cy) > 0.25 * c.side for c in crops):
+            crops.append(f)
+    return crops
+
+
+def hands_of(bodies: Sequence[BodyLandmarks], options: BodyOptions) -> List[Detection]:
+    """A hand box at each visible wrist: centred on wrist, index and little finger."""
+    hands = []
+    for body in bodies:
+        side = options.hand_size * body.crop.side
+        for arm in ("left", "right"):
+            if not body.visible(arm + "_wrist", options.wrist_visibility):
+                continue
+            centre = (body.point(arm + "_wrist") + body.point(arm + "_index")
+                      + body.point(arm + "_pinky")) / 3.0
+            score = options.hand_score * float(body.visibility[LANDMARK[arm + "_wrist"]])
+            hands.append(Detection(HAND, Box(float(centre[0]), float(centre[1]), side, side),
+                                   score))
+    return hands
+
+
+def with_body_hands(found: Sequence[Detection], bodies: Sequence[BodyLandmarks],
+                    options: BodyOptions) -> List[Detection]:
+    """This frame's detections with the bodies' hands: a detected hand far from both
+    hands of the person whose body it lies on is dropped (a knee, a pouch: the palm
+    model's false hands), and each landmark hand that no detected hand covers is
+    added."""
+    body_hands = hands_of(bodies, options)
+    out = [d for d in found if d.label != HAND or not off_the_hands(d.box, bodies, options)]
+    hands = [d.box for d in out if d.label == HAND]
+    for h in body_hands:
+        if not any(covers(b, h.box) or covers(h.box, b) for b in hands):
+            out.append(h)
+            hands.append(h.box)
+    return out
+
+
+def off_the_hands(box: Box, bodies: Sequence[BodyLandmarks], options: BodyOptions) -> bool:
+    """The box lies on a person's body (inside their crop, well within it) but not near
+    either of their hands, visible or not."""
+    for body in bodies:
+        crop = body.crop
+        if math.hypot(box.cx - crop.cx, box.cy - crop.cy) > 0.4 * crop.side:
+            continue
+        side = options.hand_size * crop.side
+        near = [math.hypot(box.cx - p[0], box.cy - p[1]) <= options.hand_reach * side
+                for arm in ("left", "right")
+                for p in (body.point(arm + "_wrist"), body.point(arm + "_index"))]
+        if not any(near):
+            return True
+    return False
+
+
+def covers(box: Box, other: Box) -> bool:
+    """`other`'s centre lies inside `box`."""
+    return abs(other.cx - box.cx) <= box.width / 2 and abs(other.cy - box.cy) <= box.height / 2

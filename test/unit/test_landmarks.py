@@ -1,0 +1,200 @@
+"""BlazePose and the hand landmark model: the crop geometry and the decoding (no
+models), then the shipped models on real D435 frames against the hand-drawn boxes."""
+import json
+import math
+import os
+
+import numpy as np
+import pytest
+
+from conftest import REPO, TESTDATA
+
+cv2 = pytest.importorskip("cv2")
+from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
+from pointing_gesture.detection.base import Region  # noqa: E402
+from pointing_gesture.detection.body import (  # noqa: E402
+    BodyOptions, hands_of, merge_crops, with_body_hands)
+from pointing_gesture.detection.landmarks import (  # noqa: E402
+    AUX_CENTRE, AUX_SCALE, LANDMARK, POSE_DETECTOR, BodyLandmarks, PoseLandmarker,
+    RotatedSquare, decode_poses)
+from pointing_gesture.detection.mediapipe import ssd_anchor_centres  # noqa: E402
+
+MODELS = os.path.join(REPO, ".models")
+BOXES = os.path.join(REPO, "test", "fixtures", "d435_boxes.yaml")
+
+
+def test_rotated_square_maps_crop_corners_and_turns_with_its_up():
+    upright = RotatedSquare(100.0, 50.0, 40.0)
+    corners = upright.to_image(np.array([[0.0, 0.0], [256.0, 0.0], [0.0, 256.0]]), 256)
+    assert corners == pytest.approx(np.array([[80.0, 30.0], [120.0, 30.0], [80.0, 70.0]]))
+    # Up pointing to image right: the crop's top edge lies on the right.
+    turned = RotatedSquare(100.0, 50.0, 40.0, 1.0, 0.0)
+    top_centre = turned.to_image(np.array([[128.0, 0.0]]), 256)[0]
+    assert top_centre == pytest.approx([120.0, 50.0])
+
+
+def test_rotated_square_samples_what_it_maps():
+    image = np.zeros((120, 160, 3), np.uint8)
+    image[20:30, 110:120] = 255          # a bright patch right of the centre
+    crop = RotatedSquare(100.0, 25.0, 40.0, 1.0, 0.0)  # its top toward image right
+    patch = crop.sample(image, 64)
+    ys, xs = np.nonzero(patch[:, :, 0] > 128)
+    # The patch lies toward the crop's top, centred left to right.
+    back = crop.to_image(np.array([[xs.mean() + 0.5, ys.mean() + 0.5]]), 64)[0]
+    assert back == pytest.approx([114.5, 24.5], abs=1.0)
+    assert ys.mean() < 32
+
+
+def test_aligned_square_from_two_points():
+    crop = RotatedSquare.aligned((50.0, 100.0), (50.0, 60.0), 2.0, 1.25)
+    assert (crop.cx, crop.cy, crop.side) == pytest.approx((50.0, 100.0, 100.0))
+    assert (crop.up_x, crop.up_y) == pytest.approx((0.0, -1.0))
+    lying = RotatedSquare.aligned((50.0, 100.0), (90.0, 100.0), 2.0, 1.0)
+    assert (lying.up_x, lying.up_y) == pytest.approx((1.0, 0.0))
+
+
+def test_pose_anchors_and_decoding():
+    anchors = ssd_anchor_centres(POSE_DETECTOR)
+    assert len(anchors) == 2254     # the model's output rows
+    raw = np.zeros((len(anchors), 12), np.float32)
+    logits = np.full(len(anchors), -10.0, np.float32)
+    k = 100
+    logits[k] = 4.0
+    raw[k, :4] = [22.4, -11.2, 112.0, 112.0]      # box: +0.1, -0.05 of the input; half size
+    raw[k, 4:6] = [0.0, 44.8]                     # hips' centre 0.2 below the anchor
+    raw[k, 6:8] = [0.0, -44.8]                    # the size point 0.2 above it
+    region = Region.whole(400, 300)               # 400 px letterbox square
+    people = decode_poses(raw, logits, anchors, region, 0.5, 0.3)
+    assert len(people) == 1
+    score, box, keypoints = people[0]
+    assert score == pytest.approx(1 / (1 + math.exp(-4.0)))
+    left, top = region.cx - 200.0, region.cy - 200.0
+    ax, ay = anchors[k] * 400.0 + (left, top)
+    assert box == pytest.approx([ax + 40.0, ay - 20.0, 200.0, 200.0], abs=1e-3)
+    assert keypoints[0] == pytest.approx([ax, ay + 80.0], abs=1e-3)
+    assert keypoints[1] == pytest.approx([ax, ay - 80.0], abs=1e-3)
+    assert decode_poses(raw, np.full_like(logits, -10.0), anchors, region, 0.5, 0.3) == []
+
+
+def test_landmark_decoding_maps_through_the_crop():
+    crop = RotatedSquare(300.0, 200.0, 128.0)
+    values = np.zeros((39, 5), np.float32)
+    values[:, 0], values[:, 1] = 128.0, 128.0      # every point at the crop centre
+    values[LANDMARK["left_wrist"], :2] = [256.0, 0.0]  # the crop's top right corner
+    values[:, 3] = 10.0                             # visible
+    values[AUX_CENTRE, :2] = [128.0, 128.0]
+    values[AUX_SCALE, :2] = [128.0, 64.0]
+    landmarker = PoseLandmarker.__new__(PoseLandmarker)
+    landmarker.size = 256
+    body = landmarker.decode(values.reshape(-1), 0.9, crop)
+    assert body.points.shape == (33, 2)
+    assert body.point("left_wrist") == pytest.approx([364.0, 136.0])
+    assert body.point("nose") == pytest.approx([300.0, 200.0])
+    assert body.visible("nose")
+    # Next crop: centred on the hips, side 2 x 1.25 x |centre - size point| (32 px).
+    assert (body.crop.cx, body.crop.cy, body.crop.side) == pytest.approx((300.0, 200.0, 80.0))
+
+
+def body_at(points, visibility=1.0, crop=RotatedSquare(100.0, 100.0, 400.0)):
+    all_points = np.zeros((33, 2))
+    for name, p in points.items():
+        all_points[LANDMARK[name]] = p
+    return BodyLandmarks(all_points, np.zeros(33), np.full(33, visibility), np.ones(33), 1.0,
+                         crop)
+
+
+def test_body_hands_fill_in_and_false_palm_boxes_go():
+    body = body_at({"right_wrist": (50, 100), "right_index": (56, 100),
+                    "right_pinky": (56, 106), "left_wrist": (150, 100),
+                    "left_index": (156, 100), "left_pinky": (156, 106)})
+    options = BodyOptions()
+    hands = hands_of([body], options)
+    assert len(hands) == 2 and all(h.label == HAND for h in hands)
+    assert hands[0].box.width == pytest.approx(0.076 * 400)
+    palm_on_right = Detection(HAND, Box(53, 102, 30, 30), 0.9)
+    palm_on_knee = Detection(HAND, Box(100, 220, 30, 30), 0.9)   # on the body, no hand near
+    face = Detection(FACE, Box(100, 0, 40, 40), 0.9)
+    out = with_body_hands([palm_on_right, palm_on_knee, face], [body], options)
+    assert palm_on_right in out and face in out and palm_on_knee not in out
+    hands_out = [d for d in out if d.label == HAND]
+    assert len(hands_out) == 2    # the palm box, and the landmark hand at the left wrist
+    assert any(abs(d.box.cx - 154) < 1 for d in hands_out)
+    # A wrist that is not visible gives no hand, but still keeps a palm box near it.
+    hidden = body_at({"right_wrist": (50, 100), "right_index": (56, 100)}, visibility=0.1)
+    assert hands_of([hidden], options) == []
+    assert with_body_hands([palm_on_right], [hidden], options) == [palm_on_right]
+
+
+def test_merge_crops_keeps_tracked_and_adds_newcomers():
+    tracked = [RotatedSquare(100, 100, 200)]
+    same = RotatedSquare(110, 100, 190)
+    other = RotatedSquare(400, 100, 200)
+    assert merge_crops(tracked, [same, other]) == tracked + [other]
+
+
+real = pytest.mark.skipif(
+    not os.path.isdir(os.path.join(TESTDATA, "d435_pointing"))
+    or not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),
+    reason="needs ../shared/testdata and `make models`")
+
+
+@real
+def test_blazepose_finds_every_hand_on_the_first_frame():
+    """Shipped pose models on d435_pointing: a wrist/index landmark on every labelled
+    hand (measured: 64 of 64, pointing 14 of 14), from a cold start."""
+    import yaml
+
+    from pointing_gesture.detection.body import BodyTracker
+
+    pytest.importorskip("onnxruntime")
+    tracker = BodyTracker(BodyOptions(), MODELS)
+    drawn = yaml.safe_load(open(BOXES))["d435_pointing"]["frames"]
+    found = total = 0
+    for name, boxes in sorted(drawn.items()):
+        image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color", name + ".png"))
+        tracker.reset()
+        bodies = tracker.update(image, 0.0)
+        assert len(bodies) == 1, name
+        hands = hands_of(bodies, BodyOptions())
+        for corners in boxes["hands"].values():
+            truth = Box.from_corners(*corners)
+            total += 1
+            found += any(abs(h.box.cx - truth.cx) <= 0.75 * truth.width
+                         and abs(h.box.cy - truth.cy) <= 0.75 * truth.height for h in hands)
+    assert found >= 0.97 * total, (found, total)
+
+
+@real
+def test_hand_landmark_presence_tells_hands_from_background():
+    """The hand landmark model on the drawn hand boxes (any turn) and on crops of the
+    sofa and the floor: measured presence 0.59-1.0 on hands, < 0.01 elsewhere."""
+    import yaml
+
+    from pointing_gesture.detection.landmarks import HandLandmarker
+
+    pytest.importorskip("onnxruntime")
+    model = HandLandmarker(os.path.join(MODELS, "hand_landmark_lite.onnx"))
+    drawn = yaml.safe_load(open(BOXES))["d435_pointing"]["frames"]
+    hands, background = [], []
+    for name in sorted(drawn)[::4]:
+        image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color", name + ".png"))
+        for corners in drawn[name]["hands"].values():
+            b = Box.from_corners(*corners)
+            side = 1.6 * max(b.width, b.height)
+            hands.append(max(model.landmarks(image, RotatedSquare(b.cx, b.cy, side, ux, uy))
+                             .presence for ux, uy in ((0, -1), (1, 0), (-1, 0), (0, 1))))
+        for cx, cy in ((500, 150), (250, 300)):
+            background.append(model.landmarks(image, RotatedSquare(cx, cy, 90)).presence)
+    assert min(hands) >= 0.5 and np.median(hands) >= 0.9, hands
+    assert max(background) < 0.1, background
+
+
+def test_manifest_lists_every_converted_model_verified():
+    path = os.path.join(MODELS, "manifest.json")
+    if not os.path.isfile(path):
+        pytest.skip("no converted models: run `make models`")
+    models = json.load(open(path))["models"]
+    for name in ("pose_detection", "pose_landmark_full", "hand_landmark_lite",
+                 "palm_detection_full", "face_detection_full_range_sparse"):
+        assert name in models
+        assert models[name]["max_scaled_error"] <= 1e-3
