@@ -83,7 +83,8 @@ def main() -> int:
     log = open(os.path.expanduser("~/.ros/pointing_gesture_bench_system.log"), "w")
     launch = subprocess.Popen(["roslaunch", "-p", str(port), os.path.join(REPO, "bench",
                                                                          "system.launch"),
-                               "folder:=" + folder, "body:=" + args.body], stdout=log, stderr=subprocess.STDOUT)
+                               "folder:=" + folder, "body:=" + args.body],
+                              stdout=log, stderr=subprocess.STDOUT)
     try:
         import rosgraph
         import rospy

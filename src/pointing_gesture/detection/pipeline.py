@@ -27,15 +27,15 @@ def make_detector(options) -> Detector:
 
 class DetectionPipeline:
     def __init__(self, detector: Detector, tracker: Optional[TrackerBank] = None,
-                 body_options: BodyOptions = BodyOptions()):
+                 body_options: Optional[BodyOptions] = None):
         self.detector = detector
         self.tracker = tracker
-        self.body_options = body_options
+        self.body_options = body_options or BodyOptions()
         self.hints: List[Detection] = []
 
     @classmethod
     def from_options(cls, detector_options, tracker_options: Optional[TrackerOptions] = None,
-                     body_options: BodyOptions = BodyOptions()) -> "DetectionPipeline":
+                     body_options: Optional[BodyOptions] = None) -> "DetectionPipeline":
         """A pipeline of the backend `detector_options` are for, tracked unless
         `tracker_options` is None."""
         tracker = TrackerBank(tracker_options) if tracker_options is not None else None
