@@ -358,7 +358,8 @@ def main(argv=None) -> int:
             onnx.save(model, onnx_path)
             error = verify(tflite_path, onnx_path)
             status = "ok" if error <= args.tolerance else "MISMATCH"
-            print("%-34s %-20s max |onnx - tflite| / scale = %.2e  %s" % (name, what, error, status))
+            print("%-34s %-20s max |onnx - tflite| / scale = %.2e  %s"
+                  % (name, what, error, status))
             if error > args.tolerance:
                 return 1
             manifest["models"][name] = {

@@ -95,7 +95,10 @@ def test_landmark_decoding_maps_through_the_crop():
     assert (body.crop.cx, body.crop.cy, body.crop.side) == pytest.approx((300.0, 200.0, 80.0))
 
 
-def body_at(points, visibility=1.0, crop=RotatedSquare(100.0, 100.0, 400.0)):
+BODY_CROP = RotatedSquare(100.0, 100.0, 400.0)
+
+
+def body_at(points, visibility=1.0, crop=BODY_CROP):
     all_points = np.zeros((33, 2))
     for name, p in points.items():
         all_points[LANDMARK[name]] = p
