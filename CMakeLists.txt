@@ -13,6 +13,8 @@ catkin_python_setup()
 
 add_message_files(
   FILES
+  BodyLandmarks.msg
+  BodyLandmarksArray.msg
   Detection.msg
   DetectionArray.msg
   PointingGesture.msg

@@ -25,6 +25,10 @@ min_extension: 0.45         # metres face-to-hand for is_pointing
 min_reach: 0.28             # metres of horizontal face-to-hand offset for is_pointing
 max_depression_deg: 60.0    # a ray steeper than this below the horizontal is a resting arm
 min_background_behind: 0.3  # of the depth around a pointing hand, this much must lie 0.25 m+ behind it
+# With the detector's body landmarks (shoulders), is_pointing is read from the torso instead:
+min_torso_reach: 0.3        # metres of horizontal shoulders'-centre-to-hand offset
+torso_background_behind: 0.4  # and this much background around the hand
+body_max_age: 0.3           # seconds: body landmarks this far from a frame's stamp are used for it
 arms_out_reach: 0.4         # metres: both hands this far out to opposite sides is no pointing
 face_on_hand_distance: 0.2  # metres: a "face" this near a hand, and
 fist_face_ratio: 0.8        # under this fraction of a nearby face's width, is a fist

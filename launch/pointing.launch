@@ -8,6 +8,7 @@
   <arg name="rgb_info" default="camera/color/camera_info"/>
   <arg name="depth_image" default="camera/aligned_depth_to_color/image_raw"/>
   <arg name="detections" default="detections"/>
+  <arg name="body_landmarks" default="body_landmarks"/>
   <arg name="detector" default="true"/>          <!-- false: detections come from elsewhere -->
   <arg name="detector_backend" default="mediapipe"/>
   <arg name="body" default="true"/>              <!-- false: no BlazePose body stage -->
@@ -31,6 +32,7 @@
     <param name="body" value="$(arg body)"/>
     <remap from="rgb/image_rect_color" to="$(arg rgb_image)"/>
     <remap from="detections" to="$(arg detections)"/>
+    <remap from="body_landmarks" to="$(arg body_landmarks)"/>
   </node>
 
   <node pkg="pointing_gesture" type="pointing_node" name="pointing_node" output="screen">
@@ -42,5 +44,6 @@
     <remap from="rgb/camera_info" to="$(arg rgb_info)"/>
     <remap from="depth_registered/image_rect" to="$(arg depth_image)"/>
     <remap from="detections" to="$(arg detections)"/>
+    <remap from="body_landmarks" to="$(arg body_landmarks)"/>
   </node>
 </launch>

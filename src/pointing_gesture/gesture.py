@@ -6,6 +6,11 @@ come first, and among them a selector picks one (by default the one reaching
 farthest out; the paper's rule, the hand nearest the top of the image, is
 `topmost`). Two arms pointing to opposite sides are no single gesture. The
 ray runs from the face keypoint through the hand keypoint and is met with the floor.
+
+Where the detector's body stage gives a person's shoulders (body landmarks), whether
+an arm points is read from the torso (how far out the hand is from the shoulders'
+centre) rather than from the face, which a leaning head or a hand held toward the
+camera fools.
 """
 from __future__ import annotations
 
@@ -33,6 +38,23 @@ class Candidate:
     # Hands: the fraction of the depth around the box well behind the hand (NaN:
     # too little depth around it to tell). See keypoints.background_behind.
     background_behind: float = float("nan")
+
+
+@dataclass(frozen=True)
+class Torso:
+    """A person's shoulders in the camera frame (metres), from body landmarks and the
+    depth behind them."""
+
+    left: np.ndarray
+    right: np.ndarray
+
+    @property
+    def centre(self) -> np.ndarray:
+        return (self.left + self.right) / 2.0
+
+
+SHOULDER_WINDOW = 4        # half side, depth pixels, of the depth read at a shoulder
+SHOULDER_DEPTH_GAP = 0.5   # metres: a shoulder's depth this far from the face's is background
 
 
 # A hand selector picks the pointing hand of one person: (face, hands, up) -> index,
@@ -112,6 +134,13 @@ class PointingOptions:
     # out has background. Drawn boxes on d435_pointing: resting on the knee 0.07-0.14,
     # pointing 0.51-0.94 (0: no check).
     min_background_behind: float = 0.3
+    # With the body stage's shoulders: an arm points when the hand is this far out
+    # horizontally from the shoulders' centre and has at least this much background
+    # around it; extension, reach and depression from the face are then not used.
+    # Tuned on half A of d435_pointing's episodes, reported on half B
+    # (bench/bench_is_pointing.py, README "Pointing or resting").
+    min_torso_reach: float = 0.3         # metres
+    torso_background_behind: float = 0.4
     # Both hands this far out horizontally, to opposite sides: arms out, not pointing.
     # Tuned on d435_pointing's detector boxes (all frames: no held-out set): the
     # lower of two outstretched arms is 0.46-0.50 m out, a hand resting on a knee
@@ -151,6 +180,7 @@ class Gesture:
     target_valid: bool
     target_reason: str
     may_point: bool = True     # False: both arms out, no single gesture
+    torso: Optional[Torso] = None   # the person's shoulders, where the body stage gave them
 
     @property
     def face_position(self) -> np.ndarray:
@@ -179,14 +209,21 @@ class GestureEstimator:
         self.prefer_pointing = self.select_hand is select_pointing
         self.smoother = KeypointSmoother(options.smoothing_window, options.smoothing_jump)
 
+    @staticmethod
+    def depth_camera(depth: DepthImage, camera: PinholeCamera
+                     ) -> Tuple[PinholeCamera, float, float]:
+        """The camera of the depth image, and the scale from RGB to depth pixels."""
+        sx = depth.width / float(camera.width)
+        sy = depth.height / float(camera.height)
+        if (sx, sy) == (1.0, 1.0):
+            return camera, sx, sy
+        return camera.scaled_to(depth.width, depth.height), sx, sy
+
     def candidates(self, depth: DepthImage, camera: PinholeCamera,
                    detections: Sequence[Detection]) -> Tuple[List[Candidate], List[str]]:
         """Keypoints of every usable detection. `camera` belongs to the image the
         boxes are in (the RGB image); the depth image may have another size."""
-        sx = depth.width / float(camera.width)
-        sy = depth.height / float(camera.height)
-        depth_camera = camera if (sx, sy) == (1.0, 1.0) else camera.scaled_to(depth.width,
-                                                                              depth.height)
+        depth_camera, sx, sy = self.depth_camera(depth, camera)
         found: List[Candidate] = []
         problems: List[str] = []
         for index, det in enumerate(detections):
@@ -209,11 +246,12 @@ class GestureEstimator:
     def estimate(self, depth: DepthImage, camera: PinholeCamera,
                  detections: Sequence[Detection],
                  camera_to_ground: RigidTransform,
-                 stamp: Optional[float] = None) -> FrameResult:
+                 stamp: Optional[float] = None, bodies: Sequence = ()) -> FrameResult:
         """This frame's gestures; with the frame's `stamp` (seconds), tracked people's
         keypoints are smoothed over `smoothing_window` (the unsmoothed gestures are in
-        `raw_gestures`)."""
-        result = self.estimate_frame(depth, camera, detections, camera_to_ground)
+        `raw_gestures`). `bodies`: body landmarks (detection.landmarks.BodyLandmarks, RGB
+        pixels) of this frame or a recent one, for the torso cue."""
+        result = self.estimate_frame(depth, camera, detections, camera_to_ground, bodies)
         result.raw_gestures = list(result.gestures)
         if stamp is not None and self.options.smoothing_window > 0:
             up = camera_to_ground.rotation.T @ np.array([0.0, 0.0, 1.0])
@@ -233,7 +271,7 @@ class GestureEstimator:
             return g
         face = replace(g.face, keypoint=replace(g.face.keypoint, position=f))
         hand = replace(g.hand, keypoint=replace(g.hand.keypoint, position=h))
-        out = self.gesture(face, hand, up, camera_to_ground, g.may_point)
+        out = self.gesture(face, hand, up, camera_to_ground, g.may_point, g.torso)
         return replace(out, method=g.method + "+smoothed")
 
     def reset(self) -> None:
@@ -242,7 +280,8 @@ class GestureEstimator:
 
     def estimate_frame(self, depth: DepthImage, camera: PinholeCamera,
                        detections: Sequence[Detection],
-                       camera_to_ground: RigidTransform) -> FrameResult:
+                       camera_to_ground: RigidTransform, bodies: Sequence = ()
+                       ) -> FrameResult:
         candidates, problems = self.candidates(depth, camera, detections)
         hands = [c for c in candidates if c.detection.label == HAND]
         faces = self.real_faces([c for c in candidates if c.detection.label == FACE], hands,
@@ -251,9 +290,11 @@ class GestureEstimator:
         gestures = []
         for face, its_hands in self.assign_hands(faces, hands):
             if its_hands:
+                torso = self.torso_of(face, bodies, depth, camera) if bodies else None
                 arms = [ArmPose.of(face.keypoint.position, h.keypoint.position, up)
                         for h in its_hands]
-                points = [self.arm_points(arm, h) for arm, h in zip(arms, its_hands)]
+                points = [self.arm_points(arm, h, torso, up)
+                          for arm, h in zip(arms, its_hands)]
                 pointing = [h for h, p in zip(its_hands, points) if p]
                 # With the default rule a hand that points wins over one that does
                 # not; the paper's and the other rules choose among all hands.
@@ -264,7 +305,7 @@ class GestureEstimator:
                     problems.append("both arms out to opposite sides: no single pointing "
                                     "gesture")
                 gestures.append(self.gesture(face, hand, up, camera_to_ground,
-                                             not both_out))
+                                             not both_out, torso))
         if hands and not faces:
             problems.append("%d hand(s) but no face with depth: no gesture" % len(hands))
         return FrameResult(gestures, candidates, problems)
@@ -302,11 +343,49 @@ class GestureEstimator:
                     owned[nearest].append(hand)
         return list(zip(faces, owned))
 
-    def arm_points(self, arm: ArmPose, hand: Candidate) -> bool:
-        """The hand is far from the face, well out from the body, not hanging, and
-        held out in the air rather than resting on the body."""
+    def torso_of(self, face: Candidate, bodies: Sequence, depth: DepthImage,
+                 camera: PinholeCamera) -> Optional[Torso]:
+        """The shoulders of the body whose nose is on this face, both visible, at the
+        median depth around each (the face's depth where that is background)."""
+        box = face.detection.box
+        near = [b for b in bodies
+                if abs(b.point("nose")[0] - box.cx) <= 0.75 * box.width
+                and abs(b.point("nose")[1] - box.cy) <= 0.75 * box.height
+                and b.visible("left_shoulder") and b.visible("right_shoulder")]
+        if not near:
+            return None
+        body = min(near, key=lambda b: math.hypot(b.point("nose")[0] - box.cx,
+                                                  b.point("nose")[1] - box.cy))
+        depth_camera, sx, sy = self.depth_camera(depth, camera)
+        face_z = float(face.keypoint.position[2])
+        shoulders = []
+        for name in ("left_shoulder", "right_shoulder"):
+            u, v = body.point(name)
+            u, v = (u + 0.5) * sx - 0.5, (v + 0.5) * sy - 0.5
+            bounds = Box(u, v, 2 * SHOULDER_WINDOW + 1, 2 * SHOULDER_WINDOW + 1).pixel_bounds(
+                depth.width, depth.height)
+            if bounds is None:
+                return None
+            z = depth.metres(*bounds)
+            z = z[np.isfinite(z) & (z > 0)]
+            z = float(np.median(z)) if z.size else face_z
+            if abs(z - face_z) > SHOULDER_DEPTH_GAP:
+                z = face_z
+            shoulders.append(np.asarray(depth_camera.deproject(u, v, z), dtype=float))
+        return Torso(shoulders[0], shoulders[1])
+
+    def arm_points(self, arm: ArmPose, hand: Candidate, torso: Optional[Torso] = None,
+                   up: Optional[np.ndarray] = None) -> bool:
+        """The hand is held out in the air rather than resting on the body, and: with
+        the shoulders known, well out from them; otherwise far from the face, well out
+        from the body and not hanging."""
         o = self.options
         held_out = not hand.background_behind < o.min_background_behind  # NaN: no say
+        if torso is not None and up is not None:
+            offset = hand.keypoint.position - torso.centre
+            out = offset - float(np.dot(offset, up)) * up
+            return (float(np.linalg.norm(out)) >= o.min_torso_reach
+                    and not hand.background_behind < o.torso_background_behind)
         return (arm.extension >= o.min_extension and arm.reach >= o.min_reach
                 and arm.depression <= o.max_depression and held_out)
 
@@ -320,12 +399,13 @@ class GestureEstimator:
         return any(float(np.dot(a, b)) < 0.0 for i, a in enumerate(out) for b in out[i + 1:])
 
     def gesture(self, face: Candidate, hand: Candidate, up: np.ndarray,
-                camera_to_ground: RigidTransform, may_point: bool = True) -> Gesture:
+                camera_to_ground: RigidTransform, may_point: bool = True,
+                torso: Optional[Torso] = None) -> Gesture:
         o = self.options
         f, h = face.keypoint.position, hand.keypoint.position
         arm = ArmPose.of(f, h, up)
         direction = (h - f) / arm.extension if arm.extension > 1e-9 else np.zeros(3)
-        is_pointing = may_point and self.arm_points(arm, hand)
+        is_pointing = may_point and self.arm_points(arm, hand, torso, up)
         hit = intersect_ground(camera_to_ground.apply(f), camera_to_ground.apply(h), o.max_range)
         return Gesture(face, hand, direction, arm, o.keypoints.method, is_pointing,
-                       hit.point, hit.valid, hit.reason, may_point)
+                       hit.point, hit.valid, hit.reason, may_point, torso)

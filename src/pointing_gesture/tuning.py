@@ -13,7 +13,7 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Dict, Iterable, List, Sequence, Tuple
 
 from .gesture import GestureEstimator, PointingOptions
@@ -48,6 +48,7 @@ class StreamFrame:
 
     depth: object           # DepthImage
     detections: list        # the detector's tracked boxes
+    bodies: list = field(default_factory=list)   # the body stage's newest landmarks
 
 
 def pointing_fraction(stream: Sequence[StreamFrame], camera, to_ground,
@@ -56,7 +57,7 @@ def pointing_fraction(stream: Sequence[StreamFrame], camera, to_ground,
     target (frames without a gesture count as not pointing)."""
     hits = 0
     for f in stream:
-        result = estimator.estimate(f.depth, camera, f.detections, to_ground)
+        result = estimator.estimate(f.depth, camera, f.detections, to_ground, bodies=f.bodies)
         hits += any(g.is_pointing and g.target_valid for g in result.gestures)
     return hits / max(len(stream), 1)
 
@@ -82,10 +83,13 @@ def score(fractions: Dict[str, float], labels: Dict[str, dict], names: Iterable[
                  sum(neg) / max(len(neg), 1))
 
 
+# The face-based rule (no body landmarks) and the torso rule (with them).
 GRID = {"min_extension": (0.35, 0.40, 0.45),
         "min_reach": (0.20, 0.28),
         "max_depression": tuple(math.radians(d) for d in (50.0, 55.0, 60.0, 65.0, 70.0)),
         "min_background_behind": (0.0, 0.2, 0.3, 0.4)}
+TORSO_GRID = {"min_torso_reach": (0.22, 0.25, 0.28, 0.30, 0.32, 0.35, 0.38),
+              "torso_background_behind": (0.0, 0.2, 0.3, 0.4, 0.45, 0.5, 0.55)}
 
 
 def candidates(base: PointingOptions, grid: Dict[str, Sequence[float]] = GRID

@@ -62,18 +62,20 @@ def test_a_pointing_hand_is_reported_within_six_frames(detector, body, factor):
 
 
 def test_detected_boxes_give_the_labelled_gestures(detector, body):
-    """The whole pipeline on real frames: detector (0.5 s stream) then the pointing
-    core. Measured: the side agrees on all 14 pointing frames, 10 of them are
-    is_pointing, and 1 of the 18 rest and chest frames is called pointing (00012: the
-    resting hand's detected box is a little higher than the drawn one, 53 degrees
-    below the face against the 55 allowed)."""
+    """The whole pipeline on real frames as the nodes run it by default: detector and
+    body stage (0.5 s stream), then the pointing core with the body's shoulders.
+    Measured: the side agrees on all 14 pointing frames, all 14 are is_pointing (10
+    without the body stage), and 1 of the 18 rest and chest frames is called pointing
+    (00022: the hand on the knee has the floor behind it, 0.40 of its surround, and is
+    0.30 m out from the shoulders; the thresholds were tuned on the other half of the
+    episodes, which 00022 is not in)."""
     import json
 
     import cv2
     import numpy as np
 
     from pointing_gesture.datasets import d435_camera
-    from pointing_gesture.detection.evaluation import stream
+    from pointing_gesture.detection.evaluation import play
     from pointing_gesture.geometry import level_camera_to_ground
     from pointing_gesture.gesture import GestureEstimator
     from pointing_gesture.keypoints import DepthImage
@@ -86,11 +88,12 @@ def test_detected_boxes_give_the_labelled_gestures(detector, body):
     for name, label in sorted(labels.items()):
         if label["state"] not in ("pointing", "rest", "hands_at_chest"):
             continue
-        dets = stream(detector, cv2.imread(os.path.join(folder, "color", name + ".png")), 15,
-                      body)
+        image = cv2.imread(os.path.join(folder, "color", name + ".png"))
+        for dets, bodies in play(detector, image, 15, body):
+            pass
         depth = cv2.imread(os.path.join(folder, "depth", name + ".png"), cv2.IMREAD_UNCHANGED)
         out = estimator.estimate(DepthImage.from_array(depth, "16UC1"), camera, dets,
-                                 level_camera_to_ground(1.0))
+                                 level_camera_to_ground(1.0), bodies=bodies)
         assert len(out.gestures) == 1, (name, out.problems)
         g = out.gestures[0]
         if label["state"] == "pointing":
@@ -99,7 +102,6 @@ def test_detected_boxes_give_the_labelled_gestures(detector, body):
             pointing += int(g.is_pointing)
         else:
             false_pointing += int(g.is_pointing)
-    print("sides %d/14, is_pointing %d/14, false %d" % (sides, pointing, false_pointing))
     assert sides == 14
-    assert pointing >= 10
-    assert false_pointing <= 1
+    assert pointing >= 13, pointing
+    assert false_pointing <= 1, false_pointing

@@ -255,3 +255,45 @@ def test_stamped_frames_of_a_tracked_person_are_smoothed_and_the_raw_kept(camera
             smoothed_errors.append(np.linalg.norm(g.target - target))
             raw_errors.append(np.linalg.norm(raw.target - target))
     assert np.mean(smoothed_errors) < 0.5 * np.mean(raw_errors)
+
+
+def body_landmarks(camera, to_ground, face, shoulders):
+    """BlazePose-like landmarks: the nose on the face, both shoulders, all visible."""
+    from pointing_gesture.detection.landmarks import LANDMARK, BodyLandmarks
+
+    points = np.zeros((33, 2))
+    for name, p in (("nose", face), ("left_shoulder", shoulders[0]),
+                    ("right_shoulder", shoulders[1])):
+        points[LANDMARK[name]] = camera.project(np.array(in_camera(to_ground, p)))
+    return BodyLandmarks(points, np.zeros(33), np.ones(33), np.ones(33), 1.0)
+
+
+def test_with_shoulders_the_torso_decides(camera):
+    """A seated person's hand held toward the camera and to the side, 0.42 m from the
+    face (short of min_extension) but 0.32 m out from the shoulders: the face rule says
+    no, the torso rule yes. A hand 0.16 m out from the shoulders points under neither."""
+    to_ground = level_camera_to_ground(CAMERA_HEIGHT)
+    face = np.array([2.5, 0.0, 1.3])
+    shoulders = [face + [0.0, 0.18, -0.22], face + [0.0, -0.18, -0.22]]
+    centre = (shoulders[0] + shoulders[1]) / 2
+    torso_discs = [Disc(in_camera(to_ground, s), 0.06, HAND) for s in shoulders]
+    bodies = [body_landmarks(camera, to_ground, face, shoulders)]
+    for hand, pointing in ((centre + [-0.2, 0.25, -0.05], True),
+                           (centre + [-0.15, 0.05, -0.25], False)):
+        discs = [Disc(in_camera(to_ground, face), 0.09, FACE, 1),
+                 Disc(in_camera(to_ground, hand), 0.05, HAND, 11)]
+        depth = DepthImage.from_array(to_millimetres(render_depth_m(
+            camera, discs + torso_discs, background=7.0)), "16UC1")
+        dets = disc_detections(camera, discs)
+        face_rule = GestureEstimator().estimate(depth, camera, dets, to_ground).gestures[0]
+        assert not face_rule.is_pointing and face_rule.torso is None
+        g = GestureEstimator().estimate(depth, camera, dets, to_ground,
+                                        bodies=bodies).gestures[0]
+        assert g.torso is not None
+        assert g.torso.centre == pytest.approx(np.array(in_camera(to_ground, centre)), abs=0.03)
+        assert g.is_pointing == pointing
+    # Landmarks of someone else (the nose far from this face) are not used.
+    elsewhere = [body_landmarks(camera, to_ground, face + [0.0, 1.0, 0.0], shoulders)]
+    g = GestureEstimator().estimate(depth, camera, dets, to_ground,
+                                    bodies=elsewhere).gestures[0]
+    assert g.torso is None

@@ -7,7 +7,7 @@ import json
 import os
 import time
 from dataclasses import dataclass, field
-from typing import Callable, Dict, List, Optional
+from typing import Callable, Dict, Iterator, List, Optional, Tuple
 
 import cv2
 import numpy as np
@@ -48,24 +48,33 @@ def found(truth: Box, detections: List[Detection], label: int) -> bool:
                and abs(d.box.cy - truth.cy) <= truth.height / 2 for d in detections)
 
 
-def stream(detector: Detector, image: np.ndarray, frames: int,
-           body: Optional[BodyTracker] = None) -> List[Detection]:
-    """What a tracking pipeline reports after `frames` frames of the same image, as
-    when a person holds a pose in front of the camera. With a body stage, as the
-    detector node runs it: at its rate from the first frame, each result used from the
-    frame after the one it was read from (it runs beside the detector)."""
+def play(detector: Detector, image: np.ndarray, frames: int,
+         body: Optional[BodyTracker] = None) -> Iterator[Tuple[List[Detection], list]]:
+    """(detections, body landmarks the frame used) for each of `frames` frames of the
+    same image at 30 Hz, as when a person holds a pose in front of the camera. With a
+    body stage, as the detector node runs it: at its rate from the first frame, each
+    result used from the frame after the one it was read from (it runs beside the
+    detector)."""
     detector.reset()
     if body is not None:
         body.reset()
     options = body.options if body is not None else BodyOptions()
     pipeline = DetectionPipeline(detector, TrackerBank(), options)
     every = max(1, int(round(30.0 / options.body_rate)))
-    out: List[Detection] = []
     bodies: list = []
     for i in range(frames):
-        out = pipeline.process(image, i / 30.0, bodies)
+        used = bodies
+        yield pipeline.process(image, i / 30.0, used), used
         if body is not None and i % every == 0:
             bodies = body.update(image, i / 30.0)
+
+
+def stream(detector: Detector, image: np.ndarray, frames: int,
+           body: Optional[BodyTracker] = None) -> List[Detection]:
+    """What the tracking pipeline reports after `frames` frames of the same image."""
+    out: List[Detection] = []
+    for out, _ in play(detector, image, frames, body):
+        pass
     return out
 
 

@@ -11,7 +11,7 @@ transform, so a tilted or lying person is read as well as an upright one.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import List, Tuple
+from typing import List, Optional, Tuple
 
 import cv2
 import numpy as np
@@ -105,7 +105,7 @@ class BodyLandmarks:
     visibility: np.ndarray   # (33,) 0..1: in view and not occluded
     presence: np.ndarray     # (33,) 0..1: inside the crop
     score: float             # the model's person-present probability
-    crop: RotatedSquare      # the crop they were read from
+    crop: Optional[RotatedSquare] = None   # the crop they were read from
 
     def point(self, name: str) -> np.ndarray:
         return self.points[LANDMARK[name]]

@@ -145,3 +145,35 @@ def detections_to_msg(detections, header):
     return DetectionArray(header=header, detections=[
         DetectionMsg(label=d.label, score=d.score, x=d.box.cx, y=d.box.cy, width=d.box.width,
                      height=d.box.height, track_id=d.track_id) for d in detections])
+
+
+def bodies_to_msg(bodies, header):
+    """Body landmarks (detection.landmarks.BodyLandmarks) to a BodyLandmarksArray."""
+    from pointing_gesture.msg import BodyLandmarks as BodyMsg
+    from pointing_gesture.msg import BodyLandmarksArray
+
+    return BodyLandmarksArray(header=header, bodies=[
+        BodyMsg(score=float(b.score), x=b.points[:, 0].tolist(), y=b.points[:, 1].tolist(),
+                visibility=b.visibility.tolist()) for b in bodies])
+
+
+def bodies_from_msg(msg) -> Tuple[list, List[str]]:
+    """BodyLandmarksArray to BodyLandmarks; malformed ones are dropped with a reason."""
+    from ..detection.landmarks import POSE_LANDMARKS, BodyLandmarks
+
+    count = len(POSE_LANDMARKS)
+    bodies, problems = [], []
+    for index, b in enumerate(msg.bodies):
+        if not len(b.x) == len(b.y) == len(b.visibility) == count:
+            problems.append("body %d: %d/%d/%d landmarks, expected %d"
+                            % (index, len(b.x), len(b.y), len(b.visibility), count))
+            continue
+        points = np.column_stack((np.asarray(b.x, float), np.asarray(b.y, float)))
+        visibility = np.asarray(b.visibility, float)
+        if not (np.all(np.isfinite(points)) and np.all(np.isfinite(visibility))
+                and math.isfinite(b.score)):
+            problems.append("body %d has NaN or infinite values" % index)
+            continue
+        bodies.append(BodyLandmarks(points, np.zeros(count), visibility, np.ones(count),
+                                    float(b.score)))
+    return bodies, problems

@@ -12,7 +12,7 @@ import rospy
 from cv_bridge import CvBridge, CvBridgeError
 from sensor_msgs.msg import Image
 
-from pointing_gesture.msg import DetectionArray
+from pointing_gesture.msg import BodyLandmarksArray, DetectionArray
 
 from ..detection.base import ModelError
 from ..detection.body import BodyOptions, BodyTracker
@@ -20,7 +20,7 @@ from ..detection.pipeline import BACKENDS, DetectionPipeline
 from ..boxes import FACE
 from ..latest import LatestWorker
 from ..tracking import TrackerOptions
-from .conversions import detections_to_msg
+from .conversions import bodies_to_msg, detections_to_msg
 from .health import FrameHealth
 from .throttled_log import ThrottledLog
 from .node import run
@@ -136,7 +136,7 @@ class DetectorNode:
             image = np.ascontiguousarray(image)
             bodies = ()
             if self.body is not None:
-                self.body.offer(image, stamp)
+                self.body.offer(image, msg.header)
                 bodies = self.body.newest(stamp)
             detections = self.pipeline.process(image, stamp, bodies)
         except (ValueError, CvBridgeError, TypeError) as why:
@@ -179,16 +179,19 @@ class BodyStage:
         self.result = (None, [])       # (stamp, bodies) of the newest run
         self.last_offer = None
         self.reset_wanted = False
+        # Landmarks of each run, for the pointing node (torso cue) and for rviz users.
+        self.pub = rospy.Publisher("body_landmarks", BodyLandmarksArray, queue_size=2)
         self.worker = LatestWorker(self.read, lambda: None, "body")
 
-    def offer(self, image: np.ndarray, stamp: float) -> None:
+    def offer(self, image: np.ndarray, header) -> None:
         """Hands the image to the stage if a run is due (image not copied: the
         detector does not write to it)."""
+        stamp = header.stamp.to_sec()
         if self.last_offer is not None and 0 <= stamp - self.last_offer < \
                 1.0 / self.options.body_rate:
             return
         self.last_offer = stamp
-        self.worker.offer((image, stamp))
+        self.worker.offer((image, header))
 
     def newest(self, stamp: float):
         with self.lock:
@@ -204,7 +207,8 @@ class BodyStage:
             self.reset_wanted = True   # the tracker is the worker's: it resets it
 
     def read(self, item) -> None:
-        image, stamp = item
+        image, header = item
+        stamp = header.stamp.to_sec()
         start = time.perf_counter()
         try:
             if self.reset_wanted:
@@ -217,8 +221,10 @@ class BodyStage:
             return
         self.health.processed_frame(time.perf_counter() - start)
         with self.lock:
-            if not self.reset_wanted:
-                self.result = (stamp, bodies)
+            if self.reset_wanted:
+                return
+            self.result = (stamp, bodies)
+        self.pub.publish(bodies_to_msg(bodies, header))
 
     def close(self) -> None:
         self.worker.close()

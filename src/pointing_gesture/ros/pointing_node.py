@@ -11,7 +11,7 @@ import tf2_ros
 from sensor_msgs.msg import CameraInfo, Image, PointCloud2
 from visualization_msgs.msg import MarkerArray
 
-from pointing_gesture.msg import DetectionArray, PointingGesture
+from pointing_gesture.msg import BodyLandmarksArray, DetectionArray, PointingGesture
 
 from ..geometry import level_camera_to_ground
 from ..gesture import GestureEstimator
@@ -20,8 +20,9 @@ from . import params
 from .health import FrameHealth
 from .throttled_log import ThrottledLog
 from .node import run
-from .conversions import (InputError, camera_from_msg, depth_from_msg, detections_from_msg,
-                          gesture_to_msg, is_finite_msg, transform_from_msg)
+from .conversions import (InputError, bodies_from_msg, camera_from_msg, depth_from_msg,
+                          detections_from_msg, gesture_to_msg, is_finite_msg,
+                          transform_from_msg)
 from .visualization import cluster_cloud, gesture_markers
 
 INPUTS = ("rgb/image_rect_color", "rgb/camera_info", "depth_registered/image_rect", "detections")
@@ -72,8 +73,11 @@ class PointingNode:
         self.max_age = reader.get("max_age", 0.25)
         queue = reader.get("sync_queue_size", 10)
         self.slop = reader.get("sync_slop", 0.05)
+        # Body landmarks come at the body stage's rate (10 Hz), not with every frame:
+        # the newest within this of a frame's stamp is used for it.
+        self.body_max_age = reader.get("body_max_age", 0.3)
         for name, value in (("max_age", self.max_age), ("sync_slop", self.slop),
-                            ("sync_queue_size", queue)):
+                            ("sync_queue_size", queue), ("body_max_age", self.body_max_age)):
             if not value > 0:
                 raise params.ParamError(name, "must be positive, not %r" % value)
         if self.tf_timeout < 0:
@@ -90,6 +94,7 @@ class PointingNode:
         self.last_arrival = {}
         self.newest_stamp = {}
         self.last_now = rospy.get_rostime()
+        self.bodies = (None, [])   # (stamp, landmarks) of the newest body_landmarks
         self.gesture_pub = rospy.Publisher("pointing", PointingGesture, queue_size=10)
         self.raw_pub = rospy.Publisher("~raw", PointingGesture, queue_size=10)
         self.marker_pub = rospy.Publisher("~markers", MarkerArray, queue_size=2)
@@ -104,6 +109,8 @@ class PointingNode:
                        for topic, kind in zip(INPUTS, types)]
         self.sync = message_filters.ApproximateTimeSynchronizer(self.inputs, queue, self.slop)
         self.sync.registerCallback(self.on_synced)
+        self.body_sub = rospy.Subscriber("body_landmarks", BodyLandmarksArray, self.on_bodies,
+                                         queue_size=1)
         # reset: the timer survives ROS time going back (a bag looping, a sim reset).
         self.watchdog = rospy.Timer(rospy.Duration(2.0), self._check_sync, reset=True)
         rospy.on_shutdown(self.shutdown)
@@ -146,6 +153,7 @@ class PointingNode:
             for held in self.sync.queues:
                 held.clear()
         self.newest_stamp.clear()
+        self.bodies = (None, [])
         self.reset_tracks = True   # the keypoint tracks belong to another time
 
     def _check_sync(self, _event):
@@ -172,6 +180,23 @@ class PointingNode:
         """Seconds from `stamp` to now; 0 while the clock (sim time) has not started."""
         now = rospy.get_rostime()
         return 0.0 if now.is_zero() or stamp.is_zero() else (now - stamp).to_sec()
+
+    def on_bodies(self, msg) -> None:
+        try:
+            bodies, problems = bodies_from_msg(msg)
+        except Exception as why:  # noqa: BLE001 - a bad message must not stop the node
+            self.log.error("body landmarks ignored: %s" % why)
+            return
+        if problems:
+            self.log.warn("body landmarks: " + "; ".join(problems))
+        self.bodies = (msg.header.stamp.to_sec(), bodies)
+
+    def bodies_for(self, stamp: float) -> list:
+        """The newest body landmarks if they are of about this frame's time."""
+        body_stamp, bodies = self.bodies
+        if body_stamp is None or abs(stamp - body_stamp) > self.body_max_age:
+            return []
+        return bodies
 
     def check_fresh(self, stamp, when: str) -> None:
         age = self.age(stamp)
@@ -235,8 +260,9 @@ class PointingNode:
         detections, problems = detections_from_msg(detections_msg)
         frame_id = rgb.header.frame_id or depth_msg.header.frame_id
         to_ground = self.camera_to_ground(frame_id, rgb.header.stamp)
-        result = self.estimator.estimate(depth, camera, detections, to_ground,
-                                         rgb.header.stamp.to_sec())
+        stamp = rgb.header.stamp.to_sec()
+        result = self.estimator.estimate(depth, camera, detections, to_ground, stamp,
+                                         self.bodies_for(stamp))
         problems += result.problems
         if problems:
             self.log.warn("; ".join(problems))
@@ -265,6 +291,7 @@ class PointingNode:
         self.watchdog.shutdown()
         for gate in self.inputs:
             gate.unregister()
+        self.body_sub.unregister()
         self.worker.close()
 
 
