@@ -97,8 +97,9 @@ def main() -> int:
     for tuned, held in ((0, 1), (1, 0)):
         scores = [score(f, labels, halves[tuned]) for f in all_fractions]
         best = tune(grid, scores)
-        print("| %s | %s | %s | %s |" % ("AB"[tuned], describe(grid[best], body), scores[best].text(),
-                                         score(all_fractions[best], labels, halves[held]).text()))
+        print("| %s | %s | %s | %s |" % (
+            "AB"[tuned], describe(grid[best], body), scores[best].text(),
+            score(all_fractions[best], labels, halves[held]).text()))
     print("| (defaults) | %s | A: %s | B: %s |\n" % (
         describe(default, body), score(default_fractions, labels, halves[0]).text(),
         score(default_fractions, labels, halves[1]).text()))

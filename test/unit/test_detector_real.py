@@ -89,8 +89,7 @@ def test_detected_boxes_give_the_labelled_gestures(detector, body):
         if label["state"] not in ("pointing", "rest", "hands_at_chest"):
             continue
         image = cv2.imread(os.path.join(folder, "color", name + ".png"))
-        for dets, bodies in play(detector, image, 15, body):
-            pass
+        dets, bodies = list(play(detector, image, 15, body))[-1]
         depth = cv2.imread(os.path.join(folder, "depth", name + ".png"), cv2.IMREAD_UNCHANGED)
         out = estimator.estimate(DepthImage.from_array(depth, "16UC1"), camera, dets,
                                  level_camera_to_ground(1.0), bodies=bodies)

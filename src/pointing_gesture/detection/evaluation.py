@@ -73,8 +73,8 @@ def stream(detector: Detector, image: np.ndarray, frames: int,
            body: Optional[BodyTracker] = None) -> List[Detection]:
     """What the tracking pipeline reports after `frames` frames of the same image."""
     out: List[Detection] = []
-    for out, _ in play(detector, image, frames, body):
-        pass
+    for detections, _ in play(detector, image, frames, body):
+        out = detections
     return out
 
 
