@@ -13,7 +13,7 @@ from cv_bridge import CvBridge
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import Image
 
-from pointing_gesture.msg import Detection, DetectionArray
+from pointing_gesture.msg import BodyLandmarks, BodyLandmarksArray, Detection, DetectionArray
 
 
 class DetectorNodeTest(unittest.TestCase):
@@ -22,10 +22,11 @@ class DetectorNodeTest(unittest.TestCase):
         rospy.init_node("test_detector_node")
         cls.bridge = CvBridge()
         cls.lock = threading.Lock()
-        cls.arrays, cls.debug, cls.logs = [], [], []
+        cls.arrays, cls.debug, cls.logs, cls.bodies = [], [], [], []
         cls.pub = rospy.Publisher("rgb/image_rect_color", Image, queue_size=1)
         rospy.Subscriber("detections", DetectionArray, cls.keep(cls.arrays))
         rospy.Subscriber("detector_node/debug_image", Image, cls.keep(cls.debug))
+        rospy.Subscriber("body_landmarks", BodyLandmarksArray, cls.keep(cls.bodies))
         rospy.Subscriber("/rosout", Log, cls.keep(cls.logs))
         path = rospy.get_param("~image")
         cls.real = os.path.isfile(path)
@@ -71,6 +72,30 @@ class DetectorNodeTest(unittest.TestCase):
             self.assertEqual(len(faces), 1)
             self.assertGreater(faces[0].track_id, 0)
             self.assertTrue(250 < faces[0].x < 340 and faces[0].y < 60, faces[0])
+
+    def test_1b_body_landmarks_at_the_body_rate(self):
+        """The body stage: landmarks with the header of an image they were read from,
+        at most one set per image; on the real frame, the man's shoulders below his
+        face and his pointing (left) hand out at image right."""
+        with self.lock:
+            del self.bodies[:]
+        stamps, _ = self.send(self.image, count=8)
+        with self.lock:
+            bodies = list(self.bodies)
+        self.assertGreater(len(bodies), 0)
+        self.assertLessEqual(len(bodies), len(stamps))
+        for b in bodies:
+            self.assertIn(b.header.stamp, stamps)
+            self.assertEqual(b.header.frame_id, "camera_color_optical_frame")
+        if self.real:
+            people = bodies[-1].bodies
+            self.assertEqual(len(people), 1)
+            p = people[0]
+            self.assertEqual(len(p.x), BodyLandmarks.COUNT)
+            for side in (BodyLandmarks.LEFT_SHOULDER, BodyLandmarks.RIGHT_SHOULDER):
+                self.assertTrue(200 < p.x[side] < 360 and 40 < p.y[side] < 110, (p.x, p.y))
+            wrists = [p.x[BodyLandmarks.LEFT_WRIST], p.x[BodyLandmarks.RIGHT_WRIST]]
+            self.assertGreater(max(wrists), 380)   # 00036: the hand out at (405, 125)
 
     def test_2_bad_images_are_logged_and_survived(self):
         _, arrays = self.send(np.zeros((480, 640), np.uint16), "16UC1", count=3)
