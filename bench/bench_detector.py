@@ -26,6 +26,7 @@ except ImportError:
 
 import cv2  # noqa: E402
 
+from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.detection.evaluation import evaluate  # noqa: E402
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
@@ -70,15 +71,26 @@ def main() -> int:
     if not images or any(i is None for i in images):
         print("no test frames under %s" % args.testdata)
         return 1
+    body = BodyTracker(BodyOptions(), args.models)
     pipeline = DetectionPipeline(detector, TrackerBank())
     warm = 30  # both pipelines: the first second finds the person, not timed
-    ours = []
+    ours, body_ms, both = [], [], []
+    every = int(round(30.0 / BodyOptions().body_rate))
+    bodies: list = []
     start = time.perf_counter()
     for i in range(args.frames + warm):
         t0 = time.perf_counter()
-        pipeline.process(images[i % len(images)], i / 30.0)
+        pipeline.process(images[i % len(images)], i / 30.0, bodies)
         ours.append((time.perf_counter() - t0) * 1000.0)
+        both.append(ours[-1])
+        if i % every == 0:   # the node runs this in its own thread, at body_rate
+            t0 = time.perf_counter()
+            bodies = body.update(images[i % len(images)], i / 30.0)
+            body_ms.append((time.perf_counter() - t0) * 1000.0)
+            both[-1] += body_ms[-1]   # the CPU both stages took for this frame
     sustained = (args.frames + warm) / (time.perf_counter() - start)
+    body_ms = np.array(body_ms[warm // every:])
+    both = np.array(both[warm:])
     theirs = mediapipe_times(paths, args.frames + warm)
     ours = np.array(ours[warm:])
     print("detector alone, 640x480, one person, d435_pointing forth and back (%d frames, "
@@ -87,7 +99,12 @@ def main() -> int:
           "Hands(model_complexity=1)\n" % (args.frames, os.cpu_count()))
     print("| pipeline | median ms | p95 ms | sustained fps |")
     print("|---|---:|---:|---:|")
-    print("| ours | %.1f | %.1f | %.1f |" % (np.median(ours), np.percentile(ours, 95), sustained))
+    print("| ours: detector pipeline, per frame | %.1f | %.1f | %.1f |" % (
+        np.median(ours), np.percentile(ours, 95), sustained))
+    print("| ours: body stage, per run (own thread, %.0f Hz) | %.1f | %.1f | |" % (
+        BodyOptions().body_rate, np.median(body_ms), np.percentile(body_ms, 95)))
+    print("| ours: both, CPU per frame (a body run every %d frames) | %.1f | %.1f | |" % (
+        every, np.mean(both), np.percentile(both, 95)))
     if theirs is None:
         print("| mediapipe | (no .bench-venv: run `make bench`) | | |\n")
     else:
@@ -96,23 +113,31 @@ def main() -> int:
                                                      1000.0 / np.mean(theirs)))
         ratio_median = np.median(theirs) / np.median(ours)
         ratio_p95 = np.percentile(theirs, 95) / np.percentile(ours, 95)
-        print("| ratio (mediapipe / ours; target >= 1.3) | %.2fx | %.2fx | %s |\n" % (
+        print("| ratio (mediapipe / our pipeline; target >= 1.3) | %.2fx | %.2fx | %s |" % (
             ratio_median, ratio_p95, "met" if min(ratio_median, ratio_p95) >= 1.3 else "NOT MET"))
+        print("| ratio (mediapipe / our CPU per frame, mean; p95) | %.2fx | %.2fx | |\n" % (
+            np.mean(theirs) / np.mean(both), np.percentile(theirs, 95) / np.percentile(both, 95)))
     if args.no_recall:
         return 0
 
     print("recall on d435_pointing / d435_two_people (hand-drawn boxes), each frame a "
           "0.5 s stream; shrunk onto 640x480 to stand for distance\n")
-    print("| simulated distance | face recall | pointing-hand recall | both faces | "
-          "false hands / frame | targets (95 %, 85 %) met |")
-    print("|---:|---:|---:|---:|---:|:---:|")
+    print("| simulated distance | stages | face recall | pointing hand, 0.5 s | pointing hand "
+          "within 6 frames | both faces | false hands / frame | targets (95, 85, 85 %, 0.2) |")
+    print("|---:|---|---:|---:|---:|---:|---:|:---:|")
     boxes = os.path.join(REPO, "test", "fixtures", "d435_boxes.yaml")
     for factor in (1.0, 1.5, 2.0, 2.5):
-        row = evaluate(lambda: detector, args.testdata, boxes, factor, frames=15).row()
-        met = row["face_recall"] >= 0.95 and row["fist_recall"] >= 0.85
-        print("| %.1f m | %.0f %% | %.0f %% | %.0f %% | %.2f | %s |" % (
-            row["distance"], 100 * row["face_recall"], 100 * row["fist_recall"],
-            100 * row["two_faces"], row["false_hands_per_frame"], "yes" if met else "NO"))
+        for stages, tracker in (("face + palm + body (default)", body), ("face + palm", None)):
+            row = evaluate(lambda: detector, args.testdata, boxes, factor, frames=15,
+                           body=tracker).row()
+            quick = evaluate(lambda: detector, args.testdata, boxes, factor, frames=6,
+                             body=tracker).row()["fist_recall"]
+            met = (row["face_recall"] >= 0.95 and row["fist_recall"] >= 0.85 and quick >= 0.85
+                   and row["false_hands_per_frame"] <= 0.2)
+            print("| %.1f m | %s | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.2f | %s |" % (
+                row["distance"], stages, 100 * row["face_recall"], 100 * row["fist_recall"],
+                100 * quick, 100 * row["two_faces"], row["false_hands_per_frame"],
+                "yes" if met else "NO"))
     return 0
 
 
