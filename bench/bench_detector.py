@@ -27,7 +27,8 @@ except ImportError:
 import cv2  # noqa: E402
 
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
-from pointing_gesture.detection.evaluation import evaluate  # noqa: E402
+from pointing_gesture.detection.evaluation import (  # noqa: E402
+    CANVASES, PeopleRecall, evaluate, evaluate_people, load_people)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
 from pointing_gesture.threads import limit_library_threads  # noqa: E402
@@ -63,9 +64,14 @@ def main() -> int:
     parser.add_argument("--models", default=os.path.join(REPO, ".models"))
     parser.add_argument("--testdata", default=os.path.join(REPO, "..", "shared", "testdata"))
     parser.add_argument("--no-recall", action="store_true", help="speed table only")
+    parser.add_argument("--people-only", action="store_true",
+                        help="only the table of other people (test/data/people)")
     args = parser.parse_args()
     limit_library_threads()  # as the nodes do
     detector = MediapipeDetector(MediapipeOptions(models_dir=args.models))
+    if args.people_only:
+        people_table(detector, BodyTracker(BodyOptions(), args.models))
+        return 0
     paths = varied_stream(args.testdata)
     images = [cv2.imread(p) for p in paths]
     if not images or any(i is None for i in images):
@@ -138,7 +144,40 @@ def main() -> int:
                 row["distance"], stages, 100 * row["face_recall"], 100 * row["fist_recall"],
                 100 * quick, 100 * row["two_faces"], row["false_hands_per_frame"],
                 "yes" if met else "NO"))
+    people_table(detector, body)
     return 0
+
+
+def people_table(detector, body) -> None:
+    """Issue 9's other people (test/data/people, never tuned on): each photo, mirrored
+    and not, on three canvases at the face sizes of 1.5-5.5 m."""
+    people = load_people(os.path.join(REPO, "test", "data", "people"))
+    print("\nother people (test/data/people: %d photos, %d faces, none tuned on), each "
+          "placed mirrored and not, a 0.5 s stream; hands = every visible hand\n"
+          % (len(people), sum(len(b["faces"]) for _, b in people.values())))
+    print("| canvas | distance | stages | face recall | hand recall | hands within 6 frames "
+          "| false hands / frame |")
+    print("|---|---:|---|---:|---:|---:|---:|")
+    totals = {}
+    for canvas in CANVASES:
+        for distance in (1.5, 2.5, 3.5, 4.5, 5.5):
+            for stages, tracker in (("face + palm + body (default)", body),
+                                    ("face + palm", None)):
+                r = evaluate_people(detector, tracker, people, canvas, distance)
+                quick = evaluate_people(detector, tracker, people, canvas, distance, 6)
+                totals.setdefault(stages, [PeopleRecall(), PeopleRecall()])
+                totals[stages][0].add(r)
+                totals[stages][1].add(quick)
+                row, q = r.row(), quick.row()
+                print("| %s | %.1f m | %s | %.0f %% | %.0f %% | %.0f %% | %.2f |" % (
+                    canvas, distance, stages, 100 * row["face_recall"],
+                    100 * row["hand_recall"], 100 * q["hand_recall"],
+                    row["false_hands_per_frame"]))
+    for stages, (r, q) in totals.items():
+        row = r.row()
+        print("| all | | %s | %.0f %% | %.0f %% | %.0f %% | %.2f |" % (
+            stages, 100 * row["face_recall"], 100 * row["hand_recall"],
+            100 * q.row()["hand_recall"], row["false_hands_per_frame"]))
 
 
 if __name__ == "__main__":

@@ -47,6 +47,11 @@ class Box:
             return None
         return u0, u1, v0, v1
 
+    def contains(self, x: float, y: float, scale: float = 1.0) -> bool:
+        """(x, y) lies inside the box grown `scale` times about its centre."""
+        return (abs(x - self.cx) <= scale * self.width / 2.0
+                and abs(y - self.cy) <= scale * self.height / 2.0)
+
     @property
     def top(self) -> float:
         return self.cy - self.height / 2.0

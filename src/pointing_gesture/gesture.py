@@ -348,9 +348,7 @@ class GestureEstimator:
         """The shoulders of the body whose nose is on this face, both visible, at the
         median depth around each (the face's depth where that is background)."""
         box = face.detection.box
-        near = [b for b in bodies
-                if abs(b.point("nose")[0] - box.cx) <= 0.75 * box.width
-                and abs(b.point("nose")[1] - box.cy) <= 0.75 * box.height
+        near = [b for b in bodies if box.contains(*b.point("nose"), scale=1.5)
                 and b.visible("left_shoulder") and b.visible("right_shoulder")]
         if not near:
             return None

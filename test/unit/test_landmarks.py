@@ -201,3 +201,4 @@ def test_manifest_lists_every_converted_model_verified():
                  "palm_detection_full", "face_detection_full_range_sparse"):
         assert name in models
         assert models[name]["max_scaled_error"] <= 1e-3
+

@@ -117,12 +117,15 @@ def hands_of(bodies: Sequence[BodyLandmarks], options: BodyOptions) -> List[Dete
 
 
 def with_body_hands(found: Sequence[Detection], bodies: Sequence[BodyLandmarks],
-                    options: BodyOptions) -> List[Detection]:
+                    options: BodyOptions, width: float = math.inf,
+                    height: float = math.inf) -> List[Detection]:
     """This frame's detections with the bodies' hands: a detected hand far from both
     hands of the person whose body it lies on is dropped (a knee, a pouch: the palm
-    model's false hands), and each landmark hand that no detected hand covers is
-    added."""
-    body_hands = hands_of(bodies, options)
+    model's false hands), and each landmark hand inside the image (width x height)
+    that no detected hand covers is added (BlazePose also guesses wrists it cannot
+    see, past the image edge)."""
+    body_hands = [h for h in hands_of(bodies, options)
+                  if 0 <= h.box.cx < width and 0 <= h.box.cy < height]
     out = [d for d in found if d.label != HAND or not off_the_hands(d.box, bodies, options)]
     hands = [d.box for d in out if d.label == HAND]
     for h in body_hands:
@@ -150,4 +153,4 @@ def off_the_hands(box: Box, bodies: Sequence[BodyLandmarks], options: BodyOption
 
 def covers(box: Box, other: Box) -> bool:
     """`other`'s centre lies inside `box`."""
-    return abs(other.cx - box.cx) <= box.width / 2 and abs(other.cy - box.cy) <= box.height / 2
+    return box.contains(other.cx, other.cy)

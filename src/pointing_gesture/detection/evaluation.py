@@ -44,8 +44,7 @@ def moved(box: Box, transform) -> Box:
 
 def found(truth: Box, detections: List[Detection], label: int) -> bool:
     """A detection of `label` whose centre falls inside the truth box."""
-    return any(d.label == label and abs(d.box.cx - truth.cx) <= truth.width / 2
-               and abs(d.box.cy - truth.cy) <= truth.height / 2 for d in detections)
+    return any(d.label == label and truth.contains(d.box.cx, d.box.cy) for d in detections)
 
 
 def play(detector: Detector, image: np.ndarray, frames: int,
@@ -64,7 +63,8 @@ def play(detector: Detector, image: np.ndarray, frames: int,
     bodies: list = []
     for i in range(frames):
         used = bodies
-        yield pipeline.process(image, i / 30.0, used), used
+        detections = pipeline.process(image, i / 30.0, used)
+        yield detections, used
         if body is not None and i % every == 0:
             bodies = body.update(image, i / 30.0)
 
@@ -136,3 +136,108 @@ def evaluate(detector_factory: Callable[[], Detector], testdata: str, boxes_path
         result.both_faces_frames += 1
         result.both_faces += all(found(moved(b, transform), out, FACE) for b in faces)
     return result
+
+
+# Issue 9's other people (test/data/people): canvases as a D435 colour stream gives
+# them, with its horizontal focal length in pixels, and distances by face size.
+CANVASES = {"1280x720": (1280, 720, 910.0), "640x480": (640, 480, 615.0),
+            "640x360": (640, 360, 455.0)}
+FACE_HEIGHT = 0.21   # metres, forehead to chin (the drawn boxes' extent)
+
+
+@dataclass
+class PeopleRecall:
+    faces: int = 0
+    faces_found: int = 0
+    hands: int = 0
+    hands_found: int = 0
+    frames: int = 0
+    false_hands: int = 0
+
+    def add(self, other: "PeopleRecall") -> None:
+        for name in ("faces", "faces_found", "hands", "hands_found", "frames", "false_hands"):
+            setattr(self, name, getattr(self, name) + getattr(other, name))
+
+    def row(self) -> Dict[str, float]:
+        return {"face_recall": self.faces_found / max(self.faces, 1),
+                "hand_recall": self.hands_found / max(self.hands, 1),
+                "false_hands_per_frame": self.false_hands / max(self.frames, 1),
+                "faces": self.faces, "hands": self.hands, "frames": self.frames}
+
+
+def place(image: np.ndarray, boxes: Dict[str, List[Box]], canvas: str, distance: float,
+          mirror: bool):
+    """The image scaled so its faces are as large as at `distance` on `canvas`, the
+    people centred on it (cropped where they do not fit, black around), mirrored if
+    asked; and its boxes moved the same way (those whose centre leaves the canvas
+    dropped)."""
+    width, height, focal = CANVASES[canvas]
+    scale = focal * FACE_HEIGHT / distance / float(np.median([b.height for b in boxes["faces"]]))
+    everything = boxes["faces"] + boxes["hands"]
+    cx = (min(b.cx - b.width / 2 for b in everything)
+          + max(b.cx + b.width / 2 for b in everything)) / 2.0
+    cy = (min(b.cy - b.height / 2 for b in everything)
+          + max(b.cy + b.height / 2 for b in everything)) / 2.0
+    h, w = image.shape[:2]
+    if mirror:
+        image = image[:, ::-1]
+        cx = w - 1 - cx
+    # Pixel centres: canvas (u + 0.5) = scale * (x + 0.5) + offset.
+    dx = width / 2.0 - scale * (cx + 0.5)
+    dy = height / 2.0 - scale * (cy + 0.5)
+    m = np.array([[scale, 0.0, dx + 0.5 * scale - 0.5], [0.0, scale, dy + 0.5 * scale - 0.5]])
+    out = cv2.warpAffine(np.ascontiguousarray(image), m, (width, height),
+                         flags=cv2.INTER_AREA if scale < 1 else cv2.INTER_LINEAR,
+                         borderMode=cv2.BORDER_CONSTANT, borderValue=(0, 0, 0))
+
+    def move(b: Box) -> Box:
+        x = (w - 1 - b.cx) if mirror else b.cx
+        return Box(scale * (x + 0.5) + dx - 0.5, scale * (b.cy + 0.5) + dy - 0.5,
+                   b.width * scale, b.height * scale)
+
+    moved_boxes = {k: [move(b) for b in v] for k, v in boxes.items()}
+    inside = {k: [b for b in v if 0 <= b.cx < width and 0 <= b.cy < height]
+              for k, v in moved_boxes.items()}
+    # A hand cut by the canvas edge (its centre outside) is neither to find nor false.
+    inside["ignore"] += [b for b in moved_boxes["hands"] if b not in inside["hands"]
+                         and b.cx + b.width / 2 > 0 and b.cx - b.width / 2 < width
+                         and b.cy + b.height / 2 > 0 and b.cy - b.height / 2 < height]
+    return out, inside
+
+
+def overlaps(a: Box, b: Box) -> bool:
+    return (abs(a.cx - b.cx) < (a.width + b.width) / 2
+            and abs(a.cy - b.cy) < (a.height + b.height) / 2)
+
+
+def load_people(folder: str):
+    """(image, {"faces", "hands", "ignore": [Box]}) per labelled photo of `folder`."""
+    with open(os.path.join(folder, "labels.yaml")) as f:
+        labels = yaml.safe_load(f)
+    out = {}
+    for name, entry in sorted(labels.items()):
+        image = cv2.imread(os.path.join(folder, name))
+        if image is None:
+            raise FileNotFoundError(os.path.join(folder, name))
+        out[name] = (image, {k: [Box.from_corners(*c) for c in entry.get(k) or []]
+                             for k in ("faces", "hands", "ignore")})
+    return out
+
+
+def evaluate_people(detector: Detector, body: Optional[BodyTracker], people, canvas: str,
+                    distance: float, frames: int = 15) -> PeopleRecall:
+    """Face and hand recall and false hands on the labelled photos, each mirrored and
+    not, placed on `canvas` at `distance`, each a `frames`-frame stream."""
+    total = PeopleRecall()
+    for image, boxes in people.values():
+        for mirror in (False, True):
+            placed, truth = place(image, boxes, canvas, distance, mirror)
+            out = stream(detector, placed, frames, body)
+            r = PeopleRecall(faces=len(truth["faces"]), hands=len(truth["hands"]), frames=1)
+            r.faces_found = sum(found(b, out, FACE) for b in truth["faces"])
+            r.hands_found = sum(found(b, out, HAND) for b in truth["hands"])
+            r.false_hands = sum(1 for d in out if d.label == HAND
+                                and not any(found(t, [d], HAND) for t in truth["hands"])
+                                and not any(overlaps(d.box, t) for t in truth["ignore"]))
+            total.add(r)
+    return total

@@ -56,7 +56,8 @@ class DetectionPipeline:
         whose hands are added where the detector found none."""
         found = self.detector.detect(image, self.hints)
         if bodies:
-            found = with_body_hands(found, bodies, self.body_options)
+            found = with_body_hands(found, bodies, self.body_options, image.shape[1],
+                                    image.shape[0])
         if self.tracker is None:
             return found
         tracks = self.tracker.update(found, stamp)

@@ -1,0 +1,50 @@
+"""The default detector (face, palm and body stage) on other people (test/data/people:
+three photos from Apache-2.0 repositories, boxes drawn by hand, never tuned on), each
+mirrored and not, on 1280x720 and 640x480 canvases at the face sizes of 2.5 and 4.5 m.
+The floors are what it reaches (bench/bench_detector.py prints the whole table against
+issue 9's targets, which are not all met)."""
+import os
+
+import pytest
+
+from conftest import REPO
+
+pytest.importorskip("onnxruntime")
+pytest.importorskip("filterpy")
+from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
+from pointing_gesture.detection.evaluation import (  # noqa: E402
+    PeopleRecall, evaluate_people, load_people, place)
+from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
+
+MODELS = os.path.join(REPO, ".models")
+PEOPLE = os.path.join(REPO, "test", "data", "people")
+
+
+def test_the_photos_and_their_boxes_place_onto_canvases():
+    people = load_people(PEOPLE)
+    assert len(people) == 3
+    image, boxes = people["three_people.jpg"]
+    placed, truth = place(image, boxes, "640x480", 2.5, mirror=True)
+    assert placed.shape == (480, 640, 3)
+    # Faces as large as a 0.21 m face 2.5 m from a D435 at 640x480 (fx 615).
+    for face in truth["faces"]:
+        assert face.height == pytest.approx(615.0 * 0.21 / 2.5, rel=0.25)
+    assert len(truth["faces"]) == 3 and len(truth["hands"]) == 2
+
+
+@pytest.mark.skipif(not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),
+                    reason="no converted models: run `make models`")
+def test_faces_hands_and_false_hands_on_other_people():
+    """Measured: faces 38/40, hands 37/48 (77 %), false hands 0.13 a frame; the palm
+    model alone finds 22/48 hands."""
+    detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS))
+    body = BodyTracker(BodyOptions(), MODELS)
+    people = load_people(PEOPLE)
+    total = PeopleRecall()
+    for canvas in ("1280x720", "640x480"):
+        for distance in (2.5, 4.5):
+            total.add(evaluate_people(detector, body, people, canvas, distance))
+    row = total.row()
+    assert row["face_recall"] >= 0.95, row
+    assert row["hand_recall"] >= 0.75, row
+    assert row["false_hands_per_frame"] <= 0.15, row
