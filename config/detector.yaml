@@ -22,6 +22,7 @@ drop: 2.0                     # and below it, in face sizes
 max_people: 4                 # tracked faces that get crops, biggest first
 face_looks: 2                 # face-model runs per frame while someone is tracked
 hand_looks: 1                 # palm-model runs per frame (each costs ~3 face runs)
+interleave: false             # true: face looks and hand look on alternate frames (faster, finds less)
 
 # Body stage (BlazePose, models from `make models`): in a thread of its own, it gives
 # the hands the palm model misses (every pointing hand of d435_pointing on the first

@@ -157,6 +157,35 @@ def test_a_hand_not_yet_confirmed_keeps_its_crop_for_a_few_frames():
     assert left in turns and right in turns
 
 
+def test_interleave_alternates_face_and_hand_looks_while_someone_is_tracked():
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    detector.options = MediapipeOptions(interleave=True)
+    detector.frame, detector.pending_streak = 0, 0
+    born = Detection(FACE, Box(320.0, 200.0, 40.0, 40.0), 0.9, 1)
+    newcomer = Detection(FACE, Box(100.0, 200.0, 40.0, 40.0), 0.9, 0)
+    counts = []
+    for _ in range(4):
+        faces, hands = detector.looks(640, 480, [born])
+        detector.frame += 1
+        counts.append((len(faces), len(hands)))
+    assert counts == [(2, 0), (0, 1), (2, 0), (0, 1)]
+    # A face not yet confirmed gets a look on the hand frames too: its own crop.
+    detector.frame = 1
+    faces, hands = detector.looks(640, 480, [born, newcomer])
+    assert len(hands) == 1 and len(faces) == 1
+    assert faces[0] == detector.person_regions(newcomer.box)[0]
+    # Nobody tracked yet: the full scan, every frame.
+    detector.frame = 1
+    faces, hands = detector.looks(640, 480, [newcomer])
+    assert len(faces) == 2 and len(hands) == 1
+    # Off (the default): both every frame.
+    detector.options = MediapipeOptions()
+    assert [len(r) for r in detector.looks(640, 480, [born])] == [2, 1]
+
+
 def test_scan_tiles_follow_the_image_size():
     from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
 

@@ -131,6 +131,13 @@ class MediapipeOptions:
     # Model runs per frame while someone is tracked (see MediapipeDetector.looks).
     face_looks: int = 2
     hand_looks: int = 1
+    # While someone is tracked, run the face looks and the hand look on alternate
+    # frames (a face not yet confirmed gets one look on the hand frames too): the
+    # frame's time is then about the larger of the two, not their sum. Off by default:
+    # on d435_pointing's varied stream it took the pipeline from 16.5 / 17.9 ms
+    # (median / p95) to 8.8 / 13.5 ms, but on the other people of test/data/people
+    # faces fell from 94 to 85 % and hands from 80 to 72 % (README "Benchmark").
+    interleave: bool = False
 
     def __post_init__(self):
         if self.face_looks < 1 or self.hand_looks < 1 or self.max_people < 1:
@@ -230,13 +237,22 @@ class MediapipeDetector(Detector):
         pending = [crop for crop in hand_cycle
                    if any(h.track_id == 0 and abs(h.box.cx - crop.cx) <= crop.side / 2
                           and abs(h.box.cy - crop.cy) <= crop.side / 2 for h in hands)]
+        face_regions = self._in_turn(face_cycle, o.face_looks)
+        settled = o.interleave and any(f.track_id for f in faces)
+        if settled and self.frame % 2 == 0:
+            # Someone tracked: faces on even frames, hands on odd ones.
+            return face_regions, []
         if pending and self.pending_streak < PENDING_LOOKS:
             self.pending_streak += 1
             hand_regions = pending[:o.hand_looks]
         else:
             self.pending_streak = 0
             hand_regions = self._in_turn(hand_cycle, o.hand_looks)
-        return self._in_turn(face_cycle, o.face_looks), hand_regions
+        if settled:
+            # A face not yet confirmed (a newcomer) is looked at on these frames too.
+            unborn = [region for f, (region, _) in zip(faces, regions) if not f.track_id]
+            return unborn[self.frame // 2 % len(unborn):][:1] if unborn else [], hand_regions
+        return face_regions, hand_regions
 
     def _in_turn(self, cycle: List[Region], count: int) -> List[Region]:
         """This frame's `count` regions of `cycle`, going round it frame by frame."""
@@ -264,6 +280,9 @@ class MediapipeDetector(Detector):
                                   weighted=True)
         out = []
         face_boxes = kept.get(FACE, (np.zeros((0, 4)), None))[0]
+        # With no face look this frame, the tracked faces say where faces are.
+        face_boxes = np.concatenate([face_boxes, np.array(
+            [[f.box.cx, f.box.cy, f.box.width, f.box.height] for f in faces]).reshape(-1, 4)])
         for label, scale in ((FACE, 1.0), (HAND, o.hand_scale)):
             if label not in kept:
                 continue
