@@ -187,7 +187,7 @@ class PoseLandmarker:
     def __init__(self, path: str, threads: int = 1):
         self.session = onnx_session(path, threads)
         shape = self.session.get_inputs()[0].shape
-        if list(shape[1:3]) != [3, shape[3]] or shape[2] != shape[3]:
+        if len(shape) != 4 or shape[1] != 3 or shape[2] != shape[3]:
             raise ModelError("%s takes input %s, expected [1, 3, S, S]" % (path, shape))
         self.size = int(shape[2])
         self.input_name = self.session.get_inputs()[0].name
