@@ -171,9 +171,12 @@ def test_interleave_alternates_face_and_hand_looks_while_someone_is_tracked():
         faces, hands = detector.looks(640, 480, [born])
         detector.frame += 1
         counts.append((len(faces), len(hands)))
-    assert counts == [(2, 0), (0, 1), (2, 0), (0, 1)]
-    # A face not yet confirmed gets a look on the hand frames too: its own crop.
+    assert counts == [(2, 0), (1, 1), (2, 0), (1, 1)]
+    # The hand frames' face look is the scan (newcomers), or the crop of a face not
+    # yet confirmed.
     detector.frame = 1
+    faces, _ = detector.looks(640, 480, [born])
+    assert faces[0] in detector.scan_regions(640, 480)
     faces, hands = detector.looks(640, 480, [born, newcomer])
     assert len(hands) == 1 and len(faces) == 1
     assert faces[0] == detector.person_regions(newcomer.box)[0]

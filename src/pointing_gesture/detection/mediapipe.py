@@ -131,12 +131,12 @@ class MediapipeOptions:
     # Model runs per frame while someone is tracked (see MediapipeDetector.looks).
     face_looks: int = 2
     hand_looks: int = 1
-    # While someone is tracked, run the face looks and the hand look on alternate
-    # frames (a face not yet confirmed gets one look on the hand frames too): the
-    # frame's time is then about the larger of the two, not their sum. Off by default:
-    # on d435_pointing's varied stream it took the pipeline from 16.5 / 17.9 ms
-    # (median / p95) to 8.8 / 13.5 ms, but on the other people of test/data/people
-    # faces fell from 94 to 85 % and hands from 80 to 72 % (README "Benchmark").
+    # While someone is tracked, give the hand look only every other frame, and those
+    # frames one face look (a face not yet confirmed, else the scan): the frame's time
+    # is then about the larger of the two. Off by default: on d435_pointing's varied
+    # stream it took the pipeline from 16.5 / 17.9 ms (median / p95) to 9.7 / 13.6 ms,
+    # but on the other people of test/data/people hands fell from 80 to 72 % (faces
+    # 94 -> 93 %; README "Benchmark").
     interleave: bool = False
 
     def __post_init__(self):
@@ -249,9 +249,12 @@ class MediapipeDetector(Detector):
             self.pending_streak = 0
             hand_regions = self._in_turn(hand_cycle, o.hand_looks)
         if settled:
-            # A face not yet confirmed (a newcomer) is looked at on these frames too.
+            # One face look on these frames too: a face not yet confirmed (a newcomer),
+            # else the scan, so newcomers are found as often as without interleaving.
             unborn = [region for f, (region, _) in zip(faces, regions) if not f.track_id]
-            return unborn[self.frame // 2 % len(unborn):][:1] if unborn else [], hand_regions
+            look = unborn[self.frame // 2 % len(unborn)] if unborn else \
+                scans[self.frame % len(scans)]
+            return [look], hand_regions
         return face_regions, hand_regions
 
     def _in_turn(self, cycle: List[Region], count: int) -> List[Region]:
