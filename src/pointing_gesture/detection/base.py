@@ -72,6 +72,15 @@ class Region:
         return out
 
 
+def model_input(patch: np.ndarray, low: float, high: float) -> np.ndarray:
+    """A BGR uint8 patch as the [1, 3, S, S] RGB float input of a model that takes
+    values in [low, high]."""
+    x = patch[:, :, ::-1].transpose(2, 0, 1)[None].astype(np.float32)
+    x *= (high - low) / 255.0
+    x += low
+    return x
+
+
 def iou_one_to_many(box: np.ndarray, boxes: np.ndarray) -> np.ndarray:
     x0 = np.maximum(box[0] - box[2] / 2, boxes[:, 0] - boxes[:, 2] / 2)
     y0 = np.maximum(box[1] - box[3] / 2, boxes[:, 1] - boxes[:, 3] / 2)

@@ -3,6 +3,7 @@
 so a shrink by f stands for about 2.15 f metres)."""
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 import time
@@ -62,9 +63,7 @@ def play(detector: Detector, image: np.ndarray, frames: int,
     every = max(1, int(round(30.0 / options.body_rate)))
     bodies: list = []
     for i in range(frames):
-        used = bodies
-        detections = pipeline.process(image, i / 30.0, used)
-        yield detections, used
+        yield pipeline.process(image, i / 30.0, bodies), bodies
         if body is not None and i % every == 0:
             bodies = body.update(image, i / 30.0)
 
@@ -155,8 +154,8 @@ class PeopleRecall:
     false_hands: int = 0
 
     def add(self, other: "PeopleRecall") -> None:
-        for name in ("faces", "faces_found", "hands", "hands_found", "frames", "false_hands"):
-            setattr(self, name, getattr(self, name) + getattr(other, name))
+        for f in dataclasses.fields(self):
+            setattr(self, f.name, getattr(self, f.name) + getattr(other, f.name))
 
     def row(self) -> Dict[str, float]:
         return {"face_recall": self.faces_found / max(self.faces, 1),

@@ -1,10 +1,10 @@
 """mediapipe's landmark models, as ONNX (`make models`), with our own decoding:
 BlazePose (a person detector, then 33 body landmarks on a rotated crop of each person)
-and the 21-point hand landmark model on a palm box's crop.
+and the 21-point hand landmark model on a crop of a hand.
 
 The landmark models take an upright, square crop of what they describe: the crop is a
-`RotatedSquare`, aligned by two points (BlazePose: the hips' centre and a point above
-it whose distance sets the body's size; the hand: wrist and middle-finger knuckle).
+`RotatedSquare`, for BlazePose aligned by two points (the hips' centre and a point
+above it whose distance sets the body's size).
 Landmarks come back in the crop's pixels and are mapped to the image through the same
 transform, so a tilted or lying person is read as well as an upright one.
 """
@@ -16,7 +16,7 @@ from typing import List, Optional, Tuple
 import cv2
 import numpy as np
 
-from .base import ModelError, Region, nms, onnx_session
+from .base import ModelError, Region, model_input, nms, onnx_session
 from .mediapipe import SsdSpec, ssd_anchor_centres
 
 # BlazePose's 33 landmarks, by name (mediapipe's PoseLandmark order).
@@ -37,8 +37,6 @@ AUX_CENTRE, AUX_SCALE = 33, 34
 POSE_DETECTOR = SsdSpec(224, (8, 16, 32, 32, 32), num_coords=12)
 POSE_KEYPOINTS = 4
 ROI_SCALE = 1.25        # pose_detection_to_roi / pose_landmarks_to_roi: 1.25, square
-HAND_ROI_SCALE = 2.6    # palm_detection_detection_to_roi: 2.6, shifted 0.5 up
-HAND_ROI_SHIFT = -0.5
 
 
 def unit(v: np.ndarray) -> Tuple[np.ndarray, float]:
@@ -168,9 +166,7 @@ class PoseDetector:
         """(score, box (cx, cy, w, h), keypoints (4, 2)) per person, image pixels."""
         h, w = image.shape[:2]
         region = Region.whole(w, h)
-        size = self.spec.input_size
-        x = region.sample(image, size)[:, :, ::-1].transpose(2, 0, 1)[None]
-        x = x.astype(np.float32) * (2.0 / 255.0) - 1.0
+        x = model_input(region.sample(image, self.spec.input_size), -1.0, 1.0)
         raw, logits = self.session.run(None, {self.input_name: x})
         return decode_poses(raw.reshape(-1, self.spec.num_coords), logits.reshape(-1),
                             self.anchors, region, self.threshold, self.nms_iou)
@@ -195,8 +191,7 @@ class PoseLandmarker:
         self.outputs = outputs[:2]   # landmarks (1, 195), person flag (1, 1)
 
     def landmarks(self, image: np.ndarray, crop: RotatedSquare) -> BodyLandmarks:
-        x = crop.sample(image, self.size)[:, :, ::-1].transpose(2, 0, 1)[None]
-        x = x.astype(np.float32) * (1.0 / 255.0)
+        x = model_input(crop.sample(image, self.size), 0.0, 1.0)
         raw, flag = self.session.run(self.outputs, {self.input_name: x})
         return self.decode(raw.reshape(-1), float(np.asarray(flag).reshape(-1)[0]), crop)
 
@@ -216,8 +211,10 @@ class PoseLandmarker:
 
 
 class HandLandmarker:
-    """The hand landmark model on a palm detection's crop: 21 points and the
-    probability that a hand is there at all (what rejects knees and pouches)."""
+    """The hand landmark model on a square crop of a hand: 21 points and the
+    probability that a hand is there at all. Converted and tested, not used by the
+    detector: as a check of the body stage's hands it did not tell them from false
+    ones (README "Benchmark")."""
 
     def __init__(self, path: str, threads: int = 1):
         self.session = onnx_session(path, threads)
@@ -227,18 +224,8 @@ class HandLandmarker:
         # (1, 63) image landmarks, (1, 1) presence, (1, 1) handedness, (1, 63) world.
         self.outputs = [o.name for o in self.session.get_outputs()][:3]
 
-    @staticmethod
-    def crop_of(palm_centre, palm_side: float, wrist, middle_knuckle) -> RotatedSquare:
-        """palm_detection_detection_to_roi: the palm box turned so the wrist is at the
-        bottom, moved half a palm toward the fingers and scaled 2.6."""
-        up, _ = unit(np.asarray(middle_knuckle, float) - np.asarray(wrist, float))
-        c = np.asarray(palm_centre, float) - HAND_ROI_SHIFT * palm_side * up
-        return RotatedSquare(float(c[0]), float(c[1]), HAND_ROI_SCALE * palm_side,
-                             float(up[0]), float(up[1]))
-
     def landmarks(self, image: np.ndarray, crop: RotatedSquare) -> HandLandmarks:
-        x = crop.sample(image, self.size)[:, :, ::-1].transpose(2, 0, 1)[None]
-        x = x.astype(np.float32) * (1.0 / 255.0)
+        x = model_input(crop.sample(image, self.size), 0.0, 1.0)
         raw, presence, handedness = self.session.run(self.outputs, {self.input_name: x})
         points = crop.to_image(raw.reshape(-1, 3)[:, :2], self.size)
         return HandLandmarks(points, float(np.ravel(presence)[0]),

@@ -18,7 +18,7 @@ from typing import List, Sequence, Tuple
 import numpy as np
 
 from ..boxes import FACE, HAND, Box, Detection
-from .base import Detector, ModelError, Region, check_image, nms, onnx_session
+from .base import Detector, ModelError, Region, check_image, model_input, nms, onnx_session
 
 
 @dataclass(frozen=True)
@@ -89,10 +89,7 @@ class SsdModel:
     def run(self, image: np.ndarray, region: Region, threshold: float
             ) -> Tuple[np.ndarray, np.ndarray]:
         """Boxes (image pixels) and scores found in one region of a BGR image."""
-        patch = region.sample(image, self.spec.input_size)[:, :, ::-1]  # BGR -> RGB
-        x = patch.transpose(2, 0, 1)[None].astype(np.float32)
-        x *= (self.high - self.low) / 255.0
-        x += self.low
+        x = model_input(region.sample(image, self.spec.input_size), self.low, self.high)
         raw_boxes, raw_scores = self.session.run(None, {self.input_name: x})
         boxes, scores = decode(raw_boxes, raw_scores, self.anchors, self.spec, threshold)
         return region.to_image(boxes), scores
