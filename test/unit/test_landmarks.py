@@ -202,3 +202,16 @@ def test_manifest_lists_every_converted_model_verified():
         assert name in models
         assert models[name]["max_scaled_error"] <= 1e-3
 
+
+
+def test_a_landmark_hand_on_a_tracked_hand_keeps_the_track_in_place():
+    """Where the palm model finds a hand on some frames only, the landmark hand must
+    not pull the track to its own, slightly different place on the others."""
+    body = body_at({"right_wrist": (50, 100), "right_index": (56, 100),
+                    "right_pinky": (56, 106)})
+    tracked = Box(58.0, 104.0, 30.0, 30.0)
+    out = with_body_hands([], [body], BodyOptions(), tracked=[tracked])
+    assert [d.box for d in out] == [tracked]
+    elsewhere = Box(300.0, 300.0, 30.0, 30.0)
+    out = with_body_hands([], [body], BodyOptions(), tracked=[elsewhere])
+    assert out[0].box.cx == pytest.approx((50 + 56 + 56) / 3)

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import List, Optional, Sequence
 
 import numpy as np
@@ -118,13 +118,18 @@ def hands_of(bodies: Sequence[BodyLandmarks], options: BodyOptions) -> List[Dete
 
 def with_body_hands(found: Sequence[Detection], bodies: Sequence[BodyLandmarks],
                     options: BodyOptions, width: float = math.inf,
-                    height: float = math.inf) -> List[Detection]:
+                    height: float = math.inf, tracked: Sequence[Box] = ()
+                    ) -> List[Detection]:
     """This frame's detections with the bodies' hands: a detected hand far from both
     hands of the person whose body it lies on is dropped (a knee, a pouch: the palm
     model's false hands), and each landmark hand inside the image (width x height)
     that no detected hand covers is added (BlazePose also guesses wrists it cannot
-    see, past the image edge)."""
-    body_hands = [h for h in hands_of(bodies, options)
+    see, past the image edge). A landmark hand on a hand already tracked (`tracked`:
+    the tracker's boxes) keeps that track where it is rather than pulling it to the
+    landmarks' slightly different place: where the palm model finds a hand on some
+    frames and not on others, the hand would otherwise jump between the two."""
+    body_hands = [replace(h, box=next((t for t in tracked if covers(t, h.box)), h.box))
+                  for h in hands_of(bodies, options)
                   if 0 <= h.box.cx < width and 0 <= h.box.cy < height]
     out = [d for d in found if d.label != HAND or not off_the_hands(d.box, bodies, options)]
     hands = [d.box for d in out if d.label == HAND]

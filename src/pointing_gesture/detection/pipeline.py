@@ -5,7 +5,7 @@ from typing import List, Optional, Sequence
 
 import numpy as np
 
-from ..boxes import Detection
+from ..boxes import HAND, Detection
 from ..tracking import TrackerBank, TrackerOptions
 from .base import Detector, ModelError
 from .body import BodyOptions, with_body_hands
@@ -57,7 +57,8 @@ class DetectionPipeline:
         found = self.detector.detect(image, self.hints)
         if bodies:
             found = with_body_hands(found, bodies, self.body_options, image.shape[1],
-                                    image.shape[0])
+                                    image.shape[0],
+                                    [h.box for h in self.hints if h.label == HAND])
         if self.tracker is None:
             return found
         tracks = self.tracker.update(found, stamp)
