@@ -208,10 +208,13 @@ def test_a_landmark_hand_on_a_tracked_hand_keeps_the_track_in_place():
     """Where the palm model finds a hand on some frames only, the landmark hand must
     not pull the track to its own, slightly different place on the others."""
     body = body_at({"right_wrist": (50, 100), "right_index": (56, 100),
-                    "right_pinky": (56, 106)})
+                    "right_pinky": (56, 106), "left_wrist": (150, 100),
+                    "left_index": (156, 100), "left_pinky": (156, 106)})
     tracked = Box(58.0, 104.0, 30.0, 30.0)
     out = with_body_hands([], [body], BodyOptions(), tracked=[tracked])
-    assert [d.box for d in out] == [tracked]
-    elsewhere = Box(300.0, 300.0, 30.0, 30.0)
+    assert len(out) == 2 and tracked in [d.box for d in out]   # the left hand: its own
+    assert any(d.box.cx == pytest.approx((150 + 156 + 156) / 3) for d in out)
+    elsewhere = Box(500.0, 500.0, 30.0, 30.0)
     out = with_body_hands([], [body], BodyOptions(), tracked=[elsewhere])
-    assert out[0].box.cx == pytest.approx((50 + 56 + 56) / 3)
+    assert sorted(d.box.cx for d in out) == pytest.approx([(50 + 56 + 56) / 3,
+                                                           (150 + 156 + 156) / 3])
