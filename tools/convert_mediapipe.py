@@ -11,7 +11,9 @@ A converter of our own, for the handful of operators these models use: it turns 
 NHWC TFLite graph into an NCHW ONNX graph (input [1, 3, H, W], float), folds every
 constant (fp16 weights behind DEQUANTIZE, sparse weights behind DENSIFY) into a dense
 float32 initialiser read from the TFLite interpreter, writes PReLU as ONNX PRelu, and
-gives each PAD its own constant.
+gives each PAD its own constant. A model may keep only some of its outputs (BlazePose's
+segmentation mask and heatmap are not used): the nodes that only those outputs need are
+left out, so onnxruntime does not compute them.
 """
 from __future__ import annotations
 
@@ -21,6 +23,7 @@ import json
 import os
 import sys
 import zipfile
+from typing import Optional, Sequence
 
 import numpy as np
 import onnx
@@ -28,14 +31,17 @@ import tflite
 from onnx import TensorProto, helper, numpy_helper
 
 MODELS = {
-    # name in the wheel: (input range the model expects, what it is)
+    # name in the wheel: (input range the model expects, what it is[, outputs kept])
     "face_detection/face_detection_full_range_sparse.tflite": ((-1.0, 1.0), "face, full range"),
     "face_detection/face_detection_short_range.tflite": ((-1.0, 1.0), "face, short range"),
     "palm_detection/palm_detection_lite.tflite": ((0.0, 1.0), "palm, lite"),
     "palm_detection/palm_detection_full.tflite": ((0.0, 1.0), "palm, full"),
     # BlazePose (issue 9): a person detector, and 33 body landmarks on its crop.
     "pose_detection/pose_detection.tflite": ((-1.0, 1.0), "pose, detector"),
-    "pose_landmark/pose_landmark_full.tflite": ((0.0, 1.0), "pose, landmarks"),
+    # Kept: the 39 landmarks and the person flag. Left out: the world landmarks, the
+    # 64x64 heatmap and the 256x256 segmentation mask, 60 % of the model's time
+    # (18.0 -> 7.4 ms a run on one thread here, the same landmarks to the last bit).
+    "pose_landmark/pose_landmark_full.tflite": ((0.0, 1.0), "pose, landmarks", (0, 1)),
     # 21 hand landmarks and a hand-presence score on a palm box's crop.
     "hand_landmark/hand_landmark_lite.tflite": ((0.0, 1.0), "hand, landmarks lite"),
 }
@@ -61,12 +67,14 @@ def interpreter_tensors(model_path: str):
 
 
 class Converter:
-    def __init__(self, path: str):
+    def __init__(self, path: str, keep: Optional[Sequence[int]] = None):
         self.path = path
         data = open(path, "rb").read()
         self.model = tflite.Model.GetRootAsModel(data, 0)
         self.graph = self.model.Subgraphs(0)
         self.interp = interpreter_tensors(path)
+        # Which of the subgraph's outputs the ONNX model gives, in their order.
+        self.keep = list(range(self.graph.OutputsLength())) if keep is None else list(keep)
         self.nodes, self.inits = [], []
         self.names = {}       # tensor index -> ONNX name
         self.layout = {}      # tensor index -> "nchw" | "plain"
@@ -143,11 +151,14 @@ class Converter:
         for i in range(g.OperatorsLength()):
             self.operator(g.Operators(i))
         outputs = []
-        for i in range(g.OutputsLength()):
+        for i in self.keep:
             t = g.Outputs(i)
             name = self.graph.Tensors(t).Name().decode()
             self.node("Identity", [self.as_nhwc(t)], [name])
             outputs.append(helper.make_tensor_value_info(name, TensorProto.FLOAT, self.shape(t)))
+        self.nodes = needed(self.nodes, [o.name for o in outputs])
+        used = {name for node in self.nodes for name in node.input}
+        self.inits = [i for i in self.inits if i.name in used]
         graph = helper.make_graph(self.nodes, os.path.basename(self.path),
                                   [helper.make_tensor_value_info("input", TensorProto.FLOAT,
                                                                  [n, c, h, w])],
@@ -313,6 +324,17 @@ class Converter:
         self.activation(y, o.FusedActivationFunction(), out_name)
 
 
+def needed(nodes, outputs: Sequence[str]):
+    """The nodes that the named outputs depend on, in their order."""
+    wanted = set(outputs)
+    kept = []
+    for node in reversed(nodes):
+        if wanted.intersection(node.output):
+            kept.append(node)
+            wanted.update(node.input)
+    return kept[::-1]
+
+
 def verify(tflite_path: str, onnx_path: str, trials: int = 3) -> float:
     """Largest difference of the outputs over random inputs, relative to each output's
     scale where that is above 1 (landmarks come in input pixels, up to 256, and the
@@ -323,8 +345,10 @@ def verify(tflite_path: str, onnx_path: str, trials: int = 3) -> float:
     interp = Interpreter(model_path=tflite_path)
     interp.allocate_tensors()
     detail = interp.get_input_details()[0]
-    outputs = interp.get_output_details()  # the subgraph's output order, as ours
     session = ort.InferenceSession(onnx_path, providers=["CPUExecutionProvider"])
+    # The outputs the ONNX model kept, by the TFLite tensors' names.
+    by_name = {d["name"]: d for d in interp.get_output_details()}
+    outputs = [by_name[o.name] for o in session.get_outputs()]
     rng = np.random.default_rng(0)
     worst = 0.0
     for _ in range(trials):
@@ -348,13 +372,13 @@ def main(argv=None) -> int:
     os.makedirs(args.out, exist_ok=True)
     manifest = {"wheel": os.path.basename(args.wheel), "models": {}}
     with zipfile.ZipFile(args.wheel) as wheel:
-        for member, (value_range, what) in MODELS.items():
+        for member, (value_range, what, *keep) in MODELS.items():
             name = os.path.basename(member).replace(".tflite", "")
             tflite_path = os.path.join(args.out, name + ".tflite")
             with open(tflite_path, "wb") as f:
                 f.write(wheel.read("mediapipe/modules/" + member))
             onnx_path = os.path.join(args.out, name + ".onnx")
-            model = Converter(tflite_path).convert()
+            model = Converter(tflite_path, keep[0] if keep else None).convert()
             onnx.save(model, onnx_path)
             error = verify(tflite_path, onnx_path)
             status = "ok" if error <= args.tolerance else "MISMATCH"
@@ -364,6 +388,7 @@ def main(argv=None) -> int:
                 return 1
             manifest["models"][name] = {
                 "input_range": value_range, "max_scaled_error": error,
+                "outputs": [o.name for o in model.graph.output],
                 "sha256": hashlib.sha256(open(onnx_path, "rb").read()).hexdigest()}
             os.remove(tflite_path)
     with open(os.path.join(args.out, "manifest.json"), "w") as f:

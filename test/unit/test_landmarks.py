@@ -203,6 +203,21 @@ def test_manifest_lists_every_converted_model_verified():
         assert models[name]["max_scaled_error"] <= 1e-3
 
 
+def test_pose_landmark_model_gives_only_the_outputs_the_landmarker_reads():
+    """The converter leaves out BlazePose's segmentation mask, heatmap and world
+    landmarks (60 % of its time): the model must give the landmarks and the person flag,
+    and nothing else to compute."""
+    path = os.path.join(MODELS, "pose_landmark_full.onnx")
+    if not os.path.isfile(path):
+        pytest.skip("no converted models: run `make models`")
+    import onnxruntime as ort
+
+    session = ort.InferenceSession(path, providers=["CPUExecutionProvider"])
+    shapes = [tuple(o.shape) for o in session.get_outputs()]
+    assert shapes == [(1, 195), (1, 1)], shapes
+    manifest = json.load(open(os.path.join(MODELS, "manifest.json")))["models"]
+    assert manifest["pose_landmark_full"]["outputs"] == [o.name for o in session.get_outputs()]
+
 
 def test_a_landmark_hand_on_a_tracked_hand_keeps_the_track_in_place():
     """Where the palm model finds a hand on some frames only, the landmark hand must
