@@ -23,12 +23,13 @@ max_people: 4                 # tracked faces that get crops, biggest first
 face_looks: 2                 # face-model runs per frame while someone is tracked
 hand_looks: 1                 # palm-model runs per frame (each costs ~3 face runs)
 interleave: false             # true: face looks and hand look on alternate frames (faster, finds less)
+body_interleave: true         # the same while the body stage sees every tracked person's wrists
 
 # Body stage (BlazePose, models from `make models`): in a thread of its own, it gives
 # the hands the palm model misses (every pointing hand of d435_pointing on the first
 # frame, to 5.4 m) and drops palm boxes far from a person's hands.
 body: true
-body_rate: 10.0               # Hz at most; each run costs ~26 ms of one core
+body_rate: 10.0               # Hz at most; each run costs ~10 ms of one core
 body_max_age: 0.25            # s: older landmarks give no hands
 body_threads: 1
 pose_detector_model: pose_detection

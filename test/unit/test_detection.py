@@ -189,6 +189,29 @@ def test_interleave_alternates_face_and_hand_looks_while_someone_is_tracked():
     assert [len(r) for r in detector.looks(640, 480, [born])] == [2, 1]
 
 
+def test_body_interleave_halves_hand_looks_only_while_the_body_stage_has_the_hands():
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    detector.options = MediapipeOptions()                     # body_interleave: true
+    born = Detection(FACE, Box(320.0, 200.0, 40.0, 40.0), 0.9, 1)
+
+    def counts(hands_known):
+        detector.frame, detector.pending_streak = 0, 0
+        out = []
+        for _ in range(4):
+            faces, hands = detector.looks(640, 480, [born], hands_known=hands_known)
+            detector.frame += 1
+            out.append((len(faces), len(hands)))
+        return out
+
+    assert counts(True) == [(2, 0), (1, 1), (2, 0), (1, 1)]
+    assert counts(False) == [(2, 1)] * 4       # a person without landmarks: every frame
+    detector.options = MediapipeOptions(body_interleave=False)
+    assert counts(True) == [(2, 1)] * 4
+
+
 def test_scan_tiles_follow_the_image_size():
     from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
 

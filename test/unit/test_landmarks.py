@@ -233,3 +233,30 @@ def test_a_landmark_hand_on_a_tracked_hand_keeps_the_track_in_place():
     out = with_body_hands([], [body], BodyOptions(), tracked=[elsewhere])
     assert sorted(d.box.cx for d in out) == pytest.approx([(50 + 56 + 56) / 3,
                                                            (150 + 156 + 156) / 3])
+
+
+def test_pipeline_knows_the_hands_only_when_every_tracked_face_has_both_wrists():
+    from pointing_gesture.detection.pipeline import DetectionPipeline
+
+    pipeline = DetectionPipeline.__new__(DetectionPipeline)   # no models needed
+    pipeline.body_options = BodyOptions()
+    face = Detection(FACE, Box(100.0, 50.0, 30.0, 30.0), 0.9, 1)
+    wrists = {"nose": (102, 52), "left_wrist": (60, 150), "right_wrist": (140, 150)}
+    seen = body_at(wrists)
+    pipeline.hints = [face]
+    assert pipeline.wrists_seen([seen])
+    one_wrist = body_at(wrists)
+    one_wrist.visibility[LANDMARK["right_wrist"]] = 0.1
+    assert not pipeline.wrists_seen([one_wrist])
+    elsewhere = body_at({**wrists, "nose": (600, 52)}, crop=RotatedSquare(600.0, 100.0, 300.0))
+    assert not pipeline.wrists_seen([elsewhere])
+    # A second tracked person the body stage does not see (outside the body's crop):
+    # the palm model is needed; a second track inside the crop is the same person's.
+    assert abs(BODY_CROP.cx - 400.0) > BODY_CROP.side / 2
+    pipeline.hints = [face, Detection(FACE, Box(400.0, 50.0, 30.0, 30.0), 0.9, 2)]
+    assert not pipeline.wrists_seen([seen])
+    inside = (BODY_CROP.cx + 0.3 * BODY_CROP.side, BODY_CROP.cy)
+    pipeline.hints = [face, Detection(FACE, Box(*inside, 30.0, 30.0), 0.9, 2)]
+    assert pipeline.wrists_seen([seen])
+    pipeline.hints = []
+    assert not pipeline.wrists_seen([seen])

@@ -25,7 +25,7 @@ from .landmarks import LANDMARK, BodyLandmarks, PoseDetector, PoseLandmarker, Ro
 @dataclass(frozen=True)
 class BodyOptions:
     body: bool = True                  # run the body stage at all
-    body_rate: float = 10.0            # Hz, at most: each run costs ~26 ms of one core
+    body_rate: float = 10.0            # Hz, at most: each run costs ~10 ms of one core
     body_max_age: float = 0.25         # s: older landmarks give no hands
     body_threads: int = 1
     pose_detector_model: str = "pose_detection"

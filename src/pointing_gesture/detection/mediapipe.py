@@ -135,6 +135,10 @@ class MediapipeOptions:
     # but on the other people of test/data/people hands fell from 80 to 72 % (faces
     # 94 -> 93 %; README "Benchmark").
     interleave: bool = False
+    # The same, but only while the body stage sees both wrists of every tracked
+    # person (its hands stand in for the palm model's on the frames between), so
+    # the palm model still runs every frame for anyone the body stage does not see.
+    body_interleave: bool = True
 
     def __post_init__(self):
         if self.face_looks < 1 or self.hand_looks < 1 or self.max_people < 1:
@@ -209,7 +213,8 @@ class MediapipeDetector(Detector):
 
     # --- detection --------------------------------------------------------------------
     def looks(self, width: int, height: int, faces: Sequence[Detection],
-              hands: Sequence[Detection] = ()) -> Tuple[List[Region], List[Region]]:
+              hands: Sequence[Detection] = (), hands_known: bool = False
+              ) -> Tuple[List[Region], List[Region]]:
         """This frame's face and palm regions, within a fixed budget of model runs.
 
         With nobody tracked: the whole frame and the tiles, for faces (hands only
@@ -222,7 +227,9 @@ class MediapipeDetector(Detector):
         `PENDING_LOOKS` frames in a row, so a flickering false hand cannot starve the
         other crop). The palm model costs three times the face model, so this budget,
         not the number of tracks, sets the frame time; the tracker carries boxes
-        between looks."""
+        between looks. With `interleave`, or `body_interleave` and `hands_known` (the
+        body stage sees every tracked person's wrists), the palm model runs only on
+        every other frame."""
         o = self.options
         scans = self.scan_regions(width, height)
         if not faces:
@@ -235,7 +242,8 @@ class MediapipeDetector(Detector):
                    if any(h.track_id == 0 and abs(h.box.cx - crop.cx) <= crop.side / 2
                           and abs(h.box.cy - crop.cy) <= crop.side / 2 for h in hands)]
         face_regions = self._in_turn(face_cycle, o.face_looks)
-        settled = o.interleave and any(f.track_id for f in faces)
+        settled = ((o.interleave or (o.body_interleave and hands_known))
+                   and any(f.track_id for f in faces))
         if settled and self.frame % 2 == 0:
             # Someone tracked: faces on even frames, hands on odd ones.
             return face_regions, []
@@ -259,7 +267,8 @@ class MediapipeDetector(Detector):
         start = self.frame * count
         return [cycle[(start + i) % len(cycle)] for i in range(min(count, len(cycle)))]
 
-    def detect(self, image: np.ndarray, hints: Sequence[Detection] = ()) -> List[Detection]:
+    def detect(self, image: np.ndarray, hints: Sequence[Detection] = (),
+               hands_known: bool = False) -> List[Detection]:
         """Faces and hands, looking where `looks` says (hints: the tracker's boxes)."""
         o = self.options
         image = check_image(image)
@@ -267,7 +276,8 @@ class MediapipeDetector(Detector):
         faces = sorted((h for h in hints if h.label == FACE),
                        key=lambda d: (d.track_id == 0, -d.box.width))[:o.max_people]
         face_regions, hand_regions = self.looks(width, height, faces,
-                                                [h for h in hints if h.label == HAND])
+                                                [h for h in hints if h.label == HAND],
+                                                hands_known)
         self.frame += 1
         kept = {}
         for label, model, threshold, regions in (

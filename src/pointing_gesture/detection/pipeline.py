@@ -1,11 +1,12 @@
 """A detector and the tracker bank together: what the detector node runs per frame."""
 from __future__ import annotations
 
+import math
 from typing import List, Optional, Sequence
 
 import numpy as np
 
-from ..boxes import HAND, Detection
+from ..boxes import FACE, HAND, Detection
 from ..tracking import TrackerBank, TrackerOptions
 from .base import Detector, ModelError
 from .body import BodyOptions, with_body_hands
@@ -54,7 +55,8 @@ class DetectionPipeline:
         """This frame's detections: tracked (smoothed, with ids) when tracking.
         `bodies`: the body stage's newest landmarks (of this frame or a recent one),
         whose hands are added where the detector found none."""
-        found = self.detector.detect(image, self.hints)
+        found = self.detector.detect(image, self.hints,
+                                     hands_known=bool(bodies) and self.wrists_seen(bodies))
         if bodies:
             found = with_body_hands(found, bodies, self.body_options, image.shape[1],
                                     image.shape[0],
@@ -65,3 +67,17 @@ class DetectionPipeline:
         # Look closer where anything is tracked, born or not, so newcomers are born fast.
         self.hints = self.tracker.live()
         return tracks
+
+    def wrists_seen(self, bodies: Sequence[BodyLandmarks]) -> bool:
+        """The body stage gives every tracked person's hands: some body has both wrists
+        visible, and each tracked face is that body's (its nose on the face) or lies
+        inside its crop (a second track of the same face, a fist taken for one). A
+        face outside every such body is someone the palm model must look at."""
+        visibility = self.body_options.wrist_visibility
+        seen = [b for b in bodies
+                if b.visible("left_wrist", visibility) and b.visible("right_wrist", visibility)]
+        faces = [h.box for h in self.hints if h.label == FACE and h.track_id]
+        return bool(seen and faces) and all(
+            any(face.contains(*b.point("nose"), scale=1.5)
+                or math.hypot(face.cx - b.crop.cx, face.cy - b.crop.cy) <= b.crop.side / 2
+                for b in seen) for face in faces)

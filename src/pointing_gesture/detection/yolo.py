@@ -77,7 +77,8 @@ class YoloDetector(Detector):
         self.size = int(shape[2])
         self.input_name = self.session.get_inputs()[0].name
 
-    def detect(self, image: np.ndarray, hints: Sequence[Detection] = ()) -> List[Detection]:
+    def detect(self, image: np.ndarray, hints: Sequence[Detection] = (),
+               hands_known: bool = False) -> List[Detection]:
         o = self.options
         image = check_image(image)
         region = Region.whole(image.shape[1], image.shape[0])
