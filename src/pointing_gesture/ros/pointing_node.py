@@ -20,6 +20,7 @@ from . import params
 from .health import FrameHealth
 from .throttled_log import ThrottledLog
 from .node import run
+from .sync import FrameSynchronizer
 from .conversions import (InputError, bodies_from_msg, camera_from_msg, depth_from_msg,
                           detections_from_msg, gesture_to_msg, is_finite_msg,
                           transform_from_msg)
@@ -36,7 +37,7 @@ class StaleFrame(Exception):
 class StampGate(message_filters.SimpleFilter):
     """One input of the synchronizer, subscribed here so that each message is seen
     before the synchronizer keeps it: `admit(topic, msg)` says whether it may pass.
-    (ApproximateTimeSynchronizer keeps its newest stamps; a few stamped in the future
+    (The synchronizer keeps its newest stamps; a few stamped in the future
     would push every real message out of its queues for good.)"""
 
     def __init__(self, topic, msg_type, admit, queue_size, buff_size=65536):
@@ -107,7 +108,9 @@ class PointingNode:
         self.inputs = [StampGate(topic, kind, self.admit, queue,
                                  2 ** 24 if kind is Image else 65536)
                        for topic, kind in zip(INPUTS, types)]
-        self.sync = message_filters.ApproximateTimeSynchronizer(self.inputs, queue, self.slop)
+        # Each detections message with its own frame's images (see ros/sync.py).
+        self.sync = FrameSynchronizer(self.inputs, queue, self.slop,
+                                      anchor=INPUTS.index("detections"))
         self.sync.registerCallback(self.on_synced)
         self.body_sub = rospy.Subscriber("body_landmarks", BodyLandmarksArray, self.on_bodies,
                                          queue_size=1)
