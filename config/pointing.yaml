@@ -42,6 +42,7 @@ max_range: 10.0             # metres from the ground frame's origin
 tf_timeout: 0.05            # seconds to wait for the camera's transform (never past max_age)
 max_age: 0.25               # seconds: frames older than this, waiting or done, are dropped
 
-# Time synchronisation of RGB, camera_info, depth and detections
+# Time synchronisation of RGB, camera_info, depth and detections: each detections
+# message with every other input's message nearest its stamp (ros/sync.py)
 sync_slop: 0.05             # seconds
 sync_queue_size: 10
