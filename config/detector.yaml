@@ -40,8 +40,11 @@ body_people: 2                # people read per run
 redetect_period: 1.0          # s: look for newcomers this often while tracking
 wrist_visibility: 0.5         # least wrist visibility that gives a hand
 hand_size: 0.076              # landmark hand box side, fraction of the body crop
-hand_score: 0.6               # score of a landmark hand
+hand_score: 0.6               # score of a landmark hand (and face, times its nose visibility)
 hand_reach: 2.0               # palm boxes farther than this (hand sizes) from a hand: dropped
+body_faces: true              # a face from the landmarks where the face model found none
+face_size: 0.083              # its side, of the body crop (measured on d435_pointing)
+face_visibility: 0.5          # least visibility of the nose and both eyes for it
 
 # yolo backend
 model: ""                     # path to a YOLOv5 / YOLOv8 / YOLO11 ONNX export

@@ -13,7 +13,7 @@ cv2 = pytest.importorskip("cv2")
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.base import Region  # noqa: E402
 from pointing_gesture.detection.body import (  # noqa: E402
-    BodyOptions, hands_of, merge_crops, with_body_hands)
+    BodyOptions, faces_of, hands_of, merge_crops, with_body_faces, with_body_hands)
 from pointing_gesture.detection.landmarks import (  # noqa: E402
     AUX_CENTRE, AUX_SCALE, LANDMARK, POSE_DETECTOR, BodyLandmarks, PoseLandmarker,
     RotatedSquare, decode_poses)
@@ -260,3 +260,30 @@ def test_pipeline_knows_the_hands_only_when_every_tracked_face_has_both_wrists()
     assert pipeline.wrists_seen([seen])
     pipeline.hints = []
     assert not pipeline.wrists_seen([seen])
+
+
+FACE_AT = {"nose": (100, 60), "left_eye": (106, 54), "right_eye": (94, 54),
+           "mouth_left": (104, 68), "mouth_right": (96, 68)}
+
+
+def test_a_body_gives_a_face_where_the_face_model_found_none():
+    body = body_at(FACE_AT)
+    options = BodyOptions()
+    faces = faces_of([body], options)
+    assert len(faces) == 1 and faces[0].label == FACE
+    assert (faces[0].box.cx, faces[0].box.cy) == pytest.approx((100.0, 60.8))
+    assert faces[0].box.width == pytest.approx(0.083 * 400)
+    # Added where no face covers it; a detected face there wins; a tracked face there
+    # keeps its box; off the image or with the eyes unseen: none.
+    assert [d.label for d in with_body_faces([], [body], options)] == [FACE]
+    detected = Detection(FACE, Box(101, 59, 30, 30), 0.9)
+    assert with_body_faces([detected], [body], options) == [detected]
+    tracked = Box(102.0, 62.0, 36.0, 36.0)
+    assert with_body_faces([], [body], options, tracked=[tracked])[0].box == tracked
+    assert with_body_faces([], [body], options, width=80) == []
+    blind = body_at(FACE_AT)
+    blind.visibility[LANDMARK["left_eye"]] = 0.2
+    assert faces_of([blind], options) == []
+    # A hand box does not count as the face.
+    hand = Detection(HAND, Box(100, 60, 30, 30), 0.9)
+    assert [d.label for d in with_body_faces([hand], [body], options)] == [HAND, FACE]

@@ -1,13 +1,14 @@
-"""The body stage: BlazePose landmarks of each person, and the hands they give.
+"""The body stage: BlazePose landmarks of each person, and the hands and faces they give.
 
 The palm model misses sideways fists and index-finger points and takes time to find a
 hand that has just been raised; BlazePose places both wrists and index fingers of a
 person it sees on the first frame, at every distance we have (d435_pointing shrunk to
 stand for 5.4 m: all 14 pointing hands, first frame). Its landmark model costs about
-26 ms a run on one core, too much for every frame of a 30 Hz stream on two cores, so
-the detector node runs this stage in a thread of its own at `body_rate` and the
-detection pipeline adds the newest result's hands to each frame's palm boxes (a palm
-box near a landmark hand wins: it is of this frame).
+9 ms a run on one core, too much for every frame of a 30 Hz stream on two cores with
+the rest, so the detector node runs this stage in a thread of its own at `body_rate`
+and the detection pipeline adds the newest result's hands to each frame's palm boxes
+(a palm box near a landmark hand wins: it is of this frame), and its faces where the
+face model found none (far faces, 20-30 px).
 """
 from __future__ import annotations
 
@@ -18,7 +19,7 @@ from typing import List, Optional, Sequence
 
 import numpy as np
 
-from ..boxes import HAND, Box, Detection
+from ..boxes import FACE, HAND, Box, Detection
 from .landmarks import LANDMARK, BodyLandmarks, PoseDetector, PoseLandmarker, RotatedSquare
 
 
@@ -38,16 +39,22 @@ class BodyOptions:
     # Hand box side as a fraction of the body crop (0.076 on the d435_pointing man:
     # the hand-drawn boxes, IQR 0.073-0.079).
     hand_size: float = 0.076
-    hand_score: float = 0.6            # the score given to a landmark hand
+    hand_score: float = 0.6            # the score given to a landmark hand (and face)
     # A detected hand farther than this many hand sizes from both wrists and index
     # fingers of the person it lies on is not a hand.
     hand_reach: float = 2.0
+    # A face box where the face model found none, from the nose, eyes and mouth
+    # corners (their mean: the drawn box's centre within 0.08 of its size on
+    # d435_pointing), side face_size of the body crop (0.083 there, IQR 0.079-0.084).
+    body_faces: bool = True
+    face_size: float = 0.083
+    face_visibility: float = 0.5       # least visibility of the nose and both eyes
 
     def __post_init__(self):
         if not self.body_rate > 0 or not self.body_max_age > 0 or self.body_people < 1:
             raise ValueError("body_rate and body_max_age must be positive, body_people >= 1")
-        if not 0.0 < self.hand_size < 1.0:
-            raise ValueError("hand_size must be in (0, 1)")
+        if not (0.0 < self.hand_size < 1.0 and 0.0 < self.face_size < 1.0):
+            raise ValueError("hand_size and face_size must be in (0, 1)")
 
 
 class BodyTracker:
@@ -128,15 +135,53 @@ def with_body_hands(found: Sequence[Detection], bodies: Sequence[BodyLandmarks],
     the tracker's boxes) keeps that track where it is rather than pulling it to the
     landmarks' slightly different place: where the palm model finds a hand on some
     frames and not on others, the hand would otherwise jump between the two."""
-    body_hands = [replace(h, box=next((t for t in tracked if covers(t, h.box)), h.box))
-                  for h in hands_of(bodies, options)
-                  if 0 <= h.box.cx < width and 0 <= h.box.cy < height]
     out = [d for d in found if d.label != HAND or not off_the_hands(d.box, bodies, options)]
-    hands = [d.box for d in out if d.label == HAND]
-    for h in body_hands:
-        if not any(covers(b, h.box) or covers(h.box, b) for b in hands):
-            out.append(h)
-            hands.append(h.box)
+    return with_missing(out, hands_of(bodies, options), width, height, tracked)
+
+
+FACE_POINTS = ("nose", "left_eye", "right_eye", "mouth_left", "mouth_right")
+
+
+def faces_of(bodies: Sequence[BodyLandmarks], options: BodyOptions) -> List[Detection]:
+    """A face box on each body whose nose and eyes are visible."""
+    faces = []
+    for body in bodies:
+        if not all(body.visible(n, options.face_visibility) for n in FACE_POINTS[:3]):
+            continue
+        centre = np.mean([body.point(n) for n in FACE_POINTS], axis=0)
+        side = options.face_size * body.crop.side
+        score = options.hand_score * float(body.visibility[LANDMARK["nose"]])
+        faces.append(Detection(FACE, Box(float(centre[0]), float(centre[1]), side, side),
+                               score))
+    return faces
+
+
+def with_body_faces(found: Sequence[Detection], bodies: Sequence[BodyLandmarks],
+                    options: BodyOptions, width: float = math.inf,
+                    height: float = math.inf, tracked: Sequence[Box] = ()
+                    ) -> List[Detection]:
+    """This frame's detections with a face from each body whose face no detected face
+    covers (a far face the face model did not find), as with_body_hands does hands."""
+    return with_missing(list(found), faces_of(bodies, options), width, height, tracked)
+
+
+def with_missing(out: List[Detection], extra: Sequence[Detection], width: float,
+                 height: float, tracked: Sequence[Box]) -> List[Detection]:
+    """`out` with each of `extra` (landmark boxes of one label) that lies inside the
+    image and that no box of its label in `out` covers; one on a tracked box of
+    `tracked` takes that box."""
+    label_boxes = {}
+    for d in out:
+        label_boxes.setdefault(d.label, []).append(d.box)
+    for e in extra:
+        if not (0 <= e.box.cx < width and 0 <= e.box.cy < height):
+            continue
+        e = replace(e, box=next((t for t in tracked if covers(t, e.box)), e.box))
+        boxes = label_boxes.setdefault(e.label, [])
+        if any(covers(b, e.box) or covers(e.box, b) for b in boxes):
+            continue
+        out.append(e)
+        boxes.append(e.box)
     return out
 
 

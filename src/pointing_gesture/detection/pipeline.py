@@ -9,7 +9,7 @@ import numpy as np
 from ..boxes import FACE, HAND, Detection
 from ..tracking import TrackerBank, TrackerOptions
 from .base import Detector, ModelError
-from .body import BodyOptions, with_body_hands
+from .body import BodyOptions, with_body_faces, with_body_hands
 from .landmarks import BodyLandmarks
 from .mediapipe import MediapipeDetector, MediapipeOptions
 from .yolo import YoloDetector, YoloOptions
@@ -58,9 +58,12 @@ class DetectionPipeline:
         found = self.detector.detect(image, self.hints,
                                      hands_known=bool(bodies) and self.wrists_seen(bodies))
         if bodies:
-            found = with_body_hands(found, bodies, self.body_options, image.shape[1],
-                                    image.shape[0],
+            size = image.shape[1], image.shape[0]
+            found = with_body_hands(found, bodies, self.body_options, *size,
                                     [h.box for h in self.hints if h.label == HAND])
+            if self.body_options.body_faces:
+                found = with_body_faces(found, bodies, self.body_options, *size,
+                                        [h.box for h in self.hints if h.label == FACE])
         if self.tracker is None:
             return found
         tracks = self.tracker.update(found, stamp)
