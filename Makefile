@@ -94,7 +94,10 @@ integration: setup
 rostest: setup
 	rm -rf $(WS)/build/test_results
 	$(ROSENV) $(PY) scripts/sim_to_bag --duration 12 /tmp/pointing_gesture_replay.bag
-	$(ROSENV) cd $(WS) && $(CATKIN_MAKE) run_tests > $(WS)/run_tests.log 2>&1 \
+	# One rostest at a time (-j1): the real-time ones (real frames, faults) run the whole
+	# chain on the 2 cores, and a second test's detector beside them starved them (a
+	# CI run: 5 gestures a second instead of 30, no goal for a pointing frame).
+	$(ROSENV) cd $(WS) && $(CATKIN_MAKE) run_tests -j1 > $(WS)/run_tests.log 2>&1 \
 	  || { tail -60 $(WS)/run_tests.log; exit 1; }
 	grep -E '^\[ROSTEST\]|SUMMARY|RESULT|FAILURE|ERROR' $(WS)/run_tests.log || true
 	catkin_test_results --verbose $(WS)/build/test_results
