@@ -91,12 +91,12 @@ unit: venv workspace
 integration: setup
 	$(ROSENV) $(PY) -m pytest -q test/integration
 
+# One rostest at a time (-j1): the real-time ones (real frames, faults) run the whole
+# chain on the 2 cores, and a second test's detector beside them starved them (a CI
+# run: 5 gestures a second instead of 30, no goal for a pointing frame).
 rostest: setup
 	rm -rf $(WS)/build/test_results
 	$(ROSENV) $(PY) scripts/sim_to_bag --duration 12 /tmp/pointing_gesture_replay.bag
-	# One rostest at a time (-j1): the real-time ones (real frames, faults) run the whole
-	# chain on the 2 cores, and a second test's detector beside them starved them (a
-	# CI run: 5 gestures a second instead of 30, no goal for a pointing frame).
 	$(ROSENV) cd $(WS) && $(CATKIN_MAKE) run_tests -j1 > $(WS)/run_tests.log 2>&1 \
 	  || { tail -60 $(WS)/run_tests.log; exit 1; }
 	grep -E '^\[ROSTEST\]|SUMMARY|RESULT|FAILURE|ERROR' $(WS)/run_tests.log || true

@@ -109,18 +109,20 @@ def merge_crops(tracked: Sequence[RotatedSquare], found: Sequence[RotatedSquare]
 
 def hands_of(bodies: Sequence[BodyLandmarks], options: BodyOptions) -> List[Detection]:
     """A hand box at each visible wrist: centred on wrist, index and little finger."""
-    hands = []
-    for body in bodies:
-        side = options.hand_size * body.crop.side
-        for arm in ("left", "right"):
-            if not body.visible(arm + "_wrist", options.wrist_visibility):
-                continue
-            centre = (body.point(arm + "_wrist") + body.point(arm + "_index")
-                      + body.point(arm + "_pinky")) / 3.0
-            score = options.hand_score * float(body.visibility[LANDMARK[arm + "_wrist"]])
-            hands.append(Detection(HAND, Box(float(centre[0]), float(centre[1]), side, side),
-                                   score))
-    return hands
+    return [landmark_box(body, HAND, (arm + "_wrist", arm + "_index", arm + "_pinky"),
+                         options.hand_size, options.hand_score)
+            for body in bodies for arm in ("left", "right")
+            if body.visible(arm + "_wrist", options.wrist_visibility)]
+
+
+def landmark_box(body: BodyLandmarks, label: str, points: Sequence[str], size: float,
+                 score: float) -> Detection:
+    """A square box at the mean of the named landmarks, side `size` x the body crop,
+    scored `score` x the first landmark's visibility."""
+    centre = np.mean([body.point(n) for n in points], axis=0)
+    side = size * body.crop.side
+    return Detection(label, Box(float(centre[0]), float(centre[1]), side, side),
+                     score * float(body.visibility[LANDMARK[points[0]]]))
 
 
 def with_body_hands(found: Sequence[Detection], bodies: Sequence[BodyLandmarks],
@@ -144,16 +146,9 @@ FACE_POINTS = ("nose", "left_eye", "right_eye", "mouth_left", "mouth_right")
 
 def faces_of(bodies: Sequence[BodyLandmarks], options: BodyOptions) -> List[Detection]:
     """A face box on each body whose nose and eyes are visible."""
-    faces = []
-    for body in bodies:
-        if not all(body.visible(n, options.face_visibility) for n in FACE_POINTS[:3]):
-            continue
-        centre = np.mean([body.point(n) for n in FACE_POINTS], axis=0)
-        side = options.face_size * body.crop.side
-        score = options.hand_score * float(body.visibility[LANDMARK["nose"]])
-        faces.append(Detection(FACE, Box(float(centre[0]), float(centre[1]), side, side),
-                               score))
-    return faces
+    return [landmark_box(body, FACE, FACE_POINTS, options.face_size, options.hand_score)
+            for body in bodies
+            if all(body.visible(n, options.face_visibility) for n in FACE_POINTS[:3])]
 
 
 def with_body_faces(found: Sequence[Detection], bodies: Sequence[BodyLandmarks],

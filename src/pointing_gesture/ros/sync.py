@@ -63,6 +63,6 @@ class FrameSynchronizer(message_filters.TimeSynchronizer):
         gap = abs(nearest.to_sec() - seconds)
         if gap > self.slop:
             return None
-        if gap <= EXACT or any(s.to_sec() >= seconds for s in queue):
+        if gap <= EXACT or max(queue) >= t:
             return nearest
         return None   # a message nearer `t` may still come on this input
