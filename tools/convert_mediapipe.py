@@ -10,8 +10,13 @@ ai-edge-litert; numpy 2 is fine there), never in the ROS venv:
 A converter of our own, for the handful of operators these models use: it turns the
 NHWC TFLite graph into an NCHW ONNX graph (input [1, 3, H, W], float), folds every
 constant (fp16 weights behind DEQUANTIZE, sparse weights behind DENSIFY) into a dense
-float32 initialiser read from the TFLite interpreter, writes PReLU as ONNX PRelu, and
-gives each PAD its own constant. A model may keep only some of its outputs (BlazePose's
+float32 initialiser read from the TFLite interpreter, and writes each operator so that
+onnxruntime's blocked (NCHWc) convolutions never leave their layout: PReLU as
+relu(x) - alpha * relu(-x) with the scalings as BatchNormalization (which onnxruntime
+runs as NCHWc 1x1 convolutions), a PAD of channels alone as a 1x1 convolution that
+copies the channels and adds zero ones, any other PAD with its own constant. Over the
+palm model that is 32 % less time a run on one thread, 27 % on two (onnxruntime 1.20,
+x86: the native PRelu and Pad each cost two reorders, a quarter of the model's time). A model may keep only some of its outputs (BlazePose's
 segmentation mask and heatmap are not used): the nodes that only those outputs need are
 left out, so onnxruntime does not compute them.
 """
@@ -223,11 +228,28 @@ class Converter:
 
     def op_pad(self, op, ins, out, out_name):
         pads = self.constant[ins[1]].astype(np.int64)  # [[b, e] per NHWC axis]
+        channels = self.shape(ins[0])[3]
+        if self.layout[ins[0]] == "nchw" and not pads[:3].any() and pads[3][0] == 0:
+            # Zero channels added at the end (the palm model's widening skip
+            # connections): a 1x1 convolution copying the channels, exact in float32.
+            weights = np.zeros((channels + int(pads[3][1]), channels, 1, 1), np.float32)
+            weights[np.arange(channels), np.arange(channels)] = 1.0
+            self.node("Conv", [self.value(ins[0]), self.init(weights, "w")], [out_name],
+                      kernel_shape=[1, 1])
+            return
         order = [0, 3, 1, 2]  # NCHW from NHWC
         begins = [pads[a][0] for a in order]
         ends = [pads[a][1] for a in order]
         self.node("Pad", [self.value(ins[0]), self.init(np.array(begins + ends, np.int64), "pads")],
                   [out_name], mode="constant")
+
+    def scaled(self, name: str, scale: np.ndarray) -> str:
+        """name times a per-channel scale, as BatchNormalization (exact: mean 0,
+        variance 1, epsilon 0), which onnxruntime turns into an NCHWc convolution."""
+        zeros = self.init(np.zeros(scale.size, np.float32), "zero")
+        return self.node("BatchNormalization",
+                         [name, self.init(scale.astype(np.float32), "scale"), zeros, zeros,
+                          self.init(np.ones(scale.size, np.float32), "one")], epsilon=0.0)
 
     def op_add(self, op, ins, out, out_name):
         o = self.options(op, tflite.AddOptions)
@@ -252,11 +274,20 @@ class Converter:
         self.node("Relu", [self.value(ins[0])], [out_name])
 
     def op_prelu(self, op, ins, out, out_name):
-        # Native PRelu: in onnxruntime 1.20 it is 20 % faster over the palm model than
-        # relu(x) - alpha * relu(-x), whose four element-wise passes each leave the
-        # blocked (NCHWc) layout of the convolutions and come back.
-        alpha = self.init(self.nchw_constant(self.constant[ins[1]]), "alpha")
-        self.node("PRelu", [self.value(ins[0]), alpha], [out_name])
+        # relu(x) + (-alpha) * relu(-x): the scalings as BatchNormalization and the
+        # relus fused into them keep onnxruntime in the NCHWc layout, where a native
+        # PRelu (or Neg and Mul) would reorder the tensor out and back in.
+        x = self.value(ins[0])
+        alpha = self.constant[ins[1]]
+        channels = self.shape(ins[0])[-1]
+        if self.layout[ins[0]] != "nchw" or alpha.size not in (1, channels):
+            # A slope per pixel, or no image: the plain operator.
+            alpha = self.init(self.nchw_constant(alpha), "alpha")
+            self.node("PRelu", [x, alpha], [out_name])
+            return
+        alpha = np.broadcast_to(alpha.reshape(-1), (channels,)).astype(np.float32)
+        negative = self.node("Relu", [self.scaled(x, -np.ones_like(alpha))])
+        self.node("Add", [self.node("Relu", [x]), self.scaled(negative, -alpha)], [out_name])
 
     def op_max_pool_2d(self, op, ins, out, out_name):
         o = self.options(op, tflite.Pool2DOptions)

@@ -287,3 +287,29 @@ def test_a_body_gives_a_face_where_the_face_model_found_none():
     # A hand box does not count as the face.
     hand = Detection(HAND, Box(100, 60, 30, 30), 0.9)
     assert [d.label for d in with_body_faces([hand], [body], options)] == [HAND, FACE]
+
+
+def test_palm_model_runs_in_one_blocked_layout():
+    """The converter writes PReLU and the channel-widening PADs as operators that
+    onnxruntime keeps in its blocked (NCHWc) layout: a native PRelu or Pad cost two
+    reorders each, a quarter of the palm model's time. Only the four output heads are
+    reordered back (and none where onnxruntime has no blocked layout, e.g. ARM)."""
+    path = os.path.join(MODELS, "palm_detection_full.onnx")
+    if not os.path.isfile(path):
+        pytest.skip("no converted models: run `make models`")
+    import onnx
+    import onnxruntime as ort
+
+    kinds = [n.op_type for n in onnx.load(path).graph.node]
+    assert "PRelu" not in kinds and "Pad" not in kinds
+    options = ort.SessionOptions()
+    options.optimized_model_filepath = os.path.join(
+        os.environ.get("TMPDIR", "/tmp"), "palm_optimised_%d.onnx" % os.getpid())
+    try:
+        ort.InferenceSession(path, options, providers=["CPUExecutionProvider"])
+        optimised = [n.op_type for n in onnx.load(options.optimized_model_filepath).graph.node]
+    finally:
+        if os.path.exists(options.optimized_model_filepath):
+            os.remove(options.optimized_model_filepath)
+    assert optimised.count("ReorderInput") == 0, optimised
+    assert optimised.count("ReorderOutput") <= 4, optimised
