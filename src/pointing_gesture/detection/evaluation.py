@@ -53,8 +53,9 @@ def play(detector: Detector, image: np.ndarray, frames: int,
     """(detections, body landmarks the frame used) for each of `frames` frames of the
     same image at 30 Hz, as when a person holds a pose in front of the camera. With a
     body stage, as the detector node runs it: at its rate from the first frame, each
-    result used from the frame after the one it was read from (it runs beside the
-    detector)."""
+    result used from the frame after the one it was read from (the node starts it once
+    that frame's detections are out, in the gap before the next frame; where a run
+    outlasts the gap, the node uses it a frame later than this)."""
     detector.reset()
     if body is not None:
         body.reset()

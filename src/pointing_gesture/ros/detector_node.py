@@ -134,11 +134,12 @@ class DetectorNode:
             stamp = msg.header.stamp.to_sec()
             self.restart_on_time_jump(stamp)
             image = np.ascontiguousarray(image)
-            bodies = ()
-            if self.body is not None:
-                self.body.offer(image, msg.header)
-                bodies = self.body.newest(stamp)
+            bodies = self.body.newest(stamp) if self.body is not None else ()
             detections = self.pipeline.process(image, stamp, bodies)
+            if self.body is not None:
+                # After the frame, not beside it: the body stage then runs in the gap
+                # before the next frame instead of taking a core from the palm model.
+                self.body.offer(image, msg.header)
         except (ValueError, CvBridgeError, TypeError) as why:
             self.log.error("frame skipped: %s" % why)
             self.health.dropped_frame(str(why))
