@@ -16,9 +16,10 @@ relu(x) - alpha * relu(-x) with the scalings as BatchNormalization (which onnxru
 runs as NCHWc 1x1 convolutions), a PAD of channels alone as a 1x1 convolution that
 copies the channels and adds zero ones, any other PAD with its own constant. Over the
 palm model that is 32 % less time a run on one thread, 27 % on two (onnxruntime 1.20,
-x86: the native PRelu and Pad each cost two reorders, a quarter of the model's time). A model may keep only some of its outputs (BlazePose's
-segmentation mask and heatmap are not used): the nodes that only those outputs need are
-left out, so onnxruntime does not compute them.
+x86: the native PRelu and Pad each cost two reorders, a quarter of the model's time).
+A model may keep only some of its outputs (BlazePose's segmentation mask and heatmap
+are not used): the nodes that only those outputs need are left out, so onnxruntime does
+not compute them.
 """
 from __future__ import annotations
 

@@ -5,7 +5,7 @@ onnx = pytest.importorskip("onnx")
 pytest.importorskip("onnxruntime")
 from onnx import TensorProto, helper, numpy_helper  # noqa: E402
 
-from pointing_gesture.detection.base import ModelError, Region, nms  # noqa: E402
+from pointing_gesture.detection.base import ModelError, Region, model_input, nms  # noqa: E402
 from pointing_gesture.detection.mediapipe import (FACE_FULL_RANGE, FACE_SHORT_RANGE,  # noqa: E402
                                                   PALM, decode, ssd_anchor_centres)
 from pointing_gesture.detection.yolo import YoloDetector, YoloOptions  # noqa: E402
@@ -228,3 +228,15 @@ def test_scan_tiles_follow_the_image_size():
     assert len(regions(1280, 720, tiles=0)) == 1 and len(regions(640, 480, tiles=3)) == 10
     with pytest.raises(ValueError):
         MediapipeOptions(tiles=-2)
+
+
+@pytest.mark.parametrize("low, high", [(-1.0, 1.0), (0.0, 1.0)])
+def test_model_input_is_rgb_nchw_in_the_models_range(low, high):
+    patch = np.zeros((4, 6, 3), np.uint8)
+    patch[..., 0], patch[..., 1], patch[..., 2] = 0, 51, 255   # B, G, R
+    patch[1, 2] = (255, 0, 51)
+    x = model_input(patch, low, high)
+    assert x.shape == (1, 3, 4, 6) and x.dtype == np.float32
+    span = high - low
+    assert x[0, :, 0, 0] == pytest.approx([high, low + 0.2 * span, low], abs=1e-6)
+    assert x[0, :, 1, 2] == pytest.approx([low + 0.2 * span, low, high], abs=1e-6)
