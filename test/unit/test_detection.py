@@ -240,3 +240,46 @@ def test_model_input_is_rgb_nchw_in_the_models_range(low, high):
     span = high - low
     assert x[0, :, 0, 0] == pytest.approx([high, low + 0.2 * span, low], abs=1e-6)
     assert x[0, :, 1, 2] == pytest.approx([low + 0.2 * span, low, high], abs=1e-6)
+
+
+class _FixedModel:
+    """A stand-in SSD model: the same boxes (image pixels) wherever it looks."""
+
+    def __init__(self, boxes):
+        self.boxes = np.array(boxes, float).reshape(-1, 4)
+
+    def run(self, image, region, threshold):
+        return self.boxes, np.full(len(self.boxes), 0.9)
+
+
+def test_a_tracked_face_looked_at_and_not_found_does_not_drop_a_palm_box():
+    """The face model takes a raised fist for a face on some frames; when this frame's
+    face look finds no face there, the fist's palm box stays. A tracked face this
+    frame did not look at still drops palm boxes on it (the palm model's mistake)."""
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    detector.options = MediapipeOptions(body_interleave=False)
+    detector.frame, detector.pending_streak = 0, 0
+    face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
+    fist_face = Detection(FACE, Box(420.0, 200.0, 30.0, 30.0), 0.6, 2)   # a fist
+    detector.face = _FixedModel([[320.0, 150.0, 40.0, 40.0]])           # the real face
+    detector.palm = _FixedModel([[420.0, 200.0, 24.0, 24.0]])           # the fist
+    image = np.zeros((480, 640, 3), np.uint8)
+
+    def hands_found():
+        out = detector.detect(image, [face, fist_face])
+        return [d for d in out if d.label == HAND]
+
+    # Frame 0 looks at both faces' crops (face_looks 2: the two tracked faces).
+    assert len(detector.looks(640, 480, [face, fist_face])[0]) == 2
+    detector.frame = 0
+    assert len(hands_found()) == 1
+    # A frame whose face looks do not include the fist's crop: its track stands.
+    detector.options = MediapipeOptions(body_interleave=False, face_looks=1)
+    detector.frame = 0
+    looked, _ = detector.looks(640, 480, [face, fist_face])
+    assert detector.person_regions(fist_face.box)[0] not in looked
+    detector.frame = 0
+    assert hands_found() == []

@@ -290,9 +290,14 @@ class MediapipeDetector(Detector):
                                   weighted=True)
         out = []
         face_boxes = kept.get(FACE, (np.zeros((0, 4)), None))[0]
-        # With no face look this frame, the tracked faces say where faces are.
+        # A tracked face this frame did not look at is where the tracker holds it. One
+        # it looked at is where the face model found it, or nowhere: the face model
+        # sometimes takes a raised fist for a face for a few frames, and that track's
+        # box must not then drop the fist's palm box (d435_pointing without the body
+        # stage: pointing fists at 2.1 m 50 -> 100 %).
+        unseen = [f for f in faces if self.person_regions(f.box)[0] not in face_regions]
         face_boxes = np.concatenate([face_boxes, np.array(
-            [[f.box.cx, f.box.cy, f.box.width, f.box.height] for f in faces]).reshape(-1, 4)])
+            [[f.box.cx, f.box.cy, f.box.width, f.box.height] for f in unseen]).reshape(-1, 4)])
         for label, scale in ((FACE, 1.0), (HAND, o.hand_scale)):
             if label not in kept:
                 continue
