@@ -229,10 +229,10 @@ class Converter:
 
     def op_pad(self, op, ins, out, out_name):
         pads = self.constant[ins[1]].astype(np.int64)  # [[b, e] per NHWC axis]
-        channels = self.shape(ins[0])[3]
         if self.layout[ins[0]] == "nchw" and not pads[:3].any() and pads[3][0] == 0:
             # Zero channels added at the end (the palm model's widening skip
             # connections): a 1x1 convolution copying the channels, exact in float32.
+            channels = self.shape(ins[0])[3]
             weights = np.zeros((channels + int(pads[3][1]), channels, 1, 1), np.float32)
             weights[np.arange(channels), np.arange(channels)] = 1.0
             self.node("Conv", [self.value(ins[0]), self.init(weights, "w")], [out_name],

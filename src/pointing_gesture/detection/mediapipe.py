@@ -294,7 +294,7 @@ class MediapipeDetector(Detector):
         # it looked at is where the face model found it, or nowhere: the face model
         # sometimes takes a raised fist for a face for a few frames, and that track's
         # box must not then drop the fist's palm box (d435_pointing without the body
-        # stage: pointing fists at 2.1 m 50 -> 100 %).
+        # stage: pointing fists at 2.1 m 50 -> 93 %).
         unseen = [f for f in faces if self.person_regions(f.box)[0] not in face_regions]
         face_boxes = np.concatenate([face_boxes, np.array(
             [[f.box.cx, f.box.cy, f.box.width, f.box.height] for f in unseen]).reshape(-1, 4)])
