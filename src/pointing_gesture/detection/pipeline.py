@@ -55,8 +55,7 @@ class DetectionPipeline:
         """This frame's detections: tracked (smoothed, with ids) when tracking.
         `bodies`: the body stage's newest landmarks (of this frame or a recent one),
         whose hands are added where the detector found none."""
-        found = self.detector.detect(image, self.hints,
-                                     hands_known=bool(bodies) and self.wrists_seen(bodies))
+        found = self.detector.detect(image, self.hints, hands_known=self.wrists_seen(bodies))
         if bodies:
             size = image.shape[1], image.shape[0]
             found = with_body_hands(found, bodies, self.body_options, *size,
