@@ -28,7 +28,7 @@ import cv2  # noqa: E402
 
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, PeopleRecall, evaluate, evaluate_people, load_people)
+    CANVASES, SPLITS, PeopleRecall, evaluate, evaluate_people, load_people)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
 from pointing_gesture.threads import limit_library_threads  # noqa: E402
@@ -65,12 +65,16 @@ def main() -> int:
     parser.add_argument("--testdata", default=os.path.join(REPO, "..", "shared", "testdata"))
     parser.add_argument("--no-recall", action="store_true", help="speed table only")
     parser.add_argument("--people-only", action="store_true",
-                        help="only the table of other people (test/data/people)")
+                        help="only the tables of other people (test/data/people)")
+    parser.add_argument("--split", choices=SPLITS, action="append",
+                        help="of the other people, only this split (default: both)")
     args = parser.parse_args()
     limit_library_threads()  # as the nodes do
     detector = MediapipeDetector(MediapipeOptions(models_dir=args.models))
+    splits = args.split or list(SPLITS)
     if args.people_only:
-        people_table(detector, BodyTracker(BodyOptions(), args.models))
+        for split in splits:
+            people_table(detector, BodyTracker(BodyOptions(), args.models), split)
         return 0
     paths = varied_stream(args.testdata)
     images = [cv2.imread(p) for p in paths]
@@ -144,17 +148,19 @@ def main() -> int:
                 row["distance"], stages, 100 * row["face_recall"], 100 * row["fist_recall"],
                 100 * quick, 100 * row["two_faces"], row["false_hands_per_frame"],
                 "yes" if met else "NO"))
-    people_table(detector, body)
+    for split in splits:
+        people_table(detector, body, split)
     return 0
 
 
-def people_table(detector, body) -> None:
-    """Issue 9's other people (test/data/people, never tuned on): each photo, mirrored
-    and not, on three canvases at the face sizes of 1.5-5.5 m."""
-    people = load_people(os.path.join(REPO, "test", "data", "people"))
-    print("\nother people (test/data/people: %d photos, %d faces, none tuned on), each "
-          "placed mirrored and not, a 0.5 s stream; hands = every visible hand\n"
-          % (len(people), sum(len(b["faces"]) for _, b in people.values())))
+def people_table(detector, body, split: str) -> None:
+    """Issue 9's other people (test/data/people): the photos of one split, each
+    mirrored and not, on three canvases at the face sizes of 1.5-5.5 m. `tuning`
+    photos chose parameters; `held-out` ones were not looked at to choose anything."""
+    people = load_people(os.path.join(REPO, "test", "data", "people"), split)
+    print("\nother people, %s (test/data/people: %d photos, %d faces), each placed "
+          "mirrored and not, a 0.5 s stream; hands = every visible hand\n"
+          % (split, len(people), sum(len(b["faces"]) for _, b in people.values())))
     print("| canvas | distance | stages | face recall | hand recall | hands within 6 frames "
           "| false hands / frame |")
     print("|---|---:|---|---:|---:|---:|---:|")

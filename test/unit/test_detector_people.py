@@ -18,11 +18,19 @@ from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOpt
 
 MODELS = os.path.join(REPO, ".models")
 PEOPLE = os.path.join(REPO, "test", "data", "people")
+# The first three held-out photos, on which the floors below were measured.
+FIRST = ("arms_out_beach.jpg", "seated_street.jpg", "three_people.jpg")
 
 
 def test_the_photos_and_their_boxes_place_onto_canvases():
     people = load_people(PEOPLE)
-    assert len(people) == 3
+    assert len(people) == 15
+    assert len(load_people(PEOPLE, "held-out")) == 9
+    assert set(load_people(PEOPLE, "tuning")) == {
+        "boy_doughnut.jpg", "frisbee.jpg", "multi_skiing.jpg", "soccer.png",
+        "tennis_standing.jpg", "two_on_bench.jpg"}
+    with pytest.raises(ValueError):
+        load_people(PEOPLE, "test")
     image, boxes = people["three_people.jpg"]
     placed, truth = place(image, boxes, "640x480", 2.5, mirror=True)
     assert placed.shape == (480, 640, 3)
@@ -39,7 +47,7 @@ def test_faces_hands_and_false_hands_on_other_people():
     model alone finds 22/48 hands."""
     detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS))
     body = BodyTracker(BodyOptions(), MODELS)
-    people = load_people(PEOPLE)
+    people = {k: v for k, v in load_people(PEOPLE, "held-out").items() if k in FIRST}
     total = PeopleRecall()
     for canvas in ("1280x720", "640x480"):
         for distance in (2.5, 4.5):

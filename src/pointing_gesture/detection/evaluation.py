@@ -210,12 +210,22 @@ def overlaps(a: Box, b: Box) -> bool:
             and abs(a.cy - b.cy) < (a.height + b.height) / 2)
 
 
-def load_people(folder: str):
-    """(image, {"faces", "hands", "ignore": [Box]}) per labelled photo of `folder`."""
+SPLITS = ("tuning", "held-out")
+
+
+def load_people(folder: str, split: Optional[str] = None):
+    """(image, {"faces", "hands", "ignore": [Box]}) per labelled photo of `folder`, of
+    one `split` (tuning or held-out) or all of them."""
+    if split is not None and split not in SPLITS:
+        raise ValueError("split must be one of %s, not %r" % (SPLITS, split))
     with open(os.path.join(folder, "labels.yaml")) as f:
         labels = yaml.safe_load(f)
     out = {}
     for name, entry in sorted(labels.items()):
+        if entry.get("split") not in SPLITS:
+            raise ValueError("%s: split must be one of %s" % (name, SPLITS))
+        if split is not None and entry["split"] != split:
+            continue
         image = cv2.imread(os.path.join(folder, name))
         if image is None:
             raise FileNotFoundError(os.path.join(folder, name))
