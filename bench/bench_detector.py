@@ -162,8 +162,8 @@ def people_table(detector, body, split: str) -> None:
           "mirrored and not, a 0.5 s stream; hands = every visible hand\n"
           % (split, len(people), sum(len(b["faces"]) for _, b in people.values())))
     print("| canvas | distance | stages | face recall | hand recall | hands within 6 frames "
-          "| false hands / frame |")
-    print("|---|---:|---|---:|---:|---:|---:|")
+          "| false hands / frame | false faces / frame |")
+    print("|---|---:|---|---:|---:|---:|---:|---:|")
     totals = {}
     for canvas in CANVASES:
         for distance in (1.5, 2.5, 3.5, 4.5, 5.5):
@@ -175,15 +175,16 @@ def people_table(detector, body, split: str) -> None:
                 totals[stages][0].add(r)
                 totals[stages][1].add(quick)
                 row, q = r.row(), quick.row()
-                print("| %s | %.1f m | %s | %.0f %% | %.0f %% | %.0f %% | %.2f |" % (
+                print("| %s | %.1f m | %s | %.0f %% | %.0f %% | %.0f %% | %.2f | %.2f |" % (
                     canvas, distance, stages, 100 * row["face_recall"],
                     100 * row["hand_recall"], 100 * q["hand_recall"],
-                    row["false_hands_per_frame"]))
+                    row["false_hands_per_frame"], row["false_faces_per_frame"]))
     for stages, (r, q) in totals.items():
         row = r.row()
-        print("| all | | %s | %.0f %% | %.0f %% | %.0f %% | %.2f |" % (
+        print("| all | | %s | %.0f %% | %.0f %% | %.0f %% | %.2f | %.2f |" % (
             stages, 100 * row["face_recall"], 100 * row["hand_recall"],
-            100 * q.row()["hand_recall"], row["false_hands_per_frame"]))
+            100 * q.row()["hand_recall"], row["false_hands_per_frame"],
+            row["false_faces_per_frame"]))
 
 
 if __name__ == "__main__":

@@ -1,5 +1,6 @@
 """The default detector (face, palm and body stage) on other people (test/data/people:
-three photos from Apache-2.0 repositories, boxes drawn by hand, never tuned on), each
+photos from Apache-2.0 repositories, boxes drawn by hand, split into tuning and
+held-out photos; the floors are measured on its first three held-out ones), each
 mirrored and not, on 1280x720 and 640x480 canvases at the face sizes of 2.5 and 4.5 m.
 The floors are what it reaches (bench/bench_detector.py prints the whole table against
 issue 9's targets, which are not all met)."""
@@ -12,8 +13,9 @@ from conftest import REPO
 pytest.importorskip("onnxruntime")
 pytest.importorskip("filterpy")
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
+from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    PeopleRecall, evaluate_people, load_people, place)
+    PeopleRecall, evaluate_people, false_boxes, load_people, place)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 
 MODELS = os.path.join(REPO, ".models")
@@ -38,6 +40,18 @@ def test_the_photos_and_their_boxes_place_onto_canvases():
     for face in truth["faces"]:
         assert face.height == pytest.approx(615.0 * 0.21 / 2.5, rel=0.25)
     assert len(truth["faces"]) == 3 and len(truth["hands"]) == 2
+
+
+def test_false_boxes_are_of_their_label_on_no_truth_and_off_the_ignored():
+    face = Box.from_corners(100, 100, 140, 150)
+    ignored = Box.from_corners(300, 300, 400, 400)
+    out = [Detection(FACE, Box(120, 125, 40, 50)),      # on the face
+           Detection(FACE, Box(200, 125, 40, 50)),      # beside it: false
+           Detection(FACE, Box(350, 350, 30, 30)),      # someone ignored
+           Detection(HAND, Box(500, 125, 20, 20))]      # a hand, not a face
+    assert false_boxes(out, FACE, [face], [ignored]) == 1
+    assert false_boxes(out, HAND, [], [ignored]) == 1
+    assert false_boxes(out, FACE, [], []) == 3
 
 
 @pytest.mark.skipif(not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),

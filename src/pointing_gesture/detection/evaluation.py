@@ -99,6 +99,7 @@ class Recall:
                 "face_recall": self.faces / max(self.frames, 1),
                 "fist_recall": self.fists / max(self.pointing, 1),
                 "false_hands_per_frame": self.false_hands / max(self.frames, 1),
+                "false_faces_per_frame": self.false_faces / max(self.frames, 1),
                 "two_faces": self.both_faces / max(self.both_faces_frames, 1)}
 
 
@@ -153,6 +154,7 @@ class PeopleRecall:
     hands_found: int = 0
     frames: int = 0
     false_hands: int = 0
+    false_faces: int = 0
 
     def add(self, other: "PeopleRecall") -> None:
         for f in dataclasses.fields(self):
@@ -162,6 +164,7 @@ class PeopleRecall:
         return {"face_recall": self.faces_found / max(self.faces, 1),
                 "hand_recall": self.hands_found / max(self.hands, 1),
                 "false_hands_per_frame": self.false_hands / max(self.frames, 1),
+                "false_faces_per_frame": self.false_faces / max(self.frames, 1),
                 "faces": self.faces, "hands": self.hands, "frames": self.frames}
 
 
@@ -205,6 +208,14 @@ def place(image: np.ndarray, boxes: Dict[str, List[Box]], canvas: str, distance:
     return out, inside
 
 
+def false_boxes(out: List[Detection], label: int, truths: List[Box], ignore: List[Box]
+                ) -> int:
+    """Detections of `label` on no truth box of theirs and off every ignored region."""
+    return sum(1 for d in out if d.label == label
+               and not any(found(t, [d], label) for t in truths)
+               and not any(overlaps(d.box, t) for t in ignore))
+
+
 def overlaps(a: Box, b: Box) -> bool:
     return (abs(a.cx - b.cx) < (a.width + b.width) / 2
             and abs(a.cy - b.cy) < (a.height + b.height) / 2)
@@ -246,8 +257,7 @@ def evaluate_people(detector: Detector, body: Optional[BodyTracker], people, can
             r = PeopleRecall(faces=len(truth["faces"]), hands=len(truth["hands"]), frames=1)
             r.faces_found = sum(found(b, out, FACE) for b in truth["faces"])
             r.hands_found = sum(found(b, out, HAND) for b in truth["hands"])
-            r.false_hands = sum(1 for d in out if d.label == HAND
-                                and not any(found(t, [d], HAND) for t in truth["hands"])
-                                and not any(overlaps(d.box, t) for t in truth["ignore"]))
+            r.false_hands = false_boxes(out, HAND, truth["hands"], truth["ignore"])
+            r.false_faces = false_boxes(out, FACE, truth["faces"], truth["ignore"])
             total.add(r)
     return total
