@@ -99,7 +99,6 @@ class Recall:
                 "face_recall": self.faces / max(self.frames, 1),
                 "fist_recall": self.fists / max(self.pointing, 1),
                 "false_hands_per_frame": self.false_hands / max(self.frames, 1),
-                "false_faces_per_frame": self.false_faces / max(self.frames, 1),
                 "two_faces": self.both_faces / max(self.both_faces_frames, 1)}
 
 
