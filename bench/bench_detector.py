@@ -28,7 +28,7 @@ import cv2  # noqa: E402
 
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, SPLITS, PeopleRecall, evaluate, evaluate_people, load_people)
+    CANVASES, SEATED_DISTANCE, SPLITS, PeopleRecall, evaluate, evaluate_people, load_people)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
 from pointing_gesture.threads import limit_library_threads  # noqa: E402
@@ -136,16 +136,21 @@ def main() -> int:
           "within 6 frames | both faces | false hands / frame | targets (95, 85, 85 %, 0.2) |")
     print("|---:|---|---:|---:|---:|---:|---:|:---:|")
     boxes = os.path.join(REPO, "test", "fixtures", "d435_boxes.yaml")
-    for factor in (1.0, 1.5, 2.0, 2.5):
+    # Shrunk on 640x480, and on a 1280x720 stream (wider field, so smaller people:
+    # where BlazePose's whole-image person detector stops finding them).
+    for factor, canvas in ((1.0, None), (1.5, None), (2.0, None), (2.5, None),
+                           (4.5 / SEATED_DISTANCE, "1280x720"),
+                           (5.5 / SEATED_DISTANCE, "1280x720")):
         for stages, tracker in (("face + palm + body (default)", body), ("face + palm", None)):
             row = evaluate(lambda: detector, args.testdata, boxes, factor, frames=15,
-                           body=tracker).row()
+                           body=tracker, canvas=canvas).row()
             quick = evaluate(lambda: detector, args.testdata, boxes, factor, frames=6,
-                             body=tracker).row()["fist_recall"]
+                             body=tracker, canvas=canvas).row()["fist_recall"]
             met = (row["face_recall"] >= 0.95 and row["fist_recall"] >= 0.85 and quick >= 0.85
                    and row["false_hands_per_frame"] <= 0.2)
-            print("| %.1f m | %s | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.2f | %s |" % (
-                row["distance"], stages, 100 * row["face_recall"], 100 * row["fist_recall"],
+            print("| %.1f m%s | %s | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.2f | %s |" % (
+                row["distance"], " (%s)" % canvas if canvas else "", stages,
+                100 * row["face_recall"], 100 * row["fist_recall"],
                 100 * quick, 100 * row["two_faces"], row["false_hands_per_frame"],
                 "yes" if met else "NO"))
     for split in splits:

@@ -45,6 +45,7 @@ hand_reach: 2.0               # palm boxes farther than this (hand sizes) from a
 body_faces: true              # a face from the landmarks where the face model found none
 face_size: 0.083              # its side, of the body crop (measured on d435_pointing)
 face_visibility: 0.5          # least visibility of the nose and both eyes for it
+upright: true                 # only bodies read upright: nose above shoulders above hips
 
 # yolo backend
 model: ""                     # path to a YOLOv5 / YOLOv8 / YOLO11 ONNX export

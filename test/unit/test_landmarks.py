@@ -13,7 +13,7 @@ cv2 = pytest.importorskip("cv2")
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.base import Region  # noqa: E402
 from pointing_gesture.detection.body import (  # noqa: E402
-    BodyOptions, faces_of, hands_of, merge_crops, with_body_faces, with_body_hands)
+    BodyOptions, faces_of, hands_of, merge_crops, upright, with_body_faces, with_body_hands)
 from pointing_gesture.detection.landmarks import (  # noqa: E402
     AUX_CENTRE, AUX_SCALE, LANDMARK, POSE_DETECTOR, BodyLandmarks, PoseLandmarker,
     RotatedSquare, decode_poses)
@@ -139,6 +139,49 @@ real = pytest.mark.skipif(
     not os.path.isdir(os.path.join(TESTDATA, "d435_pointing"))
     or not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),
     reason="needs ../shared/testdata and `make models`")
+
+
+def test_upright_tells_a_person_from_landmarks_jumbled_at_the_feet():
+    points = np.zeros((33, 2))
+    for name, row in (("nose", 100), ("left_shoulder", 150), ("right_shoulder", 152),
+                      ("left_hip", 300), ("right_hip", 298)):
+        points[LANDMARK[name]] = (320, row)
+    person = BodyLandmarks(points, np.zeros(33), np.ones(33), np.ones(33), 0.9)
+    assert upright(person)
+    jumbled = points.copy()
+    jumbled[LANDMARK["nose"]] = (320, 310)   # the nose among the feet
+    assert not upright(BodyLandmarks(jumbled, np.zeros(33), np.ones(33), np.ones(33), 0.9))
+    upside_down = points.copy()
+    upside_down[:, 1] = 400 - points[:, 1]
+    assert not upright(BodyLandmarks(upside_down, np.zeros(33), np.ones(33), np.ones(33),
+                                     0.9))
+
+
+@real
+def test_a_body_read_jumbled_does_not_drop_the_pointing_fist():
+    """d435_pointing frame 00046 on a 1280x720 stream as from 5.5 m: the whole-image
+    person detector's crop slides off the man and the landmark model reads him at his
+    feet, whose wrists drop the fist's palm boxes; bodies not read upright are not
+    used (the pointing frames at 5.5 m: fists 11 -> 13 of 14; 00044 and 00048 were
+    missed too, 00044 still is)."""
+    import yaml
+
+    from pointing_gesture.detection.body import BodyTracker
+    from pointing_gesture.detection.evaluation import found, moved, shrink, stream
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    pytest.importorskip("onnxruntime")
+    pytest.importorskip("filterpy")
+    boxes = yaml.safe_load(open(BOXES))["d435_pointing"]["frames"]["00046"]
+    image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color", "00046.png"))
+    canvas, transform = shrink(image, 5.5 / 2.15, "1280x720")
+    assert canvas.shape == (720, 1280, 3)
+    fist = moved(Box.from_corners(*boxes["hands"]["right"]), transform)   # the pointing arm
+    detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS))
+    for upright_only, fist_found in ((True, True), (False, False)):
+        body = BodyTracker(BodyOptions(upright=upright_only), MODELS)
+        out = stream(detector, canvas, 15, body)
+        assert found(fist, out, HAND) == fist_found, upright_only
 
 
 @real

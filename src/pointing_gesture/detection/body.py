@@ -49,6 +49,10 @@ class BodyOptions:
     body_faces: bool = True
     face_size: float = 0.083
     face_visibility: float = 0.5       # least visibility of the nose and both eyes
+    # Only bodies read upright (nose above the shoulders, they above the hips): a crop
+    # that slid off its person gives landmarks jumbled at the feet, whose wrists drop
+    # the true palm boxes (d435_pointing at 5.5 m on 1280x720: fists 11 -> 13 of 14).
+    upright: bool = True
 
     def __post_init__(self):
         if not self.body_rate > 0 or not self.body_max_age > 0 or self.body_people < 1:
@@ -90,10 +94,18 @@ class BodyTracker:
         people = []
         for crop in crops[:o.body_people]:
             body = self.landmarker.landmarks(image, crop)
-            if body.score >= o.pose_presence:
+            if body.score >= o.pose_presence and (not o.upright or upright(body)):
                 people.append(body)
         self.crops = merge_crops([], [b.crop for b in people])
         return people
+
+
+def upright(body: BodyLandmarks) -> bool:
+    """The nose above the shoulders' centre and that above the hips' (image rows), as
+    for a person standing or seated before a level camera."""
+    shoulders = (body.point("left_shoulder")[1] + body.point("right_shoulder")[1]) / 2.0
+    hips = (body.point("left_hip")[1] + body.point("right_hip")[1]) / 2.0
+    return bool(body.point("nose")[1] < shoulders < hips)
 
 
 def merge_crops(tracked: Sequence[RotatedSquare], found: Sequence[RotatedSquare]

@@ -23,16 +23,25 @@ from ..tracking import TrackerBank
 SEATED_DISTANCE = 2.15  # metres, d435_pointing
 
 
-def shrink(image: np.ndarray, factor: float):
+def shrink(image: np.ndarray, factor: float, canvas_name: Optional[str] = None):
     """The image shrunk by `factor`, pasted at the centre of a black canvas of the
-    same size; returns it and the (scale, dx, dy) that maps original pixels to it."""
-    if factor == 1.0:
+    same size, or of a D435 colour stream `canvas_name` (CANVASES: also scaled by its
+    focal length over the 640x480 stream's, so the person looks `factor` times as far
+    as in the 640x480 frame); returns it and the (scale, dx, dy) that maps original
+    pixels to it."""
+    if factor == 1.0 and canvas_name is None:
         return image, (1.0, 0.0, 0.0)
     h, w = image.shape[:2]
+    if canvas_name is not None:
+        width, height, focal = CANVASES[canvas_name]
+        factor = factor * CANVASES["640x480"][2] / focal
+        canvas = np.zeros((height, width) + image.shape[2:], image.dtype)
+    else:
+        canvas = np.zeros_like(image)
     small = cv2.resize(image, (int(round(w / factor)), int(round(h / factor))),
                        interpolation=cv2.INTER_AREA)
-    canvas = np.zeros_like(image)
-    y0, x0 = (h - small.shape[0]) // 2, (w - small.shape[1]) // 2
+    y0 = (canvas.shape[0] - small.shape[0]) // 2
+    x0 = (canvas.shape[1] - small.shape[1]) // 2
     canvas[y0:y0 + small.shape[0], x0:x0 + small.shape[1]] = small
     return canvas, (1.0 / factor, float(x0), float(y0))
 
@@ -103,9 +112,11 @@ class Recall:
 
 
 def evaluate(detector_factory: Callable[[], Detector], testdata: str, boxes_path: str,
-             factor: float, frames: int = 6, body: Optional[BodyTracker] = None) -> Recall:
+             factor: float, frames: int = 6, body: Optional[BodyTracker] = None,
+             canvas: Optional[str] = None) -> Recall:
     """Face recall and pointing-fist recall on d435_pointing, two-face recall on
-    d435_two_people, and false hands per frame, at one shrink factor."""
+    d435_two_people, and false hands per frame, at one shrink factor (on a `canvas`
+    of CANVASES, or on 640x480)."""
     with open(boxes_path) as f:
         drawn = yaml.safe_load(f)
     result = Recall(factor)
@@ -113,7 +124,8 @@ def evaluate(detector_factory: Callable[[], Detector], testdata: str, boxes_path
     with open(os.path.join(folder, "labels.json")) as f:
         labels = json.load(f)["frames"]
     for name, boxes in sorted(drawn["d435_pointing"]["frames"].items()):
-        image, transform = shrink(cv2.imread(os.path.join(folder, "color", name + ".png")), factor)
+        image, transform = shrink(cv2.imread(os.path.join(folder, "color", name + ".png")),
+                                  factor, canvas)
         t0 = time.perf_counter()
         out = stream(detector_factory(), image, frames, body)
         result.times.append((time.perf_counter() - t0) / frames)
@@ -131,7 +143,8 @@ def evaluate(detector_factory: Callable[[], Detector], testdata: str, boxes_path
         faces = [Box.from_corners(*b) for b in boxes["faces"].values() if b]
         if len(faces) < 2:
             continue
-        image, transform = shrink(cv2.imread(os.path.join(folder, "color", name + ".png")), factor)
+        image, transform = shrink(cv2.imread(os.path.join(folder, "color", name + ".png")),
+                                  factor, canvas)
         out = stream(detector_factory(), image, frames, body)
         result.both_faces_frames += 1
         result.both_faces += all(found(moved(b, transform), out, FACE) for b in faces)
