@@ -13,7 +13,8 @@ cv2 = pytest.importorskip("cv2")
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.base import Region  # noqa: E402
 from pointing_gesture.detection.body import (  # noqa: E402
-    BodyOptions, faces_of, hands_of, merge_crops, upright, with_body_faces, with_body_hands)
+    BodyOptions, faces_of, hands_of, merge_crops, on_crop, search_region, upright,
+    with_body_faces, with_body_hands)
 from pointing_gesture.detection.landmarks import (  # noqa: E402
     AUX_CENTRE, AUX_SCALE, LANDMARK, POSE_DETECTOR, BodyLandmarks, PoseLandmarker,
     RotatedSquare, decode_poses)
@@ -155,6 +156,41 @@ def test_upright_tells_a_person_from_landmarks_jumbled_at_the_feet():
     upside_down[:, 1] = 400 - points[:, 1]
     assert not upright(BodyLandmarks(upside_down, np.zeros(33), np.ones(33), np.ones(33),
                                      0.9))
+
+
+def test_the_search_square_hangs_below_the_face_and_a_crop_holds_its_own_face():
+    face = Box(400.0, 200.0, 30.0, 40.0)
+    region = search_region(face, BodyOptions())
+    assert (region.cx, region.cy, region.side) == (400.0, 200.0 + 2.5 * 40, 9.0 * 40)
+    crop = RotatedSquare(400.0, 330.0, 300.0, 0.0)
+    assert on_crop(face, crop)
+    assert not on_crop(Box(700.0, 200.0, 30.0, 40.0), crop)
+    with pytest.raises(ValueError):
+        BodyOptions(search_regions=-1)
+
+
+@real
+def test_a_far_person_the_whole_image_search_misses_is_found_around_their_face():
+    """d435_pointing frame 00006 on a 1280x720 stream as from 5.5 m: the person
+    detector sees nobody in the whole image at 224x224 (the face is 23 px, 4 there),
+    but with `search_regions` finds him in the square around his tracked face."""
+    import yaml
+
+    from pointing_gesture.detection.body import BodyTracker
+    from pointing_gesture.detection.evaluation import moved, shrink
+
+    pytest.importorskip("onnxruntime")
+    boxes = yaml.safe_load(open(BOXES))["d435_pointing"]["frames"]["00006"]
+    image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color", "00006.png"))
+    canvas, transform = shrink(image, 5.5 / 2.15, "1280x720")
+    face = moved(Box.from_corners(*boxes["face"]), transform)
+    tracker = BodyTracker(BodyOptions(search_regions=1), MODELS)
+    assert tracker.update(canvas, 0.0) == []
+    tracker.reset()
+    bodies = tracker.update(canvas, 0.0, [face])
+    assert len(bodies) == 1 and face.contains(*bodies[0].point("nose"), scale=1.5)
+    off = BodyTracker(BodyOptions(), MODELS)   # the default: no search
+    assert off.update(canvas, 0.0, [face]) == []
 
 
 @real

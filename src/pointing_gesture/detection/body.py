@@ -20,6 +20,7 @@ from typing import List, Optional, Sequence
 import numpy as np
 
 from ..boxes import FACE, HAND, Box, Detection
+from .base import Region
 from .landmarks import LANDMARK, BodyLandmarks, PoseDetector, PoseLandmarker, RotatedSquare
 
 
@@ -53,12 +54,24 @@ class BodyOptions:
     # that slid off its person gives landmarks jumbled at the feet, whose wrists drop
     # the true palm boxes (d435_pointing at 5.5 m on 1280x720: fists 11 -> 13 of 14).
     upright: bool = True
+    # The person detector sees the whole image at 224x224, where a person 4 m or more
+    # from a 1280x720 camera is a few pixels: with `search_regions` > 0, a tracked face
+    # no body is on, and under `search_max_face` of the image's longer side, gets it
+    # run on a square around the face (`search_side` face sizes, centred
+    # `search_below` face sizes below it), that many faces a run in turn. Off by
+    # default: more false hands on other people (README, "Benchmark").
+    search_regions: int = 0
+    search_max_face: float = 0.06
+    search_side: float = 9.0
+    search_below: float = 2.5
 
     def __post_init__(self):
         if not self.body_rate > 0 or not self.body_max_age > 0 or self.body_people < 1:
             raise ValueError("body_rate and body_max_age must be positive, body_people >= 1")
         if not (0.0 < self.hand_size < 1.0 and 0.0 < self.face_size < 1.0):
             raise ValueError("hand_size and face_size must be in (0, 1)")
+        if self.search_regions < 0 or not self.search_side > 0:
+            raise ValueError("search_regions must be >= 0 and search_side positive")
 
 
 class BodyTracker:
@@ -76,13 +89,17 @@ class BodyTracker:
                                          options.body_threads)
         self.crops: List[RotatedSquare] = []
         self.last_detect: Optional[float] = None
+        self.searches = 0    # face searches so far: whose turn it is
 
     def reset(self) -> None:
         self.crops = []
         self.last_detect = None
+        self.searches = 0
 
-    def update(self, image: np.ndarray, stamp: float) -> List[BodyLandmarks]:
-        """Landmarks of each person in this image."""
+    def update(self, image: np.ndarray, stamp: float, faces: Sequence[Box] = ()
+               ) -> List[BodyLandmarks]:
+        """Landmarks of each person in this image; `faces`: the detector's tracked
+        faces, where a person too small for the whole-image search may be."""
         o = self.options
         crops = list(self.crops)
         due = (self.last_detect is None or stamp - self.last_detect >= o.redetect_period
@@ -91,6 +108,16 @@ class BodyTracker:
             self.last_detect = stamp
             found = [self.detector.crop_of(k) for _, _, k in self.detector.detect(image)]
             crops = merge_crops(crops, found)
+        small = o.search_max_face * max(image.shape[:2])
+        alone = [f for f in faces if max(f.width, f.height) < small
+                 and not any(on_crop(f, c) for c in crops)]
+        if alone and o.search_regions and len(crops) < o.body_people:
+            for i in range(min(o.search_regions, len(alone))):
+                face = alone[(self.searches + i) % len(alone)]
+                found = [self.detector.crop_of(k) for _, _, k in
+                         self.detector.detect(image, search_region(face, o))]
+                crops = merge_crops(crops, found)
+            self.searches += 1
         people = []
         for crop in crops[:o.body_people]:
             body = self.landmarker.landmarks(image, crop)
@@ -106,6 +133,17 @@ def upright(body: BodyLandmarks) -> bool:
     shoulders = (body.point("left_shoulder")[1] + body.point("right_shoulder")[1]) / 2.0
     hips = (body.point("left_hip")[1] + body.point("right_hip")[1]) / 2.0
     return bool(body.point("nose")[1] < shoulders < hips)
+
+
+def search_region(face: Box, options: BodyOptions) -> Region:
+    """The square around a face where its person's body is looked for."""
+    size = max(face.width, face.height)
+    return Region(face.cx, face.cy + options.search_below * size, options.search_side * size)
+
+
+def on_crop(face: Box, crop: RotatedSquare) -> bool:
+    """The face's centre lies within the body crop (the person's own face)."""
+    return math.hypot(face.cx - crop.cx, face.cy - crop.cy) < 0.5 * crop.side
 
 
 def merge_crops(tracked: Sequence[RotatedSquare], found: Sequence[RotatedSquare]

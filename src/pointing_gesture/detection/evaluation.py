@@ -73,9 +73,11 @@ def play(detector: Detector, image: np.ndarray, frames: int,
     every = max(1, int(round(30.0 / options.body_rate)))
     bodies: list = []
     for i in range(frames):
-        yield pipeline.process(image, i / 30.0, bodies), bodies
+        detections = pipeline.process(image, i / 30.0, bodies)
+        yield detections, bodies
         if body is not None and i % every == 0:
-            bodies = body.update(image, i / 30.0)
+            bodies = body.update(image, i / 30.0,
+                                 [d.box for d in detections if d.label == FACE])
 
 
 def stream(detector: Detector, image: np.ndarray, frames: int,

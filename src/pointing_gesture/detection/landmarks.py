@@ -162,10 +162,13 @@ class PoseDetector:
         self.nms_iou = nms_iou
         self.input_name = self.session.get_inputs()[0].name
 
-    def detect(self, image: np.ndarray) -> List[Tuple[float, np.ndarray, np.ndarray]]:
-        """(score, box (cx, cy, w, h), keypoints (4, 2)) per person, image pixels."""
-        h, w = image.shape[:2]
-        region = Region.whole(w, h)
+    def detect(self, image: np.ndarray, region: Optional[Region] = None
+               ) -> List[Tuple[float, np.ndarray, np.ndarray]]:
+        """(score, box (cx, cy, w, h), keypoints (4, 2)) per person, image pixels, in
+        `region` (default: the whole image, letterboxed)."""
+        if region is None:
+            h, w = image.shape[:2]
+            region = Region.whole(w, h)
         x = model_input(region.sample(image, self.spec.input_size), -1.0, 1.0)
         raw, logits = self.session.run(None, {self.input_name: x})
         return decode_poses(raw.reshape(-1, self.spec.num_coords), logits.reshape(-1),

@@ -139,7 +139,8 @@ class DetectorNode:
             if self.body is not None:
                 # After the frame, not beside it: the body stage then runs in the gap
                 # before the next frame instead of taking a core from the palm model.
-                self.body.offer(image, msg.header)
+                self.body.offer(image, msg.header,
+                                [d.box for d in detections if d.label == FACE])
         except (ValueError, CvBridgeError, TypeError) as why:
             self.log.error("frame skipped: %s" % why)
             self.health.dropped_frame(str(why))
@@ -184,15 +185,16 @@ class BodyStage:
         self.pub = rospy.Publisher("body_landmarks", BodyLandmarksArray, queue_size=2)
         self.worker = LatestWorker(self.read, lambda: None, "body")
 
-    def offer(self, image: np.ndarray, header) -> None:
+    def offer(self, image: np.ndarray, header, faces=()) -> None:
         """Hands the image to the stage if a run is due (image not copied: the
-        detector does not write to it)."""
+        detector does not write to it), with the frame's tracked faces (where people
+        too small for the whole-image person search may be)."""
         stamp = header.stamp.to_sec()
         if self.last_offer is not None and 0 <= stamp - self.last_offer < \
                 1.0 / self.options.body_rate:
             return
         self.last_offer = stamp
-        self.worker.offer((image, header))
+        self.worker.offer((image, header, list(faces)))
 
     def newest(self, stamp: float):
         with self.lock:
@@ -208,14 +210,14 @@ class BodyStage:
             self.reset_wanted = True   # the tracker is the worker's: it resets it
 
     def read(self, item) -> None:
-        image, header = item
+        image, header, faces = item
         stamp = header.stamp.to_sec()
         start = time.perf_counter()
         try:
             if self.reset_wanted:
                 self.reset_wanted = False
                 self.tracker.reset()
-            bodies = self.tracker.update(image, stamp)
+            bodies = self.tracker.update(image, stamp, faces)
         except Exception as why:  # noqa: BLE001 - the detector goes on without it
             self.log.error("body stage skipped a frame:\n%s" % traceback.format_exc())
             self.health.dropped_frame("error: %s" % why)
