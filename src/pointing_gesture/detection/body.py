@@ -108,16 +108,16 @@ class BodyTracker:
             self.last_detect = stamp
             found = [self.detector.crop_of(k) for _, _, k in self.detector.detect(image)]
             crops = merge_crops(crops, found)
-        small = o.search_max_face * max(image.shape[:2])
-        alone = [f for f in faces if max(f.width, f.height) < small
-                 and not any(on_crop(f, c) for c in crops)]
-        if alone and o.search_regions and len(crops) < o.body_people:
+        if o.search_regions and len(crops) < o.body_people:
+            small = o.search_max_face * max(image.shape[:2])
+            alone = [f for f in faces if max(f.width, f.height) < small
+                     and not any(on_crop(f, c) for c in crops)]
             for i in range(min(o.search_regions, len(alone))):
                 face = alone[(self.searches + i) % len(alone)]
                 found = [self.detector.crop_of(k) for _, _, k in
                          self.detector.detect(image, search_region(face, o))]
                 crops = merge_crops(crops, found)
-            self.searches += 1
+            self.searches += bool(alone)
         people = []
         for crop in crops[:o.body_people]:
             body = self.landmarker.landmarks(image, crop)
@@ -142,8 +142,9 @@ def search_region(face: Box, options: BodyOptions) -> Region:
 
 
 def on_crop(face: Box, crop: RotatedSquare) -> bool:
-    """The face's centre lies within the body crop (the person's own face)."""
-    return math.hypot(face.cx - crop.cx, face.cy - crop.cy) < 0.5 * crop.side
+    """The face's centre lies within the body crop (the person's own face, or a
+    second track of it)."""
+    return math.hypot(face.cx - crop.cx, face.cy - crop.cy) <= 0.5 * crop.side
 
 
 def merge_crops(tracked: Sequence[RotatedSquare], found: Sequence[RotatedSquare]

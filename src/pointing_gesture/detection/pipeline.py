@@ -1,7 +1,6 @@
 """A detector and the tracker bank together: what the detector node runs per frame."""
 from __future__ import annotations
 
-import math
 from typing import List, Optional, Sequence
 
 import numpy as np
@@ -9,7 +8,7 @@ import numpy as np
 from ..boxes import FACE, HAND, Detection
 from ..tracking import TrackerBank, TrackerOptions
 from .base import Detector, ModelError
-from .body import BodyOptions, with_body_faces, with_body_hands
+from .body import BodyOptions, on_crop, with_body_faces, with_body_hands
 from .landmarks import BodyLandmarks
 from .mediapipe import MediapipeDetector, MediapipeOptions
 from .yolo import YoloDetector, YoloOptions
@@ -80,6 +79,5 @@ class DetectionPipeline:
                 if b.visible("left_wrist", visibility) and b.visible("right_wrist", visibility)]
         faces = [h.box for h in self.hints if h.label == FACE and h.track_id]
         return bool(seen and faces) and all(
-            any(face.contains(*b.point("nose"), scale=1.5)
-                or math.hypot(face.cx - b.crop.cx, face.cy - b.crop.cy) <= b.crop.side / 2
+            any(face.contains(*b.point("nose"), scale=1.5) or on_crop(face, b.crop)
                 for b in seen) for face in faces)

@@ -139,8 +139,7 @@ class DetectorNode:
             if self.body is not None:
                 # After the frame, not beside it: the body stage then runs in the gap
                 # before the next frame instead of taking a core from the palm model.
-                self.body.offer(image, msg.header,
-                                [d.box for d in detections if d.label == FACE])
+                self.body.offer(image, msg.header, detections)
         except (ValueError, CvBridgeError, TypeError) as why:
             self.log.error("frame skipped: %s" % why)
             self.health.dropped_frame(str(why))
@@ -185,7 +184,7 @@ class BodyStage:
         self.pub = rospy.Publisher("body_landmarks", BodyLandmarksArray, queue_size=2)
         self.worker = LatestWorker(self.read, lambda: None, "body")
 
-    def offer(self, image: np.ndarray, header, faces=()) -> None:
+    def offer(self, image: np.ndarray, header, detections=()) -> None:
         """Hands the image to the stage if a run is due (image not copied: the
         detector does not write to it), with the frame's tracked faces (where people
         too small for the whole-image person search may be)."""
@@ -194,7 +193,7 @@ class BodyStage:
                 1.0 / self.options.body_rate:
             return
         self.last_offer = stamp
-        self.worker.offer((image, header, list(faces)))
+        self.worker.offer((image, header, [d.box for d in detections if d.label == FACE]))
 
     def newest(self, stamp: float):
         with self.lock:
