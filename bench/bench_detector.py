@@ -131,10 +131,13 @@ def main() -> int:
         return 0
 
     print("recall on d435_pointing / d435_two_people (hand-drawn boxes), each frame a "
-          "0.5 s stream; shrunk onto 640x480 to stand for distance\n")
-    print("| simulated distance | stages | face recall | pointing hand, 0.5 s | pointing hand "
-          "within 6 frames | both faces | false hands / frame | targets (95, 85, 85 %, 0.2) |")
-    print("|---:|---|---:|---:|---:|---:|---:|:---:|")
+          "0.5 s stream from a cold start; shrunk onto 640x480 to stand for distance; "
+          "'raised': the last resting frame before each pointing frame for 1 s (the man "
+          "tracked), then the pointing frame\n")
+    print("| simulated distance | stages | face recall | face within 10 frames | pointing hand, "
+          "0.5 s | pointing hand within 6 frames | raised hand within 6 frames (median) "
+          "| both faces | false hands / frame | targets (95, 85, 85 %, 0.2) |")
+    print("|---:|---|---:|---:|---:|---:|---:|---:|---:|:---:|")
     boxes = os.path.join(REPO, "test", "fixtures", "d435_boxes.yaml")
     # Shrunk on 640x480, and on a 1280x720 stream (wider field, so smaller people:
     # where BlazePose's whole-image person detector stops finding them).
@@ -142,17 +145,22 @@ def main() -> int:
                            (4.5 / SEATED_DISTANCE, "1280x720"),
                            (5.5 / SEATED_DISTANCE, "1280x720")):
         for stages, tracker in (("face + palm + body (default)", body), ("face + palm", None)):
-            row = evaluate(lambda: detector, args.testdata, boxes, factor, frames=15,
-                           body=tracker, canvas=canvas).row()
-            quick = evaluate(lambda: detector, args.testdata, boxes, factor, frames=6,
-                             body=tracker, canvas=canvas).row()["fist_recall"]
-            met = (row["face_recall"] >= 0.95 and row["fist_recall"] >= 0.85 and quick >= 0.85
+            result = evaluate(lambda: detector, args.testdata, boxes, factor, frames=15,
+                              body=tracker, canvas=canvas)
+            row = result.row()
+            after = [a for a in result.raised_after if a is not None]
+            met = (row["face_recall"] >= 0.95 and row["fist_recall"] >= 0.85
+                   and row["raised_within_6"] >= 0.85 and row["face_within_10"] >= 0.95
                    and row["false_hands_per_frame"] <= 0.2)
-            print("| %.1f m%s | %s | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.2f | %s |" % (
-                row["distance"], " (%s)" % canvas if canvas else "", stages,
-                100 * row["face_recall"], 100 * row["fist_recall"],
-                100 * quick, 100 * row["two_faces"], row["false_hands_per_frame"],
-                "yes" if met else "NO"))
+            print("| %.1f m%s | %s | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.0f %% (%s) | "
+                  "%.0f %% | %.2f | %s |" % (
+                      row["distance"], " (%s)" % canvas if canvas else "", stages,
+                      100 * row["face_recall"], 100 * row["face_within_10"],
+                      100 * row["fist_recall"], 100 * row["fist_within_6"],
+                      100 * row["raised_within_6"],
+                      "%.0f" % np.median(after) if after else "-",
+                      100 * row["two_faces"], row["false_hands_per_frame"],
+                      "yes" if met else "NO"))
     for split in splits:
         people_table(detector, body, split)
     return 0
@@ -166,30 +174,27 @@ def people_table(detector, body, split: str) -> None:
     print("\nother people, %s (test/data/people: %d photos, %d faces), each placed "
           "mirrored and not, a 0.5 s stream; hands = every visible hand\n"
           % (split, len(people), sum(len(b["faces"]) for _, b in people.values())))
-    print("| canvas | distance | stages | face recall | hand recall | hands within 6 frames "
-          "| false hands / frame | false faces / frame |")
-    print("|---|---:|---|---:|---:|---:|---:|---:|")
+    print("| canvas | distance | stages | face recall | faces within 10 frames | hand recall "
+          "| hands within 6 frames | false hands / frame | false faces / frame |")
+    print("|---|---:|---|---:|---:|---:|---:|---:|---:|")
     totals = {}
+
+    def print_row(canvas, distance, stages, r):
+        row = r.row()
+        print("| %s | %s | %s | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.2f | %.2f |" % (
+            canvas, distance, stages, 100 * row["face_recall"], 100 * row["face_within_10"],
+            100 * row["hand_recall"], 100 * row["hand_within_6"],
+            row["false_hands_per_frame"], row["false_faces_per_frame"]))
+
     for canvas in CANVASES:
         for distance in (1.5, 2.5, 3.5, 4.5, 5.5):
             for stages, tracker in (("face + palm + body (default)", body),
                                     ("face + palm", None)):
                 r = evaluate_people(detector, tracker, people, canvas, distance)
-                quick = evaluate_people(detector, tracker, people, canvas, distance, 6)
-                totals.setdefault(stages, [PeopleRecall(), PeopleRecall()])
-                totals[stages][0].add(r)
-                totals[stages][1].add(quick)
-                row, q = r.row(), quick.row()
-                print("| %s | %.1f m | %s | %.0f %% | %.0f %% | %.0f %% | %.2f | %.2f |" % (
-                    canvas, distance, stages, 100 * row["face_recall"],
-                    100 * row["hand_recall"], 100 * q["hand_recall"],
-                    row["false_hands_per_frame"], row["false_faces_per_frame"]))
-    for stages, (r, q) in totals.items():
-        row = r.row()
-        print("| all | | %s | %.0f %% | %.0f %% | %.0f %% | %.2f | %.2f |" % (
-            stages, 100 * row["face_recall"], 100 * row["hand_recall"],
-            100 * q.row()["hand_recall"], row["false_hands_per_frame"],
-            row["false_faces_per_frame"]))
+                totals.setdefault(stages, PeopleRecall()).add(r)
+                print_row(canvas, "%.1f m" % distance, stages, r)
+    for stages, r in totals.items():
+        print_row("all", "", stages, r)
 
 
 if __name__ == "__main__":

@@ -15,7 +15,8 @@ pytest.importorskip("filterpy")
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    PeopleRecall, evaluate_people, false_boxes, load_people, place)
+    PeopleRecall, evaluate_people, false_boxes, first_found, load_people, place,
+    resting_before, within)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 
 MODELS = os.path.join(REPO, ".models")
@@ -52,6 +53,25 @@ def test_false_boxes_are_of_their_label_on_no_truth_and_off_the_ignored():
     assert false_boxes(out, FACE, [face], [ignored]) == 1
     assert false_boxes(out, HAND, [], [ignored]) == 1
     assert false_boxes(out, FACE, [], []) == 3
+
+
+def test_acquisition_counts_the_first_frame_a_box_is_found_on():
+    hand = Box.from_corners(100, 100, 140, 140)
+    on, off = [Detection(HAND, Box(120, 120, 30, 30))], [Detection(HAND, Box(300, 120, 30, 30))]
+    outputs = [off, [], off, on, [], on]
+    assert first_found(hand, outputs, HAND) == 4       # frames count from 1
+    assert first_found(hand, outputs, FACE) is None    # the label matters
+    assert within(4, 6) and within(6, 6) and not within(7, 6) and not within(None, 6)
+    # Found on frame 4 and lost on frame 5 still counts as found within 6 frames.
+    assert within(first_found(hand, outputs[:5], HAND), 6)
+
+
+def test_the_resting_frame_before_a_pointing_frame_is_the_last_one_before_it():
+    labels = {"00000": {"state": "rest"}, "00002": {"state": "rest"},
+              "00004": {"state": "transition"}, "00006": {"state": "pointing"},
+              "00008": {"state": "rest"}}
+    assert resting_before(labels, "00006") == "00002"
+    assert resting_before(labels, "00000") is None
 
 
 @pytest.mark.skipif(not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),

@@ -42,9 +42,20 @@ def body():
     return BodyTracker(BodyOptions(), MODELS)
 
 
+_RESULTS = {}
+
+
+def result_at(detector, body, factor):
+    """evaluate() at `factor`, once for the tests below (a 0.5 s stream a frame)."""
+    if factor not in _RESULTS:
+        _RESULTS[factor] = evaluate(lambda: detector, TESTDATA, BOXES, factor, frames=15,
+                                    body=body)
+    return _RESULTS[factor]
+
+
 @pytest.mark.parametrize("factor", sorted(FLOORS))
 def test_recall_at_simulated_distance(detector, body, factor):
-    row = evaluate(lambda: detector, TESTDATA, BOXES, factor, frames=15, body=body).row()
+    row = result_at(detector, body, factor).row()
     face, fist, two, false_hands = FLOORS[factor]
     assert row["face_recall"] >= face, row
     assert row["fist_recall"] >= fist, row
@@ -54,11 +65,27 @@ def test_recall_at_simulated_distance(detector, body, factor):
 
 @pytest.mark.parametrize("factor", sorted(FLOORS))
 def test_a_pointing_hand_is_reported_within_six_frames(detector, body, factor):
-    """Issue 9's acquisition target (>= 85 % within 6 frames), here from a cold start
-    (nobody tracked yet), which is harder. Measured: 100 % at every factor with the
-    body stage; the palm model alone 57 % to 4.3 m, 79 % at 5.4 m."""
-    row = evaluate(lambda: detector, TESTDATA, BOXES, factor, frames=6, body=body).row()
-    assert row["fist_recall"] >= 0.85, row
+    """Issue 9's acquisition target (>= 85 % within 6 frames) from a cold start
+    (nobody tracked yet), harder than a hand raised by a tracked person. Measured:
+    100 % at every factor with the body stage; the palm model alone 50-57 % to 4.3 m,
+    79 % at 5.4 m."""
+    row = result_at(detector, body, factor).row()
+    assert row["fist_within_6"] >= 0.85, row
+
+
+@pytest.mark.parametrize("factor", sorted(FLOORS))
+def test_a_raised_hand_of_a_tracked_person_is_reported_within_six_frames(
+        detector, body, factor):
+    """The target as issue 9 words it: the man rests 1 s (tracked), then points at
+    once; his pointing fist is reported within 6 frames of the first pointing frame
+    (>= 85 %), and a newly arrived face within 10 frames of a cold start (>= 95 %).
+    Measured: raised fists 93 / 100 / 100 / 100 % (13 to 14 of 14, on the 4th frame
+    mostly), faces within 10 frames 100 % at every factor."""
+    result = result_at(detector, body, factor)
+    row = result.row()
+    assert len(result.raised_after) == result.pointing == 14, result.raised_after
+    assert row["raised_within_6"] >= 0.85, result.raised_after
+    assert row["face_within_10"] >= 0.95, row
 
 
 def test_detected_boxes_give_the_labelled_gestures(detector, body):

@@ -4,11 +4,12 @@ so a shrink by f stands for about 2.15 f metres)."""
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import json
 import os
 import time
 from dataclasses import dataclass, field
-from typing import Callable, Dict, Iterator, List, Optional, Tuple
+from typing import Callable, Dict, Iterable, Iterator, List, Optional, Sequence, Tuple
 
 import cv2
 import numpy as np
@@ -60,11 +61,18 @@ def found(truth: Box, detections: List[Detection], label: int) -> bool:
 def play(detector: Detector, image: np.ndarray, frames: int,
          body: Optional[BodyTracker] = None) -> Iterator[Tuple[List[Detection], list]]:
     """(detections, body landmarks the frame used) for each of `frames` frames of the
-    same image at 30 Hz, as when a person holds a pose in front of the camera. With a
-    body stage, as the detector node runs it: at its rate from the first frame, each
-    result used from the frame after the one it was read from (the node starts it once
-    that frame's detections are out, in the gap before the next frame; where a run
-    outlasts the gap, the node uses it a frame later than this)."""
+    same image at 30 Hz, as when a person holds a pose in front of the camera."""
+    return play_sequence(detector, itertools.repeat(image, frames), body)
+
+
+def play_sequence(detector: Detector, images: Iterable[np.ndarray],
+                  body: Optional[BodyTracker] = None
+                  ) -> Iterator[Tuple[List[Detection], list]]:
+    """(detections, body landmarks the frame used) for each of `images` at 30 Hz, from
+    a cold start. With a body stage, as the detector node runs it: at its rate from the
+    first frame, each result used from the frame after the one it was read from (the
+    node starts it once that frame's detections are out, in the gap before the next
+    frame; where a run outlasts the gap, the node uses it a frame later than this)."""
     detector.reset()
     if body is not None:
         body.reset()
@@ -72,7 +80,7 @@ def play(detector: Detector, image: np.ndarray, frames: int,
     pipeline = DetectionPipeline(detector, TrackerBank(), options)
     every = max(1, int(round(30.0 / options.body_rate)))
     bodies: list = []
-    for i in range(frames):
+    for i, image in enumerate(images):
         detections = pipeline.process(image, i / 30.0, bodies)
         yield detections, bodies
         if body is not None and i % every == 0:
@@ -89,17 +97,37 @@ def stream(detector: Detector, image: np.ndarray, frames: int,
     return out
 
 
+def first_found(truth: Box, outputs: Sequence[List[Detection]], label: int) -> Optional[int]:
+    """The first frame (1 = the first) whose detections find `truth`, or None."""
+    return next((i + 1 for i, out in enumerate(outputs) if found(truth, out, label)), None)
+
+
+def within(frame: Optional[int], frames: int) -> bool:
+    return frame is not None and frame <= frames
+
+
+# Issue 9's acquisition targets: a raised pointing hand reported within 6 frames of
+# its first frame, a newly arrived person's face within 10.
+HAND_WITHIN = 6
+FACE_WITHIN = 10
+RESTING_FRAMES = 30   # 1 s of the person resting, tracked, before the hand is raised
+
+
 @dataclass
 class Recall:
     factor: float
     frames: int = 0
     faces: int = 0
+    faces_quick: int = 0
     pointing: int = 0
     fists: int = 0
+    fists_quick: int = 0
+    fists_raised: int = 0
     false_hands: int = 0
     both_faces_frames: int = 0
     both_faces: int = 0
     times: List[float] = field(default_factory=list)
+    raised_after: List[Optional[int]] = field(default_factory=list)
 
     @property
     def distance(self) -> float:
@@ -108,45 +136,73 @@ class Recall:
     def row(self) -> Dict[str, float]:
         return {"factor": self.factor, "distance": self.distance,
                 "face_recall": self.faces / max(self.frames, 1),
+                "face_within_10": self.faces_quick / max(self.frames, 1),
                 "fist_recall": self.fists / max(self.pointing, 1),
+                "fist_within_6": self.fists_quick / max(self.pointing, 1),
+                "raised_within_6": self.fists_raised / max(self.pointing, 1),
                 "false_hands_per_frame": self.false_hands / max(self.frames, 1),
                 "two_faces": self.both_faces / max(self.both_faces_frames, 1)}
 
 
+def resting_before(labels: Dict[str, dict], name: str) -> Optional[str]:
+    """The last frame of the recording before `name` where the man rests."""
+    return max((n for n, label in labels.items() if n < name and label["state"] == "rest"),
+               default=None)
+
+
 def evaluate(detector_factory: Callable[[], Detector], testdata: str, boxes_path: str,
-             factor: float, frames: int = 6, body: Optional[BodyTracker] = None,
-             canvas: Optional[str] = None) -> Recall:
-    """Face recall and pointing-fist recall on d435_pointing, two-face recall on
-    d435_two_people, and false hands per frame, at one shrink factor (on a `canvas`
-    of CANVASES, or on 640x480)."""
+             factor: float, frames: int = 15, body: Optional[BodyTracker] = None,
+             canvas: Optional[str] = None, raised: bool = True) -> Recall:
+    """At one shrink factor (on a `canvas` of CANVASES, or on 640x480), each frame a
+    `frames`-frame stream from a cold start: face recall and pointing-fist recall on
+    d435_pointing after the stream and within FACE_WITHIN / HAND_WITHIN frames of its
+    start, two-face recall on d435_two_people, false hands per frame; and (`raised`)
+    each pointing frame after RESTING_FRAMES of the last resting frame before it, the
+    frames until its fist is reported (the hand raised at once, the person tracked)."""
     with open(boxes_path) as f:
         drawn = yaml.safe_load(f)
     result = Recall(factor)
     folder = os.path.join(testdata, "d435_pointing")
     with open(os.path.join(folder, "labels.json")) as f:
         labels = json.load(f)["frames"]
+
+    def read(recording: str, name: str):
+        path = os.path.join(testdata, recording, "color", name + ".png")
+        return shrink(cv2.imread(path), factor, canvas)
+
     for name, boxes in sorted(drawn["d435_pointing"]["frames"].items()):
-        image, transform = shrink(cv2.imread(os.path.join(folder, "color", name + ".png")),
-                                  factor, canvas)
+        image, transform = read("d435_pointing", name)
         t0 = time.perf_counter()
-        out = stream(detector_factory(), image, frames, body)
+        outputs = [out for out, _ in play(detector_factory(), image, frames, body)]
         result.times.append((time.perf_counter() - t0) / frames)
+        out = outputs[-1]
         hands = {k: moved(Box.from_corners(*v), transform) for k, v in boxes["hands"].items()}
+        face = moved(Box.from_corners(*boxes["face"]), transform)
         result.frames += 1
-        result.faces += found(moved(Box.from_corners(*boxes["face"]), transform), out, FACE)
-        if labels[name]["state"] == "pointing":
-            result.pointing += 1
-            result.fists += found(hands[labels[name]["arm"]], out, HAND)
+        result.faces += found(face, out, FACE)
+        result.faces_quick += within(first_found(face, outputs, FACE), FACE_WITHIN)
         result.false_hands += sum(
             1 for d in out if d.label == HAND and not any(found(t, [d], HAND)
                                                            for t in hands.values()))
-    folder = os.path.join(testdata, "d435_two_people")
+        if labels[name]["state"] != "pointing":
+            continue
+        fist = hands[labels[name]["arm"]]
+        result.pointing += 1
+        result.fists += found(fist, out, HAND)
+        result.fists_quick += within(first_found(fist, outputs, HAND), HAND_WITHIN)
+        resting = resting_before(labels, name)
+        if raised and resting is not None:
+            before, _ = read("d435_pointing", resting)
+            sequence = [before] * RESTING_FRAMES + [image] * frames
+            outputs = [out for out, _ in play_sequence(detector_factory(), sequence, body)]
+            after = first_found(fist, outputs[RESTING_FRAMES:], HAND)
+            result.raised_after.append(after)
+            result.fists_raised += within(after, HAND_WITHIN)
     for name, boxes in sorted(drawn["d435_two_people"]["frames"].items()):
         faces = [Box.from_corners(*b) for b in boxes["faces"].values() if b]
         if len(faces) < 2:
             continue
-        image, transform = shrink(cv2.imread(os.path.join(folder, "color", name + ".png")),
-                                  factor, canvas)
+        image, transform = read("d435_two_people", name)
         out = stream(detector_factory(), image, frames, body)
         result.both_faces_frames += 1
         result.both_faces += all(found(moved(b, transform), out, FACE) for b in faces)
@@ -164,8 +220,10 @@ FACE_HEIGHT = 0.21   # metres, forehead to chin (the drawn boxes' extent)
 class PeopleRecall:
     faces: int = 0
     faces_found: int = 0
+    faces_quick: int = 0
     hands: int = 0
     hands_found: int = 0
+    hands_quick: int = 0
     frames: int = 0
     false_hands: int = 0
     false_faces: int = 0
@@ -176,7 +234,9 @@ class PeopleRecall:
 
     def row(self) -> Dict[str, float]:
         return {"face_recall": self.faces_found / max(self.faces, 1),
+                "face_within_10": self.faces_quick / max(self.faces, 1),
                 "hand_recall": self.hands_found / max(self.hands, 1),
+                "hand_within_6": self.hands_quick / max(self.hands, 1),
                 "false_hands_per_frame": self.false_hands / max(self.frames, 1),
                 "false_faces_per_frame": self.false_faces / max(self.frames, 1),
                 "faces": self.faces, "hands": self.hands, "frames": self.frames}
@@ -262,15 +322,21 @@ def load_people(folder: str, split: Optional[str] = None):
 def evaluate_people(detector: Detector, body: Optional[BodyTracker], people, canvas: str,
                     distance: float, frames: int = 15) -> PeopleRecall:
     """Face and hand recall and false hands on the labelled photos, each mirrored and
-    not, placed on `canvas` at `distance`, each a `frames`-frame stream."""
+    not, placed on `canvas` at `distance`, each a `frames`-frame stream from a cold
+    start: recall after it, and within FACE_WITHIN / HAND_WITHIN frames of its start."""
     total = PeopleRecall()
     for image, boxes in people.values():
         for mirror in (False, True):
             placed, truth = place(image, boxes, canvas, distance, mirror)
-            out = stream(detector, placed, frames, body)
+            outputs = [out for out, _ in play(detector, placed, frames, body)]
+            out = outputs[-1]
             r = PeopleRecall(faces=len(truth["faces"]), hands=len(truth["hands"]), frames=1)
             r.faces_found = sum(found(b, out, FACE) for b in truth["faces"])
             r.hands_found = sum(found(b, out, HAND) for b in truth["hands"])
+            r.faces_quick = sum(within(first_found(b, outputs, FACE), FACE_WITHIN)
+                                for b in truth["faces"])
+            r.hands_quick = sum(within(first_found(b, outputs, HAND), HAND_WITHIN)
+                                for b in truth["hands"])
             r.false_hands = false_boxes(out, HAND, truth["hands"], truth["ignore"])
             r.false_faces = false_boxes(out, FACE, truth["faces"], truth["ignore"])
             total.add(r)
