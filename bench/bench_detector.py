@@ -18,6 +18,7 @@ import sys
 import time
 
 import numpy as np
+import yaml
 
 try:
     import pointing_gesture  # noqa: F401
@@ -58,6 +59,17 @@ def mediapipe_times(paths, frames):
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
+def body_overrides(pairs):
+    """NAME=VALUE pairs, each VALUE read as YAML (true, 1000, 0.5), for BodyOptions."""
+    out = {}
+    for pair in pairs:
+        name, sep, value = pair.partition("=")
+        if not sep or name not in BodyOptions.__dataclass_fields__:
+            raise SystemExit("--body %s: not NAME=VALUE of a body stage option" % pair)
+        out[name] = yaml.safe_load(value)
+    return out
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--frames", type=int, default=600)
@@ -68,24 +80,28 @@ def main() -> int:
                         help="only the tables of other people (test/data/people)")
     parser.add_argument("--split", choices=SPLITS, action="append",
                         help="of the other people, only this split (default: both)")
+    parser.add_argument("--body", action="append", default=[], metavar="NAME=VALUE",
+                        help="a body stage option other than its default, as in "
+                             "config/detector.yaml (e.g. hand_check=true)")
     args = parser.parse_args()
+    body_options = BodyOptions(**body_overrides(args.body))
     limit_library_threads()  # as the nodes do
     detector = MediapipeDetector(MediapipeOptions(models_dir=args.models))
     splits = args.split or list(SPLITS)
     if args.people_only:
         for split in splits:
-            people_table(detector, BodyTracker(BodyOptions(), args.models), split)
+            people_table(detector, BodyTracker(body_options, args.models), split)
         return 0
     paths = varied_stream(args.testdata)
     images = [cv2.imread(p) for p in paths]
     if not images or any(i is None for i in images):
         print("no test frames under %s" % args.testdata)
         return 1
-    body = BodyTracker(BodyOptions(), args.models)
+    body = BodyTracker(body_options, args.models)
     pipeline = DetectionPipeline(detector, TrackerBank())
     warm = 30  # both pipelines: the first second finds the person, not timed
     ours, body_ms, both = [], [], []
-    every = int(round(30.0 / BodyOptions().body_rate))
+    every = int(round(30.0 / body_options.body_rate))
     bodies: list = []
     start = time.perf_counter()
     for i in range(args.frames + warm):
@@ -112,7 +128,7 @@ def main() -> int:
     print("| ours: detector pipeline, per frame | %.1f | %.1f | %.1f |" % (
         np.median(ours), np.percentile(ours, 95), sustained))
     print("| ours: body stage, per run (own thread, %.0f Hz) | %.1f | %.1f | |" % (
-        BodyOptions().body_rate, np.median(body_ms), np.percentile(body_ms, 95)))
+        body_options.body_rate, np.median(body_ms), np.percentile(body_ms, 95)))
     print("| ours: both, CPU per frame (a body run every %d frames) | %.1f | %.1f | |" % (
         every, np.mean(both), np.percentile(both, 95)))
     if theirs is None:

@@ -50,6 +50,14 @@ search_regions: 0             # >0: tracked faces a run, no body on them, whose 
 search_max_face: 0.06         # for around them (faces under this of the image's longer side: a
 search_side: 9.0              # square this many face sizes wide, centred search_below face
 search_below: 2.5             # sizes below the face); off: more false hands (README)
+person_tiles_from: 0          # >0 px: images this wide are also searched for people in squares
+hand_check: false             # the hand landmark model looks at each landmark hand:
+hand_landmark_model: hand_landmark_lite
+hand_presence: 0.5            # one it sees no hand in is dropped, unless its arm points:
+arm_out_angle: 30.0           # deg out of hanging, and straight (shoulder to wrist over the
+arm_straight: 0.8             # arm's length in the image), or the wrist this many shoulder
+arm_toward_camera: 5.0        # widths in front of the shoulder (a fist seen end on); both off:
+                              # they failed the held-out guard by one box (README)
 
 # yolo backend
 model: ""                     # path to a YOLOv5 / YOLOv8 / YOLO11 ONNX export

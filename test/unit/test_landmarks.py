@@ -13,8 +13,8 @@ cv2 = pytest.importorskip("cv2")
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.base import Region  # noqa: E402
 from pointing_gesture.detection.body import (  # noqa: E402
-    BodyOptions, faces_of, hands_of, merge_crops, on_crop, search_region, upright,
-    with_body_faces, with_body_hands)
+    BodyOptions, arm_points, faces_of, hand_seen, hands_of, merge_crops, on_crop,
+    person_regions, search_region, upright, with_body_faces, with_body_hands)
 from pointing_gesture.detection.landmarks import (  # noqa: E402
     AUX_CENTRE, AUX_SCALE, LANDMARK, POSE_DETECTOR, BodyLandmarks, PoseLandmarker,
     RotatedSquare, decode_poses)
@@ -129,6 +129,66 @@ def test_body_hands_fill_in_and_false_palm_boxes_go():
     assert with_body_hands([palm_on_right], [hidden], options) == [palm_on_right]
 
 
+# A person standing before the camera: shoulders 40 px apart, hips below them.
+TORSO = {"left_shoulder": (140, 100), "right_shoulder": (100, 100), "left_hip": (135, 200),
+         "right_hip": (105, 200), "left_elbow": (140, 150), "left_wrist": (140, 200),
+         "left_index": (140, 210), "left_pinky": (144, 210)}
+
+
+def test_an_arm_points_when_stretched_out_and_straight_or_toward_the_camera():
+    options = BodyOptions()
+    hanging = body_at(dict(TORSO, right_elbow=(100, 150), right_wrist=(100, 200)))
+    sideways = body_at(dict(TORSO, right_elbow=(60, 110), right_wrist=(20, 120)))
+    bent = body_at(dict(TORSO, right_elbow=(60, 100), right_wrist=(60, 60)))
+    assert not arm_points(hanging, "right", options)
+    assert arm_points(sideways, "right", options)      # 76 deg out, straight
+    assert not arm_points(bent, "right", options)      # out, but 0.71 straight
+    # Seen end on: the wrist in front of the shoulder by 6 shoulder widths.
+    end_on = body_at(dict(TORSO, right_elbow=(98, 110), right_wrist=(96, 118)))
+    assert not arm_points(end_on, "right", options)
+    end_on.depth[LANDMARK["right_wrist"]] = -240.0
+    assert end_on.toward_camera("right_wrist", "right_shoulder") == pytest.approx(6.0)
+    assert arm_points(end_on, "right", options)
+    assert not arm_points(end_on, "right", BodyOptions(arm_toward_camera=7.0))
+
+
+def test_a_landmark_hand_the_hand_model_does_not_see_goes_unless_its_arm_points():
+    options = BodyOptions()
+    body = body_at(dict(TORSO, right_elbow=(100, 150), right_wrist=(100, 200),
+                        right_index=(100, 210), right_pinky=(96, 210)))
+    assert len(hands_of([body], options)) == 2       # not looked at: both kept
+    body.hand_presence.update(left=0.9, right=0.1)
+    assert hand_seen(body, "left", options) and not hand_seen(body, "right", options)
+    hands = hands_of([body], options)
+    assert len(hands) == 1 and hands[0].box.cx > 120  # the left hand only
+    pointing = body_at(dict(TORSO, right_elbow=(60, 110), right_wrist=(20, 120),
+                            right_index=(12, 121), right_pinky=(12, 126)))
+    pointing.hand_presence.update(left=0.9, right=0.1)
+    assert len(hands_of([pointing], options)) == 2    # its arm points: kept
+
+
+def test_the_hand_crop_reaches_from_the_wrist_past_the_fingers():
+    body = body_at({"right_wrist": (100, 100), "right_index": (100, 80),
+                    "right_pinky": (100, 80)})
+    crop = body.hand_crop("right")
+    # Fingers 20 px above the wrist: side 2.7 x 40, centre 4 px past them, top up.
+    assert (crop.cx, crop.cy, crop.side) == pytest.approx((100.0, 76.0, 108.0))
+    assert (crop.up_x, crop.up_y) == pytest.approx((0.0, -1.0))
+
+
+def test_wide_images_are_searched_for_people_in_squares_too():
+    assert person_regions(640, 480, 1000) == [None]
+    assert person_regions(1280, 720, 0) == [None]     # 0: off
+    whole, left, right = person_regions(1280, 720, 1000)
+    assert whole is None
+    assert (left.cx, left.cy, left.side) == pytest.approx((359.5, 359.5, 720.0))
+    assert (right.cx, right.cy, right.side) == pytest.approx((919.5, 359.5, 720.0))
+    regions = person_regions(1920, 1080, 1000)
+    assert len(regions) == 3 and regions[2].cx + regions[2].side / 2 == pytest.approx(1919.5)
+    tall = person_regions(720, 1280, 1000)
+    assert [r.cy for r in tall[1:]] == pytest.approx([359.5, 919.5])
+
+
 def test_merge_crops_keeps_tracked_and_adds_newcomers():
     tracked = [RotatedSquare(100, 100, 200)]
     same = RotatedSquare(110, 100, 190)
@@ -173,7 +233,8 @@ def test_the_search_square_hangs_below_the_face_and_a_crop_holds_its_own_face():
 def test_a_far_person_the_whole_image_search_misses_is_found_around_their_face():
     """d435_pointing frame 00006 on a 1280x720 stream as from 5.5 m: the person
     detector sees nobody in the whole image at 224x224 (the face is 23 px, 4 there),
-    but with `search_regions` finds him in the square around his tracked face."""
+    but with `search_regions` finds him in the square around his tracked face, and
+    with `person_tiles_from` in the image's 720x720 tiles."""
     import yaml
 
     from pointing_gesture.detection.body import BodyTracker
@@ -189,8 +250,11 @@ def test_a_far_person_the_whole_image_search_misses_is_found_around_their_face()
     tracker.reset()
     bodies = tracker.update(canvas, 0.0, [face])
     assert len(bodies) == 1 and face.contains(*bodies[0].point("nose"), scale=1.5)
-    off = BodyTracker(BodyOptions(), MODELS)   # the default: no search
+    off = BodyTracker(BodyOptions(), MODELS)   # the default: no search, no tiles
     assert off.update(canvas, 0.0, [face]) == []
+    tiled = BodyTracker(BodyOptions(person_tiles_from=1000), MODELS)
+    bodies = tiled.update(canvas, 0.0)
+    assert len(bodies) == 1 and face.contains(*bodies[0].point("nose"), scale=1.5)
 
 
 @real
@@ -223,27 +287,41 @@ def test_a_body_read_jumbled_does_not_drop_the_pointing_fist():
 @real
 def test_blazepose_finds_every_hand_on_the_first_frame():
     """Shipped pose models on d435_pointing: a wrist/index landmark on every labelled
-    hand (measured: 64 of 64, pointing 14 of 14), from a cold start."""
+    hand (measured: 64 of 64, pointing 14 of 14), from a cold start. The hand check
+    keeps every pointing hand (measured: 14 of 14; of all hands 54 of 64: resting
+    hands the hand landmark model does not see, on the knees, at the chest)."""
     import yaml
 
     from pointing_gesture.detection.body import BodyTracker
 
     pytest.importorskip("onnxruntime")
-    tracker = BodyTracker(BodyOptions(), MODELS)
+    labels = json.load(open(os.path.join(TESTDATA, "d435_pointing", "labels.json")))["frames"]
     drawn = yaml.safe_load(open(BOXES))["d435_pointing"]["frames"]
-    found = total = 0
-    for name, boxes in sorted(drawn.items()):
-        image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color", name + ".png"))
-        tracker.reset()
-        bodies = tracker.update(image, 0.0)
-        assert len(bodies) == 1, name
-        hands = hands_of(bodies, BodyOptions())
-        for corners in boxes["hands"].values():
-            truth = Box.from_corners(*corners)
-            total += 1
-            found += any(abs(h.box.cx - truth.cx) <= 0.75 * truth.width
-                         and abs(h.box.cy - truth.cy) <= 0.75 * truth.height for h in hands)
-    assert found >= 0.97 * total, (found, total)
+    counts = {}
+    for check in (False, True):
+        tracker = BodyTracker(BodyOptions(hand_check=check), MODELS)
+        found = total = pointing = pointing_found = 0
+        for name, boxes in sorted(drawn.items()):
+            image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color",
+                                            name + ".png"))
+            tracker.reset()
+            bodies = tracker.update(image, 0.0)
+            assert len(bodies) == 1, name
+            hands = hands_of(bodies, BodyOptions())
+            for arm, corners in boxes["hands"].items():
+                truth = Box.from_corners(*corners)
+                hit = any(abs(h.box.cx - truth.cx) <= 0.75 * truth.width
+                          and abs(h.box.cy - truth.cy) <= 0.75 * truth.height for h in hands)
+                total += 1
+                found += hit
+                if labels[name]["state"] == "pointing" and labels[name]["arm"] == arm:
+                    pointing += 1
+                    pointing_found += hit
+        counts[check] = (found, total, pointing_found, pointing)
+    found, total, pointing_found, pointing = counts[False]
+    assert found >= 0.97 * total and pointing_found == pointing == 14, counts
+    found, total, pointing_found, pointing = counts[True]
+    assert pointing_found == pointing == 14, counts
 
 
 @real

@@ -21,7 +21,8 @@ import numpy as np
 
 from ..boxes import FACE, HAND, Box, Detection
 from .base import Region
-from .landmarks import LANDMARK, BodyLandmarks, PoseDetector, PoseLandmarker, RotatedSquare
+from .landmarks import (LANDMARK, BodyLandmarks, HandLandmarker, PoseDetector, PoseLandmarker,
+                        RotatedSquare)
 
 
 @dataclass(frozen=True)
@@ -64,6 +65,28 @@ class BodyOptions:
     search_max_face: float = 0.06
     search_side: float = 9.0
     search_below: float = 2.5
+    # With `person_tiles_from` > 0, images whose longer side is at least that many
+    # pixels are also searched for people in squares as tall as the image, side by
+    # side (1280x720: two), which the person detector sees at twice the whole image's
+    # scale (d435_pointing on 1280x720 at 5.5 m: the man found, the raised fist within
+    # 6 frames 71 -> 100 %). Off by default, as is `hand_check`: together they failed
+    # the held-out guard of `make test` by one box (README, "Benchmark").
+    person_tiles_from: int = 0
+    # Each landmark hand is looked at by the hand landmark model (`hand_check`) on
+    # mediapipe Holistic's crop from the pose; one it sees no hand in (presence under
+    # `hand_presence`) is dropped, unless its arm points: stretched out of hanging by
+    # `arm_out_angle` degrees and straight (shoulder to wrist over the arm's length at
+    # least `arm_straight`, in the image), or with the wrist `arm_toward_camera`
+    # shoulder widths or more in front of its shoulder in BlazePose's depth (a fist
+    # seen end on, which the hand model rarely knows: d435_pointing's 6.4, resting
+    # hands 2.0-3.7). The BlazePose wrists of people the palm model does not see, on
+    # gloves, inside jackets, beside hands, are the most false hands (README).
+    hand_check: bool = False
+    hand_landmark_model: str = "hand_landmark_lite"
+    hand_presence: float = 0.5
+    arm_out_angle: float = 30.0
+    arm_straight: float = 0.8
+    arm_toward_camera: float = 5.0
 
     def __post_init__(self):
         if not self.body_rate > 0 or not self.body_max_age > 0 or self.body_people < 1:
@@ -72,6 +95,12 @@ class BodyOptions:
             raise ValueError("hand_size and face_size must be in (0, 1)")
         if self.search_regions < 0 or not self.search_side > 0:
             raise ValueError("search_regions must be >= 0 and search_side positive")
+        if self.person_tiles_from < 0:
+            raise ValueError("person_tiles_from must be 0 (off) or a number of pixels")
+        if not (0.0 <= self.hand_presence <= 1.0 and 0.0 <= self.arm_straight <= 1.0
+                and 0.0 <= self.arm_out_angle <= 180.0):
+            raise ValueError("hand_presence and arm_straight must be in [0, 1], "
+                             "arm_out_angle in [0, 180] degrees")
 
 
 class BodyTracker:
@@ -87,6 +116,8 @@ class BodyTracker:
                                      options.pose_threshold)
         self.landmarker = PoseLandmarker(path(options.pose_landmark_model),
                                          options.body_threads)
+        self.hands = (HandLandmarker(path(options.hand_landmark_model), options.body_threads)
+                      if options.hand_check else None)
         self.crops: List[RotatedSquare] = []
         self.last_detect: Optional[float] = None
         self.searches = 0    # face searches so far: whose turn it is
@@ -121,14 +152,41 @@ class BodyTracker:
             if body.score >= o.pose_presence and (not o.upright or upright(body)):
                 people.append(body)
         self.crops = merge_crops([], [b.crop for b in people])
+        if self.hands is not None:
+            for body in people:
+                for arm in ("left", "right"):
+                    if body.visible(arm + "_wrist", o.wrist_visibility):
+                        body.hand_presence[arm] = self.hands.landmarks(
+                            image, body.hand_crop(arm)).presence
         return people
 
 
     def people_in(self, image: np.ndarray, region: Optional[Region] = None
                   ) -> List[RotatedSquare]:
         """A landmark crop for each person the detector finds in `region` (default:
-        the whole image)."""
-        return [self.detector.crop_of(k) for _, _, k in self.detector.detect(image, region)]
+        the whole image, and its tiles where it is `person_tiles_from` or wider)."""
+        regions = [region] if region is not None else person_regions(
+            image.shape[1], image.shape[0], self.options.person_tiles_from)
+        crops: List[RotatedSquare] = []
+        for r in regions:
+            crops = merge_crops(crops, [self.detector.crop_of(k)
+                                        for _, _, k in self.detector.detect(image, r)])
+        return crops
+
+
+def person_regions(width: int, height: int, tiles_from: int) -> List[Optional[Region]]:
+    """The whole image (None), and where its longer side is `tiles_from` (> 0) or
+    more, squares as wide as its shorter side, spread evenly along the longer."""
+    regions: List[Optional[Region]] = [None]
+    short, long = min(width, height), max(width, height)
+    if tiles_from <= 0 or long < tiles_from or short < 1:
+        return regions
+    count = -(-long // short)
+    for i in range(count):
+        centre = short / 2.0 + i * (long - short) / max(count - 1, 1) - 0.5
+        regions.append(Region(centre, (height - 1) / 2.0, float(short)) if width >= height
+                       else Region((width - 1) / 2.0, centre, float(short)))
+    return regions
 
 
 def upright(body: BodyLandmarks) -> bool:
@@ -163,11 +221,39 @@ def merge_crops(tracked: Sequence[RotatedSquare], found: Sequence[RotatedSquare]
 
 
 def hands_of(bodies: Sequence[BodyLandmarks], options: BodyOptions) -> List[Detection]:
-    """A hand box at each visible wrist: centred on wrist, index and little finger."""
+    """A hand box at each visible wrist whose hand passes the check (hand_seen):
+    centred on wrist, index and little finger."""
     return [landmark_box(body, HAND, (arm + "_wrist", arm + "_index", arm + "_pinky"),
                          options.hand_size, options.hand_score)
             for body in bodies for arm in ("left", "right")
-            if body.visible(arm + "_wrist", options.wrist_visibility)]
+            if body.visible(arm + "_wrist", options.wrist_visibility)
+            and hand_seen(body, arm, options)]
+
+
+def hand_seen(body: BodyLandmarks, arm: str, options: BodyOptions) -> bool:
+    """The hand landmark model saw a hand at this wrist (or did not look), or the arm
+    points, which a fist the hand model does not know may do."""
+    presence = body.hand_presence.get(arm)
+    return presence is None or presence >= options.hand_presence or arm_points(
+        body, arm, options)
+
+
+def arm_points(body: BodyLandmarks, arm: str, options: BodyOptions) -> bool:
+    """The arm is stretched out of hanging and straight in the image, or its wrist is
+    far in front of its shoulder (an arm pointing at the camera)."""
+    if body.toward_camera(arm + "_wrist", arm + "_shoulder") >= options.arm_toward_camera:
+        return True
+    shoulder, elbow, wrist = (body.point(arm + n) for n in ("_shoulder", "_elbow", "_wrist"))
+    shoulders = (body.point("left_shoulder") + body.point("right_shoulder")) / 2.0
+    hips = (body.point("left_hip") + body.point("right_hip")) / 2.0
+    down, reach = hips - shoulders, wrist - shoulder
+    length = float(np.hypot(*(elbow - shoulder)) + np.hypot(*(wrist - elbow)))
+    norms = float(np.hypot(*down) * np.hypot(*reach))
+    if length < 1e-6 or norms < 1e-6:
+        return False
+    angle = math.degrees(math.acos(float(np.clip(down @ reach / norms, -1.0, 1.0))))
+    return (angle >= options.arm_out_angle
+            and float(np.hypot(*reach)) >= options.arm_straight * length)
 
 
 def landmark_box(body: BodyLandmarks, label: str, points: Sequence[str], size: float,

@@ -10,8 +10,8 @@ transform, so a tilted or lying person is read as well as an upright one.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import List, Optional, Tuple
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Tuple
 
 import cv2
 import numpy as np
@@ -99,17 +99,39 @@ class BodyLandmarks:
     """One person's BlazePose landmarks in image pixels."""
 
     points: np.ndarray       # (33, 2) image pixels (column, row)
-    depth: np.ndarray        # (33,) the model's relative depth, crop pixels (hips = 0)
+    depth: np.ndarray        # (33,) the model's relative depth, image pixels (hips = 0)
     visibility: np.ndarray   # (33,) 0..1: in view and not occluded
     presence: np.ndarray     # (33,) 0..1: inside the crop
     score: float             # the model's person-present probability
     crop: Optional[RotatedSquare] = None   # the crop they were read from
+    # The hand landmark model's hand-present probability at each wrist it looked at
+    # ("left", "right"); no entry: not looked at.
+    hand_presence: Dict[str, float] = field(default_factory=dict)
 
     def point(self, name: str) -> np.ndarray:
         return self.points[LANDMARK[name]]
 
     def visible(self, name: str, threshold: float = 0.5) -> bool:
         return bool(self.visibility[LANDMARK[name]] >= threshold)
+
+    def toward_camera(self, name: str, of: str) -> float:
+        """How far landmark `name` lies in front of landmark `of` in the model's
+        relative depth, in shoulder widths (image pixels, both)."""
+        dz = self.depth[LANDMARK[of]] - self.depth[LANDMARK[name]]
+        width = float(np.hypot(*(self.point("left_shoulder") - self.point("right_shoulder"))))
+        return float(dz) / max(width, 1e-6)
+
+    def hand_crop(self, arm: str) -> RotatedSquare:
+        """The hand landmark model's crop for one arm's hand (mediapipe Holistic's,
+        from the pose): from the wrist toward the index and little fingers' mean
+        (index twice), 2.7 times twice that distance, shifted 0.1 of it fingerward."""
+        wrist = self.point(arm + "_wrist")
+        middle = (2.0 * self.point(arm + "_index") + self.point(arm + "_pinky")) / 3.0
+        up, distance = unit(middle - wrist)
+        side = 2.0 * distance
+        centre = middle + 0.1 * side * up
+        return RotatedSquare(float(centre[0]), float(centre[1]), max(2.7 * side, 4.0),
+                             float(up[0]), float(up[1]))
 
 
 @dataclass
@@ -201,7 +223,8 @@ class PoseLandmarker:
     def decode(self, raw: np.ndarray, flag: float, crop: RotatedSquare) -> BodyLandmarks:
         values = raw.reshape(-1, 5)   # x, y, z, visibility logit, presence logit
         points = crop.to_image(values[:, :2], self.size)
-        return BodyLandmarks(points=points[:AUX_CENTRE], depth=values[:AUX_CENTRE, 2].copy(),
+        depth = values[:AUX_CENTRE, 2] * (crop.side / self.size)   # crop to image pixels
+        return BodyLandmarks(points=points[:AUX_CENTRE], depth=depth,
                              visibility=sigmoid(values[:AUX_CENTRE, 3]),
                              presence=sigmoid(values[:AUX_CENTRE, 4]), score=flag,
                              crop=self.next_crop(points))
@@ -215,9 +238,7 @@ class PoseLandmarker:
 
 class HandLandmarker:
     """The hand landmark model on a square crop of a hand: 21 points and the
-    probability that a hand is there at all. Converted and tested, not used by the
-    detector: as a check of the body stage's hands it did not tell them from false
-    ones (README "Benchmark")."""
+    probability that a hand is there at all (the body stage's check of its hands)."""
 
     def __init__(self, path: str, threads: int = 1):
         self.session = onnx_session(path, threads)
