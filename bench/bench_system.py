@@ -71,6 +71,8 @@ def main() -> int:
     parser.add_argument("--testdata", default=os.path.join(REPO, "..", "shared", "testdata"))
     parser.add_argument("--body", default="true", choices=("true", "false"),
                         help="the detector's body stage (default: on, as the node's default)")
+    parser.add_argument("--hand-check", action="store_true",
+                        help="the body stage's hand_check and person_tiles_from 1000 on")
     args = parser.parse_args()
     folder = os.path.abspath(os.path.join(args.testdata, "d435_pointing"))
     if not os.path.isdir(folder):
@@ -83,7 +85,9 @@ def main() -> int:
     log = open(os.path.expanduser("~/.ros/pointing_gesture_bench_system.log"), "w")
     launch = subprocess.Popen(["roslaunch", "-p", str(port), os.path.join(REPO, "bench",
                                                                          "system.launch"),
-                               "folder:=" + folder, "body:=" + args.body],
+                               "folder:=" + folder, "body:=" + args.body,
+                               "hand_check:=%s" % str(args.hand_check).lower(),
+                               "person_tiles_from:=%d" % (1000 if args.hand_check else 0)],
                               stdout=log, stderr=subprocess.STDOUT)
     try:
         import rosgraph
@@ -128,8 +132,10 @@ def main() -> int:
     processing_median = column(det, "processing ms median")
     dropped = column(det, "frames dropped per second")
     print("whole chain on %d CPU(s): roscore, 30 Hz real frames (varied), detector (body "
-          "stage %s), pointing and behaviour nodes, defaults; %.0f s after %.0f s warm-up\n"
-          % (os.cpu_count(), "on" if args.body == "true" else "off", args.seconds, args.warmup))
+          "stage %s%s), pointing and behaviour nodes, defaults; %.0f s after %.0f s warm-up\n"
+          % (os.cpu_count(), "on" if args.body == "true" else "off",
+             ", hand_check and person tiles on" if args.hand_check else "",
+             args.seconds, args.warmup))
     print("| measure | median | p95 | target | met |")
     print("|---|---:|---:|---:|:---:|")
 

@@ -4,6 +4,10 @@
        pointing and behaviour nodes with their defaults. -->
   <arg name="folder"/>
   <arg name="body" default="true"/>
+  <!-- Body stage options that are off by default (README, "The hand check and person
+       tiles"): set after pointing.launch has loaded config/detector.yaml. -->
+  <arg name="hand_check" default="false"/>
+  <arg name="person_tiles_from" default="0"/>
   <node pkg="pointing_gesture" type="frame_player_node" name="frame_player" ns="camera">
     <param name="folder" value="$(arg folder)"/>
     <param name="wait_for" value="2"/>
@@ -14,6 +18,8 @@
     <arg name="depth_image" value="camera/depth_registered/image_rect"/>
     <arg name="body" value="$(arg body)"/>
   </include>
+  <param name="detector_node/hand_check" value="$(arg hand_check)"/>
+  <param name="detector_node/person_tiles_from" value="$(arg person_tiles_from)"/>
   <node pkg="pointing_gesture" type="behaviour_node" name="behaviour_node">
     <rosparam command="load" file="$(find pointing_gesture)/config/behaviour.yaml"/>
     <param name="server_timeout" value="0.5"/>
