@@ -170,6 +170,8 @@ def evaluate(detector_factory: Callable[[], Detector], testdata: str, boxes_path
         path = os.path.join(testdata, recording, "color", name + ".png")
         return shrink(cv2.imread(path), factor, canvas)
 
+    resting_images: Dict[str, np.ndarray] = {}   # two resting frames serve all 14
+
     for name, boxes in sorted(drawn["d435_pointing"]["frames"].items()):
         image, transform = read("d435_pointing", name)
         t0 = time.perf_counter()
@@ -192,8 +194,9 @@ def evaluate(detector_factory: Callable[[], Detector], testdata: str, boxes_path
         result.fists_quick += within(first_found(fist, outputs, HAND), HAND_WITHIN)
         resting = resting_before(labels, name)
         if raised and resting is not None:
-            before, _ = read("d435_pointing", resting)
-            sequence = [before] * RESTING_FRAMES + [image] * frames
+            if resting not in resting_images:
+                resting_images[resting] = read("d435_pointing", resting)[0]
+            sequence = [resting_images[resting]] * RESTING_FRAMES + [image] * frames
             outputs = [out for out, _ in play_sequence(detector_factory(), sequence, body)]
             after = first_found(fist, outputs[RESTING_FRAMES:], HAND)
             result.raised_after.append(after)
