@@ -59,13 +59,14 @@ def mediapipe_times(paths, frames):
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
-def body_overrides(pairs):
-    """NAME=VALUE pairs, each VALUE read as YAML (true, 1000, 0.5), for BodyOptions."""
+def overrides(pairs, options_class, flag: str):
+    """NAME=VALUE pairs, each VALUE read as YAML (true, 1000, 0.5), for options_class."""
     out = {}
     for pair in pairs:
         name, sep, value = pair.partition("=")
-        if not sep or name not in BodyOptions.__dataclass_fields__:
-            raise SystemExit("--body %s: not NAME=VALUE of a body stage option" % pair)
+        if not sep or name not in options_class.__dataclass_fields__ or name == "models_dir":
+            raise SystemExit("%s %s: not NAME=VALUE of a %s field" % (
+                flag, pair, options_class.__name__))
         out[name] = yaml.safe_load(value)
     return out
 
@@ -83,10 +84,14 @@ def main() -> int:
     parser.add_argument("--body", action="append", default=[], metavar="NAME=VALUE",
                         help="a body stage option other than its default, as in "
                              "config/detector.yaml (e.g. hand_check=true)")
+    parser.add_argument("--detector", action="append", default=[], metavar="NAME=VALUE",
+                        help="a mediapipe backend option other than its default (e.g. "
+                             "palm_check=false)")
     args = parser.parse_args()
-    body_options = BodyOptions(**body_overrides(args.body))
+    body_options = BodyOptions(**overrides(args.body, BodyOptions, "--body"))
+    detector_options = overrides(args.detector, MediapipeOptions, "--detector")
     limit_library_threads()  # as the nodes do
-    detector = MediapipeDetector(MediapipeOptions(models_dir=args.models))
+    detector = MediapipeDetector(MediapipeOptions(models_dir=args.models, **detector_options))
     splits = args.split or list(SPLITS)
     if args.people_only:
         for split in splits:

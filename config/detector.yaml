@@ -24,6 +24,9 @@ face_looks: 2                 # face-model runs per frame while someone is track
 hand_looks: 1                 # palm-model runs per frame (each costs ~3 face runs)
 interleave: false             # true: face looks and hand look on alternate frames (faster, finds less)
 body_interleave: true         # the same while the body stage sees every tracked person's wrists
+palm_check: true              # before a hand track is born on a palm box, the hand landmark
+palm_check_model: hand_landmark_lite   # model looks at it: no hand seen (presence under
+palm_presence: 0.25           # palm_presence), no birth yet (knees, pouches, poles)
 
 # Body stage (BlazePose, models from `make models`): in a thread of its own, it gives
 # the hands the palm model misses (every pointing hand of d435_pointing on the first
@@ -53,11 +56,11 @@ search_below: 2.5             # sizes below the face); off: more false hands (RE
 person_tiles_from: 0          # >0 px: images this wide are also searched for people in squares
 hand_check: false             # the hand landmark model looks at each landmark hand:
 hand_landmark_model: hand_landmark_lite
-hand_presence: 0.5            # one it sees no hand in is dropped, unless its arm points:
+hand_presence: 0.25           # one it sees no hand in is dropped, unless its arm points:
 arm_out_angle: 30.0           # deg out of hanging, and straight (shoulder to wrist over the
 arm_straight: 0.8             # arm's length in the image), or the wrist this many shoulder
 arm_toward_camera: 5.0        # widths in front of the shoulder (a fist seen end on); both off:
-                              # they failed the held-out guard by one box (README)
+                              # with tiles, the held-out guard failed by one box (README)
 
 # yolo backend
 model: ""                     # path to a YOLOv5 / YOLOv8 / YOLO11 ONNX export

@@ -2,14 +2,16 @@
 
 Each track holds a constant-velocity filter (filterpy) on box centre and size.
 Detections are matched to the predicted boxes of tracks of the same label by IoU with
-the Hungarian algorithm (scipy); a track is born after `min_hits` matches, keeps its
-id for life, is predicted through up to `max_misses` missed frames, then dies.
+the Hungarian algorithm (scipy); a track is born after `min_hits` matches (unless
+`vet`, asked then, says its detection is not what it seems: then it waits, unborn,
+and is asked again at its next match), keeps its id for life, is predicted through
+up to `max_misses` missed frames, then dies.
 """
 from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
-from typing import List, Sequence
+from typing import Callable, List, Optional, Sequence
 
 import numpy as np
 from filterpy.kalman import KalmanFilter
@@ -55,6 +57,7 @@ class Track:
     def __init__(self, detection: Detection, options: TrackerOptions):
         self.label = detection.label
         self.score = detection.score
+        self.last = detection    # the detection it was last matched to
         self.options = options
         self.id = 0              # given at birth
         self.hits = 1
@@ -89,6 +92,7 @@ class Track:
         self.kf.R = np.eye(4) * (self.options.measurement_noise * size) ** 2
         self.kf.update(_array(detection.box).reshape(4, 1))
         self.score = detection.score
+        self.last = detection
         self.hits += 1
         self.misses = 0
 
@@ -105,9 +109,11 @@ class TrackerBank:
         self._ids = itertools.count(1)
         self.last_time = None
 
-    def update(self, detections: Sequence[Detection], stamp: float) -> List[Detection]:
+    def update(self, detections: Sequence[Detection], stamp: float,
+               vet: Optional[Callable[[Detection], bool]] = None) -> List[Detection]:
         """Feeds one frame's detections (at time `stamp`, seconds); returns the born
-        tracks' smoothed boxes with their ids, predicted ones for tracks missed now."""
+        tracks' smoothed boxes with their ids, predicted ones for tracks missed now.
+        `vet`: asked of a track's detection of this frame when it is to be born."""
         dt = 1.0 / 30.0 if self.last_time is None else max(stamp - self.last_time, 1e-3)
         self.last_time = stamp
         for track in self.tracks:
@@ -135,7 +141,9 @@ class TrackerBank:
                         if detections[i].box.is_valid()]
         out = []
         for track in self.tracks:
-            if track.id == 0 and track.hits >= self.options.min_hits:
+            # Matched this frame (misses 0): `vet` judges this frame's detection.
+            if (track.id == 0 and track.hits >= self.options.min_hits and track.misses == 0
+                    and (vet is None or vet(track.last))):
                 track.id = next(self._ids)  # born
             if track.id:
                 score = track.score * self.options.miss_score_decay ** track.misses

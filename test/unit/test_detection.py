@@ -109,6 +109,33 @@ def test_ssd_decode_and_weighted_nms():
     assert b[0][0] == pytest.approx((10 * 0.9 + 12 * 0.3) / 1.2)
 
 
+def test_ssd_decode_keeps_the_keypoints_asked_for():
+    anchors = ssd_anchor_centres(PALM)
+    raw = np.zeros((1, 2016, 18), np.float32)
+    logits = np.full((1, 2016, 1), -10.0, np.float32)
+    raw[0, 7, :8] = [0, 0, 48, 48, 9.6, 19.2, -19.2, 0]   # box, then keypoints 0 and 1
+    logits[0, 7, 0] = 3.0
+    boxes, _ = decode(raw, logits, anchors, PALM, 0.5, keypoints=2)
+    assert boxes.shape == (1, 8)
+    ax, ay = anchors[7]
+    assert boxes[0] == pytest.approx([ax, ay, 0.25, 0.25, ax + 0.05, ay + 0.1, ax - 0.1, ay])
+    assert decode(raw, logits, anchors, PALM, 0.5)[0].shape == (1, 4)
+
+
+def test_palm_crop_is_mediapipe_hands_crop():
+    """Turned by the wrist-to-middle-knuckle keypoints, shifted half the box's height
+    fingerward, 2.6 times its longer side."""
+    from pointing_gesture.detection.mediapipe import palm_crop
+
+    upright = palm_crop(np.array([100, 200, 40, 30, 100, 215, 0, 0, 100, 185]))
+    assert (upright.cx, upright.cy, upright.side) == pytest.approx((100, 185, 104))
+    assert (upright.up_x, upright.up_y) == pytest.approx((0, -1))
+    # Fingers to the image's right: the crop's top points right, shifted that way.
+    right = palm_crop(np.array([100, 200, 30, 40, 80, 200, 0, 0, 120, 200]))
+    assert (right.cx, right.cy, right.side) == pytest.approx((120, 200, 104))
+    assert (right.up_x, right.up_y) == pytest.approx((1, 0))
+
+
 def test_region_round_trip():
     r = Region(99.5, 49.5, 80.0)  # exactly image pixels 60..139 x 10..89
     assert r.to_image(np.array([[0.5, 0.5, 0.25, 0.5]])) == pytest.approx(
@@ -261,7 +288,7 @@ def test_a_tracked_face_looked_at_and_not_found_does_not_drop_a_palm_box():
 
     detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
     detector.options = MediapipeOptions(body_interleave=False)
-    detector.frame, detector.pending_streak = 0, 0
+    detector.frame, detector.pending_streak, detector.palm_checker = 0, 0, None
     face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
     fist_face = Detection(FACE, Box(420.0, 200.0, 30.0, 30.0), 0.6, 2)   # a fist
     detector.face = _FixedModel([[320.0, 150.0, 40.0, 40.0]])           # the real face
@@ -283,3 +310,70 @@ def test_a_tracked_face_looked_at_and_not_found_does_not_drop_a_palm_box():
     assert detector.person_regions(fist_face.box)[0] not in looked
     detector.frame = 0
     assert hands_found() == []
+
+
+class _FixedChecker:
+    """A stand-in hand landmark model: the same presence wherever it looks; counts its
+    runs."""
+
+    def __init__(self, presence):
+        self.presence, self.runs = presence, 0
+
+    def landmarks(self, image, crop):
+        self.runs += 1
+        return type("HandLandmarks", (), {"presence": self.presence})()
+
+
+def test_palm_check_asks_the_hand_landmark_model_of_palm_boxes_only():
+    """is_hand: a palm box of the last frame is a hand if the hand landmark model sees
+    one in it (presence at least palm_presence); any other box, or palm_check off,
+    without a look."""
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    detector.options = MediapipeOptions(body_interleave=False, palm_check=True,
+                                        palm_presence=0.5)
+    detector.frame, detector.pending_streak = 0, 0
+    face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
+    detector.face = _FixedModel([[320.0, 150.0, 40.0, 40.0]])
+    palm = [[420.0, 200.0, 24.0, 24.0, 420.0, 210.0, 0.0, 0.0, 420.0, 190.0]]
+    detector.palm = type("Palm", (), {"run": lambda self, image, region, threshold: (
+        np.array(palm, float), np.full(1, 0.9))})()
+    image = np.zeros((480, 640, 3), np.uint8)
+    for presence, is_hand in ((0.2, False), (0.9, True)):
+        detector.palm_checker = _FixedChecker(presence)
+        hand, = [d for d in detector.detect(image, [face]) if d.label == HAND]
+        assert detector.is_hand(hand) is is_hand and detector.palm_checker.runs == 1
+        assert detector.is_hand(Detection(HAND, Box(100, 100, 30, 30))) is True  # not a palm box
+        assert detector.palm_checker.runs == 1
+    detector.palm_checker = None                           # palm_check off
+    hand, = [d for d in detector.detect(image, [face]) if d.label == HAND]
+    assert detector.is_hand(hand) is True
+    with pytest.raises(ValueError):
+        MediapipeOptions(palm_presence=1.5)
+
+
+def test_tracker_asks_vet_before_a_birth_and_again_while_it_says_no():
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.tracking import TrackerBank, TrackerOptions
+
+    asked = []
+
+    def vet(detection):
+        asked.append(detection)
+        return detection.score > 0.5
+
+    hand = Detection(HAND, Box(100.0, 100.0, 30.0, 30.0), 0.9)
+    knee = Detection(HAND, Box(300.0, 300.0, 30.0, 30.0), 0.4)
+    bank = TrackerBank(TrackerOptions(min_hits=3))
+    outs = [bank.update([hand, knee], i / 30.0, vet) for i in range(7)]
+    assert [len(o) for o in outs] == [0, 0, 1, 1, 1, 1, 1]   # the hand, born on frame 3
+    assert all(o[0].box.cx == pytest.approx(100.0) for o in outs[2:])
+    # Asked of each at its third frame, and of the knee at each frame after (it stays
+    # unborn); never of a born track.
+    assert [d.score for d in asked] == [0.9] + [0.4] * 5
+    # A track waiting, not matched this frame, is not asked (its detection is old).
+    bank.update([hand], 7 / 30.0, vet)
+    assert len(asked) == 6
+    assert TrackerBank().update([knee], 0.0, vet) == []

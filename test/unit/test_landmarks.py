@@ -349,6 +349,41 @@ def test_hand_landmark_presence_tells_hands_from_background():
     assert max(background) < 0.1, background
 
 
+@real
+def test_palm_crop_shows_the_hand_landmark_model_a_hand_on_real_palm_boxes():
+    """mediapipe Hands' crop from the palm model's own boxes and keypoints (palm_check)
+    on the 64 drawn hands of d435_pointing: the hand landmark model sees a hand in
+    nearly all (measured: the palm model finds 61, presence >= 0.25 in 60 of them,
+    median 0.99), nothing on the sofa beside them (< 0.002)."""
+    import yaml
+
+    from pointing_gesture.detection.landmarks import HandLandmarker
+    from pointing_gesture.detection.mediapipe import (PALM, PALM_KEYPOINTS, SsdModel,
+                                                      palm_crop)
+
+    pytest.importorskip("onnxruntime")
+    manifest = json.load(open(os.path.join(MODELS, "manifest.json")))["models"]
+    palm = SsdModel(os.path.join(MODELS, "palm_detection_full.onnx"), PALM,
+                    tuple(manifest["palm_detection_full"]["input_range"]), 1, PALM_KEYPOINTS)
+    model = HandLandmarker(os.path.join(MODELS, "hand_landmark_lite.onnx"))
+    drawn = yaml.safe_load(open(BOXES))["d435_pointing"]["frames"]
+    hands, sofa = [], []
+    for name in sorted(drawn):
+        image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color", name + ".png"))
+        for corners in drawn[name]["hands"].values():
+            b = Box.from_corners(*corners)
+            boxes, scores = palm.run(image, Region(b.cx, b.cy, 4.0 * max(b.width, b.height)),
+                                     0.35)
+            on_hand = [row for row in boxes if b.contains(row[0], row[1], 1.5)]
+            if on_hand:
+                hands.append(model.landmarks(image, palm_crop(on_hand[0])).presence)
+        sofa.append(model.landmarks(image, palm_crop(np.array(
+            [500, 150, 30, 30, 500, 165, 0, 0, 500, 135]))).presence)
+    assert len(hands) >= 55, hands
+    assert np.mean(np.array(hands) >= 0.25) >= 0.9 and np.median(hands) >= 0.9, hands
+    assert max(sofa) < 0.1, sofa
+
+
 def test_manifest_lists_every_converted_model_verified():
     path = os.path.join(MODELS, "manifest.json")
     if not os.path.isfile(path):

@@ -1,10 +1,11 @@
 """What every detector backend shares: the interface, square regions of an image
-resampled to a model's input, and non-maximum suppression."""
+resampled to a model's input, SSD anchors, and non-maximum suppression."""
 from __future__ import annotations
 
+import math
 import os
 from dataclasses import dataclass
-from typing import List, Sequence
+from typing import List, Sequence, Tuple
 
 import cv2
 import numpy as np
@@ -28,6 +29,12 @@ class Detector:
 
     def reset(self) -> None:
         """Forget per-stream state (a new camera stream starts)."""
+
+    def is_hand(self, detection: Detection) -> bool:
+        """A second opinion on a hand of the last frame's detections, asked only where
+        it matters (before a hand track is born): True unless the backend has a closer
+        look that says no."""
+        return True
 
 
 def check_image(image) -> np.ndarray:
@@ -73,6 +80,37 @@ class Region:
         out[:, 1] = self.cy - self.side / 2.0 + boxes[:, 1] * self.side
         out[:, 2:] = boxes[:, 2:] * self.side
         return out
+
+
+@dataclass(frozen=True)
+class SsdSpec:
+    """mediapipe's SsdAnchorsCalculator and TensorsToDetectionsCalculator options."""
+
+    input_size: int
+    strides: Tuple[int, ...]
+    min_scale: float = 0.1484375
+    max_scale: float = 0.75
+    interpolated_scale_aspect_ratio: float = 1.0
+    num_coords: int = 16
+
+
+def ssd_anchor_centres(spec: SsdSpec) -> np.ndarray:
+    """Anchor centres (N, 2), normalised, in the models' order. All these models use
+    fixed-size anchors, so only the centres matter."""
+    centres = []
+    layer = 0
+    while layer < len(spec.strides):
+        same = layer
+        per_cell = 0
+        while same < len(spec.strides) and spec.strides[same] == spec.strides[layer]:
+            per_cell += 1 + (1 if spec.interpolated_scale_aspect_ratio > 0 else 0)
+            same += 1
+        cells = int(math.ceil(spec.input_size / spec.strides[layer]))
+        ys, xs = np.meshgrid(np.arange(cells), np.arange(cells), indexing="ij")
+        grid = np.stack(((xs + 0.5) / cells, (ys + 0.5) / cells), axis=-1).reshape(-1, 2)
+        centres.append(np.repeat(grid, per_cell, axis=0))
+        layer = same
+    return np.concatenate(centres).astype(np.float32)
 
 
 def model_input(patch: np.ndarray, low: float, high: float) -> np.ndarray:

@@ -69,8 +69,9 @@ class BodyOptions:
     # pixels are also searched for people in squares as tall as the image, side by
     # side (1280x720: two), which the person detector sees at twice the whole image's
     # scale (d435_pointing on 1280x720 at 5.5 m: the man found, the raised fist within
-    # 6 frames 71 -> 100 %). Off by default, as is `hand_check`: together they failed
-    # the held-out guard of `make test` by one box (README, "Benchmark").
+    # 6 frames 71 -> 100 %). Off by default, as is `hand_check`: with them (and the
+    # palm check) the tuning photos' false hands fall from 0.33 to 0.13 a frame, but
+    # the held-out guard of `make test` failed by one box (README, "Benchmark").
     person_tiles_from: int = 0
     # Each landmark hand is looked at by the hand landmark model (`hand_check`) on
     # mediapipe Holistic's crop from the pose; one it sees no hand in (presence under
@@ -83,7 +84,7 @@ class BodyOptions:
     # gloves, inside jackets, beside hands, are the most false hands (README).
     hand_check: bool = False
     hand_landmark_model: str = "hand_landmark_lite"
-    hand_presence: float = 0.5
+    hand_presence: float = 0.25        # as the palm check's (README)
     arm_out_angle: float = 30.0
     arm_straight: float = 0.8
     arm_toward_camera: float = 5.0

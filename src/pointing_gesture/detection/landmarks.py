@@ -16,8 +16,7 @@ from typing import Dict, List, Optional, Tuple
 import cv2
 import numpy as np
 
-from .base import ModelError, Region, model_input, nms, onnx_session
-from .mediapipe import SsdSpec, ssd_anchor_centres
+from .base import ModelError, Region, SsdSpec, model_input, nms, onnx_session, ssd_anchor_centres
 
 # BlazePose's 33 landmarks, by name (mediapipe's PoseLandmark order).
 POSE_LANDMARKS = (

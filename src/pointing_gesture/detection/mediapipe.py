@@ -13,24 +13,14 @@ import json
 import math
 import os
 from dataclasses import dataclass
-from typing import List, Sequence, Tuple
+from typing import Dict, List, Sequence, Tuple
 
 import numpy as np
 
 from ..boxes import FACE, HAND, Box, Detection
-from .base import Detector, ModelError, Region, check_image, model_input, nms, onnx_session
-
-
-@dataclass(frozen=True)
-class SsdSpec:
-    """mediapipe's SsdAnchorsCalculator and TensorsToDetectionsCalculator options."""
-
-    input_size: int
-    strides: Tuple[int, ...]
-    min_scale: float = 0.1484375
-    max_scale: float = 0.75
-    interpolated_scale_aspect_ratio: float = 1.0
-    num_coords: int = 16
+from .base import (Detector, ModelError, Region, SsdSpec, check_image, model_input, nms,
+                   onnx_session, ssd_anchor_centres)
+from .landmarks import HandLandmarker, RotatedSquare, unit
 
 
 FACE_FULL_RANGE = SsdSpec(192, (4,), interpolated_scale_aspect_ratio=0.0, num_coords=16)
@@ -38,45 +28,30 @@ FACE_SHORT_RANGE = SsdSpec(128, (8, 16, 16, 16), num_coords=16)
 PALM = SsdSpec(192, (8, 16, 16, 16), num_coords=18)
 
 
-def ssd_anchor_centres(spec: SsdSpec) -> np.ndarray:
-    """Anchor centres (N, 2), normalised, in the models' order. All these models use
-    fixed-size anchors, so only the centres matter."""
-    centres = []
-    layer = 0
-    while layer < len(spec.strides):
-        same = layer
-        per_cell = 0
-        while same < len(spec.strides) and spec.strides[same] == spec.strides[layer]:
-            per_cell += 1 + (1 if spec.interpolated_scale_aspect_ratio > 0 else 0)
-            same += 1
-        cells = int(math.ceil(spec.input_size / spec.strides[layer]))
-        ys, xs = np.meshgrid(np.arange(cells), np.arange(cells), indexing="ij")
-        grid = np.stack(((xs + 0.5) / cells, (ys + 0.5) / cells), axis=-1).reshape(-1, 2)
-        centres.append(np.repeat(grid, per_cell, axis=0))
-        layer = same
-    return np.concatenate(centres).astype(np.float32)
-
-
 def decode(raw_boxes: np.ndarray, raw_scores: np.ndarray, anchors: np.ndarray,
-           spec: SsdSpec, threshold: float) -> Tuple[np.ndarray, np.ndarray]:
-    """Boxes (cx, cy, w, h, normalised to the model input) and sigmoid scores of the
-    anchors scoring at least `threshold`."""
+           spec: SsdSpec, threshold: float, keypoints: int = 0
+           ) -> Tuple[np.ndarray, np.ndarray]:
+    """Boxes (cx, cy, w, h, normalised to the model input), followed by the first
+    `keypoints` keypoints (x, y each), and sigmoid scores of the anchors scoring at
+    least `threshold`."""
     logits = np.clip(raw_scores.reshape(-1), -100.0, 100.0)  # mediapipe's score clipping
     scores = 0.5 * (1.0 + np.tanh(0.5 * logits))              # the sigmoid, overflow-free
     keep = scores >= threshold
     raw = raw_boxes.reshape(-1, spec.num_coords)[keep]
-    boxes = np.empty((raw.shape[0], 4), dtype=np.float32)
-    boxes[:, :2] = raw[:, :2] / spec.input_size + anchors[keep]
-    boxes[:, 2:] = raw[:, 2:4] / spec.input_size
-    return boxes, scores[keep]
+    boxes = raw[:, :4 + 2 * keypoints] / spec.input_size
+    boxes[:, :2] += anchors[keep]
+    boxes[:, 4::2] += anchors[keep][:, :1]
+    boxes[:, 5::2] += anchors[keep][:, 1:]
+    return boxes.astype(np.float32), scores[keep]
 
 
 class SsdModel:
     """One ONNX SSD model (input [1, 3, S, S]) with its decoding."""
 
     def __init__(self, path: str, spec: SsdSpec, value_range: Tuple[float, float],
-                 threads: int = 2):
+                 threads: int = 2, keypoints: int = 0):
         self.session = onnx_session(path, threads)
+        self.keypoints = keypoints
         shape = self.session.get_inputs()[0].shape
         if list(shape[1:]) != [3, spec.input_size, spec.input_size]:
             raise ModelError("%s takes input %s, expected [1, 3, %d, %d]"
@@ -88,14 +63,33 @@ class SsdModel:
 
     def run(self, image: np.ndarray, region: Region, threshold: float
             ) -> Tuple[np.ndarray, np.ndarray]:
-        """Boxes (image pixels) and scores found in one region of a BGR image."""
+        """Boxes (image pixels; each followed by its `keypoints` keypoints) and scores
+        found in one region of a BGR image."""
         x = model_input(region.sample(image, self.spec.input_size), self.low, self.high)
         raw_boxes, raw_scores = self.session.run(None, {self.input_name: x})
-        boxes, scores = decode(raw_boxes, raw_scores, self.anchors, self.spec, threshold)
-        return region.to_image(boxes), scores
+        boxes, scores = decode(raw_boxes, raw_scores, self.anchors, self.spec, threshold,
+                               self.keypoints)
+        out = np.empty_like(boxes)
+        out[:, :4] = region.to_image(boxes[:, :4])
+        out[:, 4::2] = region.cx - region.side / 2.0 + boxes[:, 4::2] * region.side
+        out[:, 5::2] = region.cy - region.side / 2.0 + boxes[:, 5::2] * region.side
+        return out, scores
 
 
 PENDING_LOOKS = 4   # frames in a row a not-yet-confirmed hand's crop may take
+PALM_KEYPOINTS = 3  # palm keypoints kept: wrist, index and middle finger knuckles
+
+
+def palm_crop(palm: np.ndarray) -> RotatedSquare:
+    """The hand landmark model's crop for a palm detection (cx, cy, w, h, then its
+    keypoints; image pixels), as mediapipe Hands makes it: turned so that the wrist's
+    keypoint lies below the middle finger's, shifted half the box's height toward the
+    fingers, and 2.6 times its longer side."""
+    cx, cy, w, h = (float(v) for v in palm[:4])
+    up, _ = unit(np.asarray(palm[8:10], dtype=float) - np.asarray(palm[4:6], dtype=float))
+    centre = np.array([cx, cy]) + 0.5 * h * up
+    return RotatedSquare(float(centre[0]), float(centre[1]), 2.6 * max(w, h),
+                         float(up[0]), float(up[1]))
 
 
 @dataclass(frozen=True)
@@ -139,10 +133,23 @@ class MediapipeOptions:
     # person (its hands stand in for the palm model's on the frames between), so
     # the palm model still runs every frame for anyone the body stage does not see.
     body_interleave: bool = True
+    # Before a hand track is born on a palm box, the hand landmark model looks at that
+    # box on mediapipe Hands' crop from the palm (turned by its wrist and middle-finger
+    # keypoints); if it sees no hand there (presence under `palm_presence`), the track
+    # waits, unborn, and is looked at again at its next palm box: knees, pouches and
+    # poles, most false hands left once the body stage's wrists are checked. A look a
+    # birth, so a tracked hand costs nothing (15 looks in 480 frames of d435_pointing's
+    # varied stream, 5 ms each). 0.25 rather than mediapipe's 0.5: on the tuning photos
+    # hands 51 against 49 %, false hands 0.15 against 0.13 a frame (README).
+    palm_check: bool = True
+    palm_check_model: str = "hand_landmark_lite"
+    palm_presence: float = 0.25
 
     def __post_init__(self):
         if self.face_looks < 1 or self.hand_looks < 1 or self.max_people < 1:
             raise ValueError("face_looks, hand_looks and max_people must be at least 1")
+        if not 0.0 <= self.palm_presence <= 1.0:
+            raise ValueError("palm_presence must be in [0, 1]")
         if self.tiles < -1 or self.max_tile < 64 or not 0.0 <= self.tile_overlap < 1.0:
             raise ValueError("tiles must be -1 (auto), 0 or more, max_tile at least 64 and "
                              "tile_overlap in [0, 1)")
@@ -178,14 +185,21 @@ class MediapipeDetector(Detector):
                 raise ModelError("unknown model %r (have %s)" % (name, sorted(manifest)))
             models.append(SsdModel(os.path.join(options.models_dir, name + ".onnx"),
                                    specs[name], tuple(manifest[name]["input_range"]),
-                                   threads))
+                                   threads, PALM_KEYPOINTS if name == options.palm_model
+                                   else 0))
         self.face, self.palm = models
+        self.palm_checker = (HandLandmarker(os.path.join(
+            options.models_dir, options.palm_check_model + ".onnx"), options.face_threads)
+            if options.palm_check else None)
         self.frame = 0
         self.pending_streak = 0   # frames in a row spent confirming a new hand
+        self.image = None         # the last frame, and its palm boxes (hand box: the
+        self.palms: Dict[Box, np.ndarray] = {}   # palm's box and keypoints): is_hand
 
     def reset(self) -> None:
         self.frame = 0  # the round-robin of crops and scans starts again
         self.pending_streak = 0
+        self.image, self.palms = None, {}
 
     # --- where to look ----------------------------------------------------------------
     def scan_regions(self, width: int, height: int) -> List[Region]:
@@ -298,16 +312,29 @@ class MediapipeDetector(Detector):
         unseen = [f for f in faces if self.person_regions(f.box)[0] not in face_regions]
         face_boxes = np.concatenate([face_boxes, np.array(
             [[f.box.cx, f.box.cy, f.box.width, f.box.height] for f in unseen]).reshape(-1, 4)])
+        self.image, self.palms = image, {}
         for label, scale in ((FACE, 1.0), (HAND, o.hand_scale)):
             if label not in kept:
                 continue
-            for (cx, cy, w, h), score in zip(*kept[label]):
+            for row, score in zip(*kept[label]):
+                cx, cy, w, h = row[:4]
                 if label == HAND and _inside_any(cx, cy, face_boxes):
                     continue  # the palm model's favourite mistake: a face
                 size = max(w, h) * scale  # square, as the models' boxes are
-                out.append(Detection(label, Box(float(cx), float(cy), float(size),
-                                                float(size)), float(score)))
+                box = Box(float(cx), float(cy), float(size), float(size))
+                out.append(Detection(label, box, float(score)))
+                if label == HAND:
+                    self.palms[box] = row
         return out
+
+    def is_hand(self, detection: Detection) -> bool:
+        """With `palm_check`, a palm box of the last frame must have the hand landmark
+        model see a hand in it; every other detection is taken as it is."""
+        palm = self.palms.get(detection.box) if detection.label == HAND else None
+        if self.palm_checker is None or palm is None:
+            return True
+        return (self.palm_checker.landmarks(self.image, palm_crop(palm)).presence
+                >= self.options.palm_presence)
 
 
 def _inside_any(x: float, y: float, boxes: np.ndarray) -> bool:

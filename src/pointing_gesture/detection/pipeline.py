@@ -63,8 +63,9 @@ class DetectionPipeline:
                 found = with_body_faces(found, bodies, self.body_options, *size,
                                         [h.box for h in self.hints if h.label == FACE])
         if self.tracker is None:
-            return found
-        tracks = self.tracker.update(found, stamp)
+            return [d for d in found if self.detector.is_hand(d)]
+        # The detector's second look at a hand only where a track is to be born.
+        tracks = self.tracker.update(found, stamp, vet=self.detector.is_hand)
         # Look closer where anything is tracked, born or not, so newcomers are born fast.
         self.hints = self.tracker.live()
         return tracks
