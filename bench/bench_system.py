@@ -73,6 +73,8 @@ def main() -> int:
                         help="the detector's body stage (default: on, as the node's default)")
     parser.add_argument("--hand-check", action="store_true",
                         help="the body stage's hand_check and person_tiles_from 1000 on")
+    parser.add_argument("--palm-check", default="true", choices=("true", "false"),
+                        help="the detector's palm check (default: on, as the node's default)")
     args = parser.parse_args()
     folder = os.path.abspath(os.path.join(args.testdata, "d435_pointing"))
     if not os.path.isdir(folder):
@@ -87,7 +89,8 @@ def main() -> int:
                                                                          "system.launch"),
                                "folder:=" + folder, "body:=" + args.body,
                                "hand_check:=%s" % str(args.hand_check).lower(),
-                               "person_tiles_from:=%d" % (1000 if args.hand_check else 0)],
+                               "person_tiles_from:=%d" % (1000 if args.hand_check else 0),
+                               "palm_check:=" + args.palm_check],
                               stdout=log, stderr=subprocess.STDOUT)
     try:
         import rosgraph
@@ -132,10 +135,11 @@ def main() -> int:
     processing_median = column(det, "processing ms median")
     dropped = column(det, "frames dropped per second")
     print("whole chain on %d CPU(s): roscore, 30 Hz real frames (varied), detector (body "
-          "stage %s%s), pointing and behaviour nodes, defaults; %.0f s after %.0f s warm-up\n"
+          "stage %s%s, palm check %s), pointing and behaviour nodes, defaults; %.0f s after "
+          "%.0f s warm-up\n"
           % (os.cpu_count(), "on" if args.body == "true" else "off",
              ", hand_check and person tiles on" if args.hand_check else "",
-             args.seconds, args.warmup))
+             "on" if args.palm_check == "true" else "off", args.seconds, args.warmup))
     print("| measure | median | p95 | target | met |")
     print("|---|---:|---:|---:|:---:|")
 

@@ -8,6 +8,7 @@
        tiles"): set after pointing.launch has loaded config/detector.yaml. -->
   <arg name="hand_check" default="false"/>
   <arg name="person_tiles_from" default="0"/>
+  <arg name="palm_check" default="true"/>
   <node pkg="pointing_gesture" type="frame_player_node" name="frame_player" ns="camera">
     <param name="folder" value="$(arg folder)"/>
     <param name="wait_for" value="2"/>
@@ -20,6 +21,7 @@
   </include>
   <param name="detector_node/hand_check" value="$(arg hand_check)"/>
   <param name="detector_node/person_tiles_from" value="$(arg person_tiles_from)"/>
+  <param name="detector_node/palm_check" value="$(arg palm_check)"/>
   <node pkg="pointing_gesture" type="behaviour_node" name="behaviour_node">
     <rosparam command="load" file="$(find pointing_gesture)/config/behaviour.yaml"/>
     <param name="server_timeout" value="0.5"/>

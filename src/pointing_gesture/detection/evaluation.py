@@ -76,7 +76,7 @@ def play_sequence(detector: Detector, images: Iterable[np.ndarray],
     detector.reset()
     if body is not None:
         body.reset()
-    options = body.options if body is not None else BodyOptions()
+    options = body.options if body is not None else BodyOptions(body=False)
     pipeline = DetectionPipeline(detector, TrackerBank(), options)
     every = max(1, int(round(30.0 / options.body_rate)))
     bodies: list = []

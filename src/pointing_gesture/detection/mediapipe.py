@@ -133,14 +133,15 @@ class MediapipeOptions:
     # person (its hands stand in for the palm model's on the frames between), so
     # the palm model still runs every frame for anyone the body stage does not see.
     body_interleave: bool = True
-    # Before a hand track is born on a palm box, the hand landmark model looks at that
-    # box on mediapipe Hands' crop from the palm (turned by its wrist and middle-finger
-    # keypoints); if it sees no hand there (presence under `palm_presence`), the track
-    # waits, unborn, and is looked at again at its next palm box: knees, pouches and
-    # poles, most false hands left once the body stage's wrists are checked. A look a
-    # birth, so a tracked hand costs nothing (15 looks in 480 frames of d435_pointing's
-    # varied stream, 5 ms each). 0.25 rather than mediapipe's 0.5: on the tuning photos
-    # hands 51 against 49 %, false hands 0.15 against 0.13 a frame (README).
+    # Before a hand track is born on a palm box (with the body stage on), the hand
+    # landmark model looks at that box on mediapipe Hands' crop from the palm
+    # (turned by its wrist and middle-finger keypoints); if it sees no hand there
+    # (presence under `palm_presence`), the track waits, unborn, and is looked at again
+    # at its next palm box: knees, pouches and poles, most false hands left once the
+    # body stage's wrists are checked. A look a birth, so a tracked hand costs nothing
+    # (15 looks in 480 frames of d435_pointing's varied stream, 5 ms each). 0.25 rather
+    # than mediapipe's 0.5: on the tuning photos hands 51 against 49 %, false hands 0.15
+    # against 0.13 a frame (README).
     palm_check: bool = True
     palm_check_model: str = "hand_landmark_lite"
     palm_presence: float = 0.25

@@ -62,10 +62,15 @@ class DetectionPipeline:
             if self.body_options.body_faces:
                 found = with_body_faces(found, bodies, self.body_options, *size,
                                         [h.box for h in self.hints if h.label == FACE])
+        # The detector's second look at a hand (the palm check), only where a track is
+        # to be born, and only with the body stage: without it, the palm model is the
+        # only source of a pointing fist seen end on, which the hand model rarely knows
+        # (d435_pointing without the body stage: the raised fist within 6 frames at
+        # 3.2 m 71 -> 29 % with the check).
+        vet = self.detector.is_hand if self.body_options.body else None
         if self.tracker is None:
-            return [d for d in found if self.detector.is_hand(d)]
-        # The detector's second look at a hand only where a track is to be born.
-        tracks = self.tracker.update(found, stamp, vet=self.detector.is_hand)
+            return [d for d in found if vet is None or vet(d)]
+        tracks = self.tracker.update(found, stamp, vet=vet)
         # Look closer where anything is tracked, born or not, so newcomers are born fast.
         self.hints = self.tracker.live()
         return tracks
