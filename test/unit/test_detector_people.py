@@ -77,8 +77,8 @@ def test_the_resting_frame_before_a_pointing_frame_is_the_last_one_before_it():
 @pytest.mark.skipif(not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),
                     reason="no converted models: run `make models`")
 def test_faces_hands_and_false_hands_on_other_people():
-    """Measured: faces 38/40, hands 37/48 (77 %), false hands 0.13 a frame; the palm
-    model alone finds 22/48 hands."""
+    """Measured: faces 38/40, hands 37/48 (77 %), false hands 0.08 a frame (0.13
+    before the palm check); the palm model alone finds 22/48 hands."""
     detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS))
     body = BodyTracker(BodyOptions(), MODELS)
     people = {k: v for k, v in load_people(PEOPLE, "held-out").items() if k in FIRST}

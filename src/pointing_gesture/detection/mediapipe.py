@@ -140,8 +140,8 @@ class MediapipeOptions:
     # at its next palm box: knees, pouches and poles, most false hands left once the
     # body stage's wrists are checked. A look a birth, so a tracked hand costs nothing
     # (15 looks in 480 frames of d435_pointing's varied stream, 5 ms each). 0.25 rather
-    # than mediapipe's 0.5: on the tuning photos hands 51 against 49 %, false hands 0.15
-    # against 0.13 a frame (README).
+    # than mediapipe's 0.5: on the tuning photos hands 50 against 48 %, false hands 0.33
+    # against 0.31 a frame (README).
     palm_check: bool = True
     palm_check_model: str = "hand_landmark_lite"
     palm_presence: float = 0.25
