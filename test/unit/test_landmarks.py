@@ -454,6 +454,46 @@ def test_pipeline_knows_the_hands_only_when_every_tracked_face_has_both_wrists()
     assert not pipeline.wrists_seen([seen])
 
 
+def test_pipeline_asks_the_palm_check_only_with_the_body_stage_and_off_the_wrists():
+    """A palm box the detector's second look rejects is not born, unless it lies on a
+    landmark hand (it stands for that hand, which the palm box kept out); without the
+    body stage nothing is asked."""
+    from pointing_gesture.detection.base import Detector
+    from pointing_gesture.detection.pipeline import DetectionPipeline
+    from pointing_gesture.tracking import TrackerBank
+
+    class Palms(Detector):
+        def __init__(self, boxes):
+            self.boxes, self.asked = boxes, 0
+
+        def detect(self, image, hints=(), hands_known=False):
+            return [Detection(HAND, b, 0.9) for b in self.boxes]
+
+        def is_hand(self, detection):
+            self.asked += 1
+            return False
+
+    image = np.zeros((480, 640, 3), np.uint8)
+    body = body_at({"right_wrist": (50, 100), "right_index": (56, 100),
+                    "right_pinky": (56, 106), "nose": (100, 20)})
+    body.visibility[LANDMARK["left_wrist"]] = 0.0    # one hand in view
+    on_wrist, off_body = Box(53, 102, 30, 30), Box(500, 400, 30, 30)
+
+    def born(options, bodies):
+        palms = Palms([on_wrist, off_body])
+        pipeline = DetectionPipeline(palms, TrackerBank(), options)
+        for i in range(5):
+            out = pipeline.process(image, i / 30.0, bodies)
+        return sorted(round(d.box.cx) for d in out if d.label == HAND), palms.asked
+
+    hands, asked = born(BodyOptions(), [body])
+    assert hands == [53] and asked == 3          # the off-body box asked at each frame
+    hands, asked = born(BodyOptions(), [])       # the stage on, nobody seen: asked
+    assert hands == [] and asked == 6
+    hands, asked = born(BodyOptions(body=False), [])
+    assert hands == [53, 500] and asked == 0
+
+
 FACE_AT = {"nose": (100, 60), "left_eye": (106, 54), "right_eye": (94, 54),
            "mouth_left": (104, 68), "mouth_right": (96, 68)}
 

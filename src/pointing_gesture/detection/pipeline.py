@@ -8,7 +8,7 @@ import numpy as np
 from ..boxes import FACE, HAND, Detection
 from ..tracking import TrackerBank, TrackerOptions
 from .base import Detector, ModelError
-from .body import BodyOptions, on_crop, with_body_faces, with_body_hands
+from .body import BodyOptions, covers, hands_of, on_crop, with_body_faces, with_body_hands
 from .landmarks import BodyLandmarks
 from .mediapipe import MediapipeDetector, MediapipeOptions
 from .yolo import YoloDetector, YoloOptions
@@ -67,7 +67,16 @@ class DetectionPipeline:
         # only source of a pointing fist seen end on, which the hand model rarely knows
         # (d435_pointing without the body stage: the raised fist within 6 frames at
         # 3.2 m 71 -> 29 % with the check).
-        vet = self.detector.is_hand if self.body_options.body else None
+        vet = None
+        if self.body_options.body:
+            # A palm box on a landmark hand (a wrist agrees) is not asked: it stands for
+            # that hand, which with_body_hands left out because the palm box covers it.
+            wrists = [h.box for h in hands_of(bodies, self.body_options)]
+
+            def vet(d: Detection) -> bool:
+                return (d.label != HAND or any(covers(d.box, w) or covers(w, d.box)
+                                               for w in wrists)
+                        or self.detector.is_hand(d))
         if self.tracker is None:
             return [d for d in found if vet is None or vet(d)]
         tracks = self.tracker.update(found, stamp, vet=vet)
