@@ -26,8 +26,8 @@ min_reach: 0.28             # metres of horizontal face-to-hand offset for is_po
 max_depression_deg: 60.0    # a ray steeper than this below the horizontal is a resting arm
 min_background_behind: 0.3  # of the depth around a pointing hand, this much must lie 0.25 m+ behind it
 # With the detector's body landmarks (shoulders), is_pointing is read from the torso instead:
-min_torso_reach: 0.3        # metres of horizontal shoulders'-centre-to-hand offset
-torso_background_behind: 0.4  # and this much background around the hand
+min_torso_reach: 0.32       # metres of horizontal shoulders'-centre-to-hand offset
+torso_background_behind: 0.0  # and this much background around the hand (0: not asked)
 body_max_age: 0.3           # seconds: body landmarks this far from a frame's stamp are used for it
 arms_out_reach: 0.4         # metres: both hands this far out to opposite sides is no pointing
 face_on_hand_distance: 0.2  # metres: a "face" this near a hand, and

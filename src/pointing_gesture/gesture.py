@@ -138,9 +138,11 @@ class PointingOptions:
     # horizontally from the shoulders' centre and has at least this much background
     # around it; extension, reach and depression from the face are then not used.
     # Tuned on half A of d435_pointing's episodes, reported on half B
-    # (bench/bench_is_pointing.py, README "Pointing or resting").
-    min_torso_reach: float = 0.3         # metres
-    torso_background_behind: float = 0.4
+    # (bench/bench_is_pointing.py, README "What tuned what"); tuned again on A with the
+    # detector of 2026-12-15 (0.30 / 0.40 had fallen to 4 of A's 8 pointing frames): the
+    # background check no longer tells them apart there.
+    min_torso_reach: float = 0.32        # metres
+    torso_background_behind: float = 0.0
     # Both hands this far out horizontally, to opposite sides: arms out, not pointing.
     # Tuned on d435_pointing's detector boxes (all frames: no held-out set): the
     # lower of two outstretched arms is 0.46-0.50 m out, a hand resting on a knee
