@@ -93,9 +93,9 @@ def test_detected_boxes_give_the_labelled_gestures(detector, body):
     body stage (0.5 s stream), then the pointing core with the body's shoulders.
     Measured: the side agrees on all 14 pointing frames, all 14 are is_pointing (10
     without the body stage), and 1 of the 18 rest and chest frames is called pointing
-    (00022: the hand on the knee has the floor behind it, 0.40 of its surround, and is
-    0.30 m out from the shoulders; the thresholds were tuned on the other half of the
-    episodes, which 00022 is not in)."""
+    (00020, a hand on the knee; 00022 before the torso thresholds were tuned again,
+    2026-12-15; they were tuned on the other half of the episodes, which neither is
+    in)."""
     import json
 
     import cv2
