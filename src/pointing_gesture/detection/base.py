@@ -74,11 +74,13 @@ class Region:
                               borderMode=cv2.BORDER_CONSTANT, borderValue=(fill, fill, fill))
 
     def to_image(self, boxes: np.ndarray) -> np.ndarray:
-        """Boxes (N, 4: cx, cy, w, h) normalised to the region, in image pixels."""
+        """Boxes (N, 4: cx, cy, w, h, then any keypoints as x, y pairs) normalised to
+        the region, in image pixels."""
         out = np.empty_like(boxes)
-        out[:, 0] = self.cx - self.side / 2.0 + boxes[:, 0] * self.side
-        out[:, 1] = self.cy - self.side / 2.0 + boxes[:, 1] * self.side
-        out[:, 2:] = boxes[:, 2:] * self.side
+        left, top = self.cx - self.side / 2.0, self.cy - self.side / 2.0
+        out[:, 0::2] = left + boxes[:, 0::2] * self.side
+        out[:, 1::2] = top + boxes[:, 1::2] * self.side
+        out[:, 2:4] = boxes[:, 2:4] * self.side
         return out
 
 

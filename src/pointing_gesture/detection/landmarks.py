@@ -159,13 +159,8 @@ def decode_poses(raw: np.ndarray, logits: np.ndarray, anchors: np.ndarray, regio
     values[:, 4::2] += anchors[:, :1]
     values[:, 5::2] += anchors[:, 1:]
     kept, kept_scores = nms(values, scores, nms_iou, weighted=True)
-    left, top = region.cx - region.side / 2.0, region.cy - region.side / 2.0
-    people = []
-    for v, s in zip(kept, kept_scores):
-        box = region.to_image(v[None, :4])[0]
-        keypoints = v[4:].reshape(POSE_KEYPOINTS, 2) * region.side + (left, top)
-        people.append((float(s), box, keypoints))
-    return people
+    return [(float(s), v[:4], v[4:].reshape(POSE_KEYPOINTS, 2))
+            for v, s in zip(region.to_image(kept), kept_scores)]
 
 
 class PoseDetector:

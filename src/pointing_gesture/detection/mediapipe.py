@@ -69,11 +69,7 @@ class SsdModel:
         raw_boxes, raw_scores = self.session.run(None, {self.input_name: x})
         boxes, scores = decode(raw_boxes, raw_scores, self.anchors, self.spec, threshold,
                                self.keypoints)
-        out = np.empty_like(boxes)
-        out[:, :4] = region.to_image(boxes[:, :4])
-        out[:, 4::2] = region.cx - region.side / 2.0 + boxes[:, 4::2] * region.side
-        out[:, 5::2] = region.cy - region.side / 2.0 + boxes[:, 5::2] * region.side
-        return out, scores
+        return region.to_image(boxes), scores
 
 
 PENDING_LOOKS = 4   # frames in a row a not-yet-confirmed hand's crop may take

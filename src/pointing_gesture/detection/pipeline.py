@@ -71,12 +71,12 @@ class DetectionPipeline:
         if self.body_options.body:
             # A palm box on a landmark hand (a wrist agrees) is not asked: it stands for
             # that hand, which with_body_hands left out because the palm box covers it.
-            wrists = [h.box for h in hands_of(bodies, self.body_options)]
-
+            # Asked only at births, so the landmark hands are found only then.
             def vet(d: Detection) -> bool:
-                return (d.label != HAND or any(covers(d.box, w) or covers(w, d.box)
-                                               for w in wrists)
-                        or self.detector.is_hand(d))
+                return (d.label != HAND or any(
+                    covers(d.box, h.box) or covers(h.box, d.box)
+                    for h in hands_of(bodies, self.body_options))
+                    or self.detector.is_hand(d))
         if self.tracker is None:
             return [d for d in found if vet is None or vet(d)]
         tracks = self.tracker.update(found, stamp, vet=vet)
