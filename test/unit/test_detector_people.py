@@ -90,3 +90,27 @@ def test_faces_hands_and_false_hands_on_other_people():
     assert row["face_recall"] >= 0.95, row
     assert row["hand_recall"] >= 0.75, row
     assert row["false_hands_per_frame"] <= 0.15, row
+
+
+@pytest.mark.skipif(not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),
+                    reason="no converted models: run `make models`")
+def test_every_held_out_photo_on_every_canvas_and_distance():
+    """The README's held-out table, all nine photos, three canvases, 1.5-5.5 m,
+    mirrored and not (270 streams): the guard for a choice, as the first three's
+    24 frames cannot tell one box from a change. Set before the next choice from the
+    defaults of 9130038: faces 339/360 (94 %), hands 341/446 (76 %), 313 within 6
+    frames (70 %), false hands 65 and false faces 11 in 270 frames (0.24, 0.04)."""
+    detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS))
+    body = BodyTracker(BodyOptions(), MODELS)
+    people = load_people(PEOPLE, "held-out")
+    total = PeopleRecall()
+    for canvas in ("1280x720", "640x480", "640x360"):
+        for distance in (1.5, 2.5, 3.5, 4.5, 5.5):
+            total.add(evaluate_people(detector, body, people, canvas, distance))
+    row = total.row()
+    assert row["frames"] == 270, row
+    assert row["face_recall"] >= 0.93, row
+    assert row["hand_recall"] >= 0.75, row
+    assert row["hand_within_6"] >= 0.69, row
+    assert row["false_hands_per_frame"] <= 0.25, row
+    assert row["false_faces_per_frame"] <= 0.05, row
