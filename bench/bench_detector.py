@@ -103,7 +103,7 @@ def main() -> int:
         print("no test frames under %s" % args.testdata)
         return 1
     body = BodyTracker(body_options, args.models)
-    pipeline = DetectionPipeline(detector, TrackerBank(), body_options)
+    pipeline = DetectionPipeline(detector, TrackerBank(), body_options, body.hand_check)
     warm = 30  # both pipelines: the first second finds the person, not timed
     ours, body_ms, both = [], [], []
     every = int(round(30.0 / body_options.body_rate))

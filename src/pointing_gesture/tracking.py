@@ -2,10 +2,10 @@
 
 Each track holds a constant-velocity filter (filterpy) on box centre and size.
 Detections are matched to the predicted boxes of tracks of the same label by IoU with
-the Hungarian algorithm (scipy); a track is born after `min_hits` matches (unless
-`vet`, asked then, says its detection is not what it seems: then it waits, unborn,
-and is asked again at its next match), keeps its id for life, is predicted through
-up to `max_misses` missed frames, then dies.
+the Hungarian algorithm (scipy); a track is born after `min_hits` matches
+(`hand_min_hits` for hands), unless `vet`, asked then, says its detection is not what
+it seems: then it waits, unborn, and is asked again at its next match. It keeps its id
+for life, is predicted through up to `max_misses` missed frames, then dies.
 """
 from __future__ import annotations
 
@@ -17,13 +17,16 @@ import numpy as np
 from filterpy.kalman import KalmanFilter
 from scipy.optimize import linear_sum_assignment
 
-from .boxes import Box, Detection
+from .boxes import HAND, Box, Detection
 
 
 @dataclass(frozen=True)
 class TrackerOptions:
     iou_threshold: float = 0.2     # least IoU of a detection with a predicted box to match
     min_hits: int = 3              # matches before a track is reported (a birth)
+    # The same for hand tracks; 0: min_hits. A hand is checked at birth (the palm and
+    # hand checks), so it may need fewer matches than a face.
+    hand_min_hits: int = 0
     max_misses: int = 5            # frames a track is predicted without a match (then dies)
     position_noise: float = 0.05   # process noise, fraction of box size per second
     size_noise: float = 0.05
@@ -31,8 +34,13 @@ class TrackerOptions:
     miss_score_decay: float = 0.8    # score factor per missed frame of a predicted box
 
     def __post_init__(self):
-        if not 0.0 <= self.iou_threshold < 1.0 or self.min_hits < 1 or self.max_misses < 0:
-            raise ValueError("need 0 <= iou_threshold < 1, min_hits >= 1, max_misses >= 0")
+        if not 0.0 <= self.iou_threshold < 1.0 or self.min_hits < 1 or self.max_misses < 0 \
+                or self.hand_min_hits < 0:
+            raise ValueError("need 0 <= iou_threshold < 1, min_hits >= 1, max_misses >= 0, "
+                             "hand_min_hits >= 0")
+
+    def hits_to_birth(self, label: int) -> int:
+        return self.hand_min_hits if label == HAND and self.hand_min_hits else self.min_hits
 
 
 def iou_matrix(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -142,7 +150,8 @@ class TrackerBank:
         out = []
         for track in self.tracks:
             # Matched this frame (misses 0): `vet` judges this frame's detection.
-            if (track.id == 0 and track.hits >= self.options.min_hits and track.misses == 0
+            if (track.id == 0 and track.misses == 0
+                    and track.hits >= self.options.hits_to_birth(track.label)
                     and (vet is None or vet(track.last))):
                 track.id = next(self._ids)  # born
             if track.id:

@@ -13,7 +13,7 @@ cv2 = pytest.importorskip("cv2")
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.base import Region  # noqa: E402
 from pointing_gesture.detection.body import (  # noqa: E402
-    BodyOptions, arm_points, faces_of, hand_seen, hands_of, merge_crops, on_crop,
+    BodyOptions, HandCheck, arm_points, faces_of, hands_of, hands_under, merge_crops, on_crop,
     person_regions, search_region, upright, with_body_faces, with_body_hands)
 from pointing_gesture.detection.landmarks import (  # noqa: E402
     AUX_CENTRE, AUX_SCALE, LANDMARK, POSE_DETECTOR, BodyLandmarks, PoseLandmarker,
@@ -152,19 +152,52 @@ def test_an_arm_points_when_stretched_out_and_straight_or_toward_the_camera():
     assert not arm_points(end_on, "right", BodyOptions(arm_toward_camera=7.0))
 
 
-def test_a_landmark_hand_the_hand_model_does_not_see_goes_unless_its_arm_points():
-    options = BodyOptions()
-    body = body_at(dict(TORSO, right_elbow=(100, 150), right_wrist=(100, 200),
-                        right_index=(100, 210), right_pinky=(96, 210)))
-    assert len(hands_of([body], options)) == 2       # not looked at: both kept
-    body.hand_presence.update(left=0.9, right=0.1)
-    assert hand_seen(body, "left", options) and not hand_seen(body, "right", options)
-    hands = hands_of([body], options)
-    assert len(hands) == 1 and hands[0].box.cx > 120  # the left hand only
+class Presence:
+    """A hand landmark model that sees what it is told, at each crop it is asked."""
+
+    def __init__(self, presence):
+        self.presence, self.crops = presence, []
+
+    def landmarks(self, image, crop):
+        self.crops.append(crop)
+        return type("Hand", (), {"presence": self.presence})()
+
+
+def hand_check(presence, options=None):
+    check = HandCheck.__new__(HandCheck)     # no model file needed
+    check.options, check.model = options or BodyOptions(), Presence(presence)
+    return check
+
+
+def test_the_hand_check_sees_a_hand_the_model_sees_or_whose_arm_points():
+    image = np.zeros((480, 640, 3), np.uint8)
+    hanging = body_at(dict(TORSO, right_elbow=(100, 150), right_wrist=(100, 200),
+                           right_index=(100, 210), right_pinky=(96, 210)))
     pointing = body_at(dict(TORSO, right_elbow=(60, 110), right_wrist=(20, 120),
                             right_index=(12, 121), right_pinky=(12, 126)))
-    pointing.hand_presence.update(left=0.9, right=0.1)
-    assert len(hands_of([pointing], options)) == 2    # its arm points: kept
+    assert hand_check(0.9).sees(image, hanging, "right")
+    assert hand_check(0.25).sees(image, hanging, "right")     # hand_presence 0.25
+    assert not hand_check(0.1).sees(image, hanging, "right")
+    assert hand_check(0.1).sees(image, pointing, "right")     # its arm points
+    seen = hand_check(0.9)
+    seen.sees(image, hanging, "right")
+    assert seen.model.crops == [hanging.hand_crop("right")]   # Holistic's crop
+
+
+def test_a_box_is_over_the_landmark_hands_whose_centres_it_shares():
+    body = body_at(dict(TORSO, right_wrist=(50, 100), right_index=(56, 100),
+                        right_pinky=(56, 106)))
+    body.visibility[LANDMARK["left_wrist"]] = 0.0
+    options = BodyOptions()
+    assert hands_under(Box(53, 102, 30, 30), [body], options) == [(body, "right")]
+    assert hands_under(Box(53, 102, 4, 4), [body], options) == [(body, "right")]  # inside
+    assert hands_under(Box(150, 102, 30, 30), [body], options) == []   # the hidden wrist
+    assert hands_under(Box(53, 102, 30, 30), [], options) == []
+    both = body_at(dict(TORSO, right_wrist=(50, 100), right_index=(50, 100),
+                        right_pinky=(50, 100), left_wrist=(58, 104), left_index=(58, 104),
+                        left_pinky=(58, 104)))
+    assert [arm for _, arm in hands_under(Box(54, 102, 30, 30), [both], options)] == [
+        "left", "right"]                    # both wrists on one spot
 
 
 def test_the_hand_crop_reaches_from_the_wrist_past_the_fingers():
@@ -287,9 +320,9 @@ def test_a_body_read_jumbled_does_not_drop_the_pointing_fist():
 @real
 def test_blazepose_finds_every_hand_on_the_first_frame():
     """Shipped pose models on d435_pointing: a wrist/index landmark on every labelled
-    hand (measured: 64 of 64, pointing 14 of 14), from a cold start. The hand check
-    keeps every pointing hand (measured: 14 of 14; of all hands 54 of 64: resting
-    hands the hand landmark model does not see, on the knees, at the chest)."""
+    hand (measured: 63 of 64, pointing 14 of 14), from a cold start. The hand check
+    sees every pointing hand (measured: 14 of 14; of all hands 60 of 64:
+    resting hands the hand landmark model does not see, on the knees, at the chest)."""
     import yaml
 
     from pointing_gesture.detection.body import BodyTracker
@@ -297,31 +330,29 @@ def test_blazepose_finds_every_hand_on_the_first_frame():
     pytest.importorskip("onnxruntime")
     labels = json.load(open(os.path.join(TESTDATA, "d435_pointing", "labels.json")))["frames"]
     drawn = yaml.safe_load(open(BOXES))["d435_pointing"]["frames"]
-    counts = {}
-    for check in (False, True):
-        tracker = BodyTracker(BodyOptions(hand_check=check), MODELS)
-        found = total = pointing = pointing_found = 0
-        for name, boxes in sorted(drawn.items()):
-            image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color",
-                                            name + ".png"))
-            tracker.reset()
-            bodies = tracker.update(image, 0.0)
-            assert len(bodies) == 1, name
-            hands = hands_of(bodies, BodyOptions())
-            for arm, corners in boxes["hands"].items():
-                truth = Box.from_corners(*corners)
-                hit = any(abs(h.box.cx - truth.cx) <= 0.75 * truth.width
-                          and abs(h.box.cy - truth.cy) <= 0.75 * truth.height for h in hands)
-                total += 1
-                found += hit
-                if labels[name]["state"] == "pointing" and labels[name]["arm"] == arm:
-                    pointing += 1
-                    pointing_found += hit
-        counts[check] = (found, total, pointing_found, pointing)
-    found, total, pointing_found, pointing = counts[False]
-    assert found >= 0.97 * total and pointing_found == pointing == 14, counts
-    found, total, pointing_found, pointing = counts[True]
-    assert pointing_found == pointing == 14, counts
+    tracker = BodyTracker(BodyOptions(hand_check=True), MODELS)
+    counts = {"found": 0, "seen": 0, "total": 0, "pointing": 0, "pointing_found": 0,
+              "pointing_seen": 0}
+    for name, boxes in sorted(drawn.items()):
+        image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color", name + ".png"))
+        tracker.reset()
+        bodies = tracker.update(image, 0.0)
+        assert len(bodies) == 1, name
+        for arm, corners in boxes["hands"].items():
+            truth = Box.from_corners(*corners)
+            hand = next((h for h in hands_of(bodies, BodyOptions())
+                         if abs(h.box.cx - truth.cx) <= 0.75 * truth.width
+                         and abs(h.box.cy - truth.cy) <= 0.75 * truth.height), None)
+            seen = hand is not None and any(tracker.hand_check.sees(image, *arm) for arm
+                                            in hands_under(hand.box, bodies, BodyOptions()))
+            pointing = labels[name]["state"] == "pointing" and labels[name]["arm"] == arm
+            for key, value in (("total", True), ("found", hand is not None), ("seen", seen)):
+                counts[key] += value
+                if pointing:
+                    counts["pointing" + ("_" + key if key != "total" else "")] += value
+    assert counts["found"] >= 0.97 * counts["total"], counts
+    assert counts["pointing_found"] == counts["pointing_seen"] == counts["pointing"] == 14, \
+        counts
 
 
 @real
@@ -492,6 +523,42 @@ def test_pipeline_asks_the_palm_check_only_with_the_body_stage_and_off_the_wrist
     assert hands == [] and asked == 6
     hands, asked = born(BodyOptions(body=False), [])
     assert hands == [53, 500] and asked == 0
+
+
+def test_pipeline_asks_the_hand_check_of_landmark_hands_at_birth_only():
+    """A landmark hand the hand check does not see waits unborn, asked again at each
+    match; one it sees is born and not asked again; a palm box on the wrist is not
+    asked (two sources saw it)."""
+    from pointing_gesture.detection.base import Detector
+    from pointing_gesture.detection.pipeline import DetectionPipeline
+    from pointing_gesture.tracking import TrackerBank
+
+    class Boxes(Detector):
+        def __init__(self, boxes):
+            self.boxes = boxes
+
+        def detect(self, image, hints=(), hands_known=False):
+            return [Detection(HAND, b, 0.9) for b in self.boxes]
+
+    image = np.zeros((480, 640, 3), np.uint8)
+    body = body_at(dict(TORSO, right_elbow=(100, 150), right_wrist=(100, 200),
+                        right_index=(100, 210), right_pinky=(96, 210)))
+    body.visibility[LANDMARK["left_wrist"]] = 0.0    # one hand in view, hanging
+
+    def born(presence, boxes=()):
+        check = hand_check(presence)
+        pipeline = DetectionPipeline(Boxes(list(boxes)), TrackerBank(), BodyOptions(), check)
+        for i in range(6):
+            out = pipeline.process(image, i / 30.0, [body])
+        return len([d for d in out if d.label == HAND]), len(check.model.crops)
+
+    assert born(0.1) == (0, 4)         # asked at frames 3-6, never born
+    assert born(0.9) == (1, 1)         # born at its third frame, asked once
+    assert born(0.1, [Box(100, 205, 30, 30)]) == (1, 0)   # a palm box on it
+    pipeline = DetectionPipeline(Boxes([]), TrackerBank(), BodyOptions(), None)
+    for i in range(3):                 # no hand check: born as before
+        out = pipeline.process(image, i / 30.0, [body])
+    assert len([d for d in out if d.label == HAND]) == 1
 
 
 FACE_AT = {"nose": (100, 60), "left_eye": (106, 54), "right_eye": (94, 54),

@@ -82,3 +82,15 @@ def test_smoothing_reduces_jitter():
             raw.append(cx)
             smooth.append(out[0].box.cx)
     assert np.std(smooth) < 0.6 * np.std(raw)
+
+
+def test_hands_may_be_born_after_fewer_hits_than_faces():
+    bank = TrackerBank(TrackerOptions(min_hits=3, hand_min_hits=2))
+    born = []
+    for i in range(3):
+        out = bank.update([det(HAND, 100, 300, 40), det(FACE, 300, 100, 40)], i * DT)
+        born.append(sorted(d.label for d in out))
+    assert born == [[], [HAND], sorted([HAND, FACE])]
+    assert TrackerOptions(min_hits=4).hits_to_birth(HAND) == 4     # 0: as min_hits
+    with pytest.raises(ValueError):
+        TrackerOptions(hand_min_hits=-1)

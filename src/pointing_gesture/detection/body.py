@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass, replace
-from typing import List, Optional, Sequence
+from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -73,15 +73,17 @@ class BodyOptions:
     # palm check) the tuning photos' false hands fall from 0.33 to 0.13 a frame, but
     # the held-out guard of `make test` failed by one box (README, "Benchmark").
     person_tiles_from: int = 0
-    # Each landmark hand is looked at by the hand landmark model (`hand_check`) on
-    # mediapipe Holistic's crop from the pose; one it sees no hand in (presence under
-    # `hand_presence`) is dropped, unless its arm points: stretched out of hanging by
-    # `arm_out_angle` degrees and straight (shoulder to wrist over the arm's length at
-    # least `arm_straight`, in the image), or with the wrist `arm_toward_camera`
-    # shoulder widths or more in front of its shoulder in BlazePose's depth (a fist
-    # seen end on, which the hand model rarely knows: d435_pointing's 6.4, resting
-    # hands 2.0-3.7). The BlazePose wrists of people the palm model does not see, on
-    # gloves, inside jackets, beside hands, are the most false hands (README).
+    # Before a hand track is born on a landmark hand (`hand_check`), the hand landmark
+    # model looks at it on mediapipe Holistic's crop from the pose (HandCheck); if it
+    # sees no hand there (presence under `hand_presence`) and the arm does not point,
+    # the track waits, unborn, and is looked at again at its next match. The arm
+    # points: stretched out of hanging by `arm_out_angle` degrees and straight
+    # (shoulder to wrist over the arm's length at least `arm_straight`, in the image),
+    # or with the wrist `arm_toward_camera` shoulder widths or more in front of its
+    # shoulder in BlazePose's depth (a fist seen end on, which the hand model rarely
+    # knows: d435_pointing's 6.4, resting hands 2.0-3.7). The BlazePose wrists of
+    # people the palm model does not see, on gloves, inside jackets, beside hands,
+    # are the most false hands (README).
     hand_check: bool = False
     hand_landmark_model: str = "hand_landmark_lite"
     hand_presence: float = 0.25        # as the palm check's (README)
@@ -117,8 +119,8 @@ class BodyTracker:
                                      options.pose_threshold)
         self.landmarker = PoseLandmarker(path(options.pose_landmark_model),
                                          options.body_threads)
-        self.hands = (HandLandmarker(path(options.hand_landmark_model), options.body_threads)
-                      if options.hand_check else None)
+        # Used by the detection pipeline at births (its thread), not by update.
+        self.hand_check = HandCheck(options, models_dir) if options.hand_check else None
         self.crops: List[RotatedSquare] = []
         self.last_detect: Optional[float] = None
         self.searches = 0    # face searches so far: whose turn it is
@@ -153,14 +155,7 @@ class BodyTracker:
             if body.score >= o.pose_presence and (not o.upright or upright(body)):
                 people.append(body)
         self.crops = merge_crops([], [b.crop for b in people])
-        if self.hands is not None:
-            for body in people:
-                for arm in ("left", "right"):
-                    if body.visible(arm + "_wrist", o.wrist_visibility):
-                        body.hand_presence[arm] = self.hands.landmarks(
-                            image, body.hand_crop(arm)).presence
         return people
-
 
     def people_in(self, image: np.ndarray, region: Optional[Region] = None
                   ) -> List[RotatedSquare]:
@@ -221,22 +216,44 @@ def merge_crops(tracked: Sequence[RotatedSquare], found: Sequence[RotatedSquare]
     return crops
 
 
+class HandCheck:
+    """The hand landmark model's look at a landmark hand (`hand_check`)."""
+
+    def __init__(self, options: BodyOptions, models_dir: str):
+        self.options = options
+        self.model = HandLandmarker(os.path.join(models_dir, options.hand_landmark_model
+                                                 + ".onnx"), options.body_threads)
+
+    def sees(self, image: np.ndarray, body: BodyLandmarks, arm: str) -> bool:
+        """The model sees a hand at this arm's wrist, or the arm points, which a fist
+        the hand model does not know may do."""
+        presence = self.model.landmarks(image, body.hand_crop(arm)).presence
+        return presence >= self.options.hand_presence or arm_points(body, arm, self.options)
+
+
 def hands_of(bodies: Sequence[BodyLandmarks], options: BodyOptions) -> List[Detection]:
-    """A hand box at each visible wrist whose hand passes the check (hand_seen):
-    centred on wrist, index and little finger."""
-    return [landmark_box(body, HAND, (arm + "_wrist", arm + "_index", arm + "_pinky"),
-                         options.hand_size, options.hand_score)
-            for body in bodies for arm in ("left", "right")
-            if body.visible(arm + "_wrist", options.wrist_visibility)
-            and hand_seen(body, arm, options)]
+    """A hand box at each visible wrist, centred on wrist, index and little finger."""
+    return [hand_box(body, arm, options) for body, arm in visible_hands(bodies, options)]
 
 
-def hand_seen(body: BodyLandmarks, arm: str, options: BodyOptions) -> bool:
-    """The hand landmark model saw a hand at this wrist (or did not look), or the arm
-    points, which a fist the hand model does not know may do."""
-    presence = body.hand_presence.get(arm)
-    return presence is None or presence >= options.hand_presence or arm_points(
-        body, arm, options)
+def visible_hands(bodies: Sequence[BodyLandmarks], options: BodyOptions
+                  ) -> List[Tuple[BodyLandmarks, str]]:
+    return [(body, arm) for body in bodies for arm in ("left", "right")
+            if body.visible(arm + "_wrist", options.wrist_visibility)]
+
+
+def hand_box(body: BodyLandmarks, arm: str, options: BodyOptions) -> Detection:
+    return landmark_box(body, HAND, (arm + "_wrist", arm + "_index", arm + "_pinky"),
+                        options.hand_size, options.hand_score)
+
+
+def hands_under(box: Box, bodies: Sequence[BodyLandmarks], options: BodyOptions
+                ) -> List[Tuple[BodyLandmarks, str]]:
+    """The body and arm of each landmark hand that `box` and it cover one another's
+    centres (two, where BlazePose puts both wrists on one spot)."""
+    return [(body, arm) for body, arm in visible_hands(bodies, options)
+            if covers(box, hand_box(body, arm, options).box)
+            or covers(hand_box(body, arm, options).box, box)]
 
 
 def arm_points(body: BodyLandmarks, arm: str, options: BodyOptions) -> bool:

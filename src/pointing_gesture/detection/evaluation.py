@@ -77,7 +77,8 @@ def play_sequence(detector: Detector, images: Iterable[np.ndarray],
     if body is not None:
         body.reset()
     options = body.options if body is not None else BodyOptions(body=False)
-    pipeline = DetectionPipeline(detector, TrackerBank(), options)
+    pipeline = DetectionPipeline(detector, TrackerBank(), options,
+                                 body.hand_check if body is not None else None)
     every = max(1, int(round(30.0 / options.body_rate)))
     bodies: list = []
     for i, image in enumerate(images):

@@ -8,7 +8,8 @@ import numpy as np
 from ..boxes import FACE, HAND, Detection
 from ..tracking import TrackerBank, TrackerOptions
 from .base import Detector, ModelError
-from .body import BodyOptions, covers, hands_of, on_crop, with_body_faces, with_body_hands
+from .body import (BodyOptions, HandCheck, hands_under, on_crop, with_body_faces,
+                   with_body_hands)
 from .landmarks import BodyLandmarks
 from .mediapipe import MediapipeDetector, MediapipeOptions
 from .yolo import YoloDetector, YoloOptions
@@ -27,19 +28,24 @@ def make_detector(options) -> Detector:
 
 class DetectionPipeline:
     def __init__(self, detector: Detector, tracker: Optional[TrackerBank] = None,
-                 body_options: Optional[BodyOptions] = None):
+                 body_options: Optional[BodyOptions] = None,
+                 hand_check: Optional[HandCheck] = None):
+        """`hand_check`: the body stage's (BodyTracker.hand_check), which looks at a
+        landmark hand before a track is born on it."""
         self.detector = detector
         self.tracker = tracker
         self.body_options = body_options or BodyOptions()
+        self.hand_check = hand_check
         self.hints: List[Detection] = []
 
     @classmethod
     def from_options(cls, detector_options, tracker_options: Optional[TrackerOptions] = None,
-                     body_options: Optional[BodyOptions] = None) -> "DetectionPipeline":
+                     body_options: Optional[BodyOptions] = None,
+                     hand_check: Optional[HandCheck] = None) -> "DetectionPipeline":
         """A pipeline of the backend `detector_options` are for, tracked unless
         `tracker_options` is None."""
         tracker = TrackerBank(tracker_options) if tracker_options is not None else None
-        return cls(make_detector(detector_options), tracker, body_options)
+        return cls(make_detector(detector_options), tracker, body_options, hand_check)
 
     def reset(self) -> None:
         """Forget every track and the detector's schedule (a new stream, time going
@@ -55,6 +61,7 @@ class DetectionPipeline:
         `bodies`: the body stage's newest landmarks (of this frame or a recent one),
         whose hands are added where the detector found none."""
         found = self.detector.detect(image, self.hints, hands_known=self.wrists_seen(bodies))
+        own = list(found)   # the detector's boxes, before the body stage's are added
         if bodies:
             size = image.shape[1], image.shape[0]
             found = with_body_hands(found, bodies, self.body_options, *size,
@@ -62,21 +69,23 @@ class DetectionPipeline:
             if self.body_options.body_faces:
                 found = with_body_faces(found, bodies, self.body_options, *size,
                                         [h.box for h in self.hints if h.label == FACE])
-        # The detector's second look at a hand (the palm check), only where a track is
-        # to be born, and only with the body stage: without it, the palm model is the
-        # only source of a pointing fist seen end on, which the hand model rarely knows
-        # (d435_pointing without the body stage: the raised fist within 6 frames at
-        # 3.2 m 71 -> 29 % with the check).
+        # A second look at a hand only where a track is to be born, and only with the
+        # body stage: the detector's at its own boxes (the palm check; without the body
+        # stage the palm model is the only source of a pointing fist seen end on, which
+        # the hand model rarely knows: d435_pointing, the raised fist within 6 frames at
+        # 3.2 m 71 -> 29 % with it), the hand check's at the body stage's. A box the
+        # detector and a wrist agree on is not asked: two sources saw it (and it stands
+        # for the landmark hand, which with_body_hands left out because it covers it).
         vet = None
         if self.body_options.body:
-            # A palm box on a landmark hand (a wrist agrees) is not asked: it stands for
-            # that hand, which with_body_hands left out because the palm box covers it.
-            # Asked only at births, so the landmark hands are found only then.
             def vet(d: Detection) -> bool:
-                return (d.label != HAND or any(
-                    covers(d.box, h.box) or covers(h.box, d.box)
-                    for h in hands_of(bodies, self.body_options))
-                    or self.detector.is_hand(d))
+                if d.label != HAND:
+                    return True
+                arms = hands_under(d.box, bodies, self.body_options)
+                if any(d is f for f in own):
+                    return bool(arms) or self.detector.is_hand(d)
+                return not arms or self.hand_check is None or any(
+                    self.hand_check.sees(image, *arm) for arm in arms)
         if self.tracker is None:
             return [d for d in found if vet is None or vet(d)]
         tracks = self.tracker.update(found, stamp, vet=vet)

@@ -75,14 +75,15 @@ class DetectorNode:
             raise ParamError("max_age", "must be positive, not %r" % self.max_age)
         body_options = reader.options(BodyOptions)
         reader.warn_unused("detector_node")
-        self.pipeline = DetectionPipeline.from_options(detector_options, tracker_options,
-                                                       body_options)
         self.bridge = CvBridge()
         self.health = FrameHealth("detector_node")
         self.last_stamp = None
         self.body = BodyStage(body_options, getattr(detector_options, "models_dir", "")
                               or default_models_dir(), self.health, self.log) \
             if body_options.body else None
+        self.pipeline = DetectionPipeline.from_options(
+            detector_options, tracker_options, body_options,
+            self.body.tracker.hand_check if self.body is not None else None)
         self.pub = rospy.Publisher("detections", DetectionArray, queue_size=2)
         self.debug_pub = rospy.Publisher("~debug_image", Image, queue_size=1)
         # Everything above exists before the first callback can run.
