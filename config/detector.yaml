@@ -53,14 +53,13 @@ search_regions: 0             # >0: tracked faces a run, no body on them, whose 
 search_max_face: 0.06         # for around them (faces under this of the image's longer side: a
 search_side: 9.0              # square this many face sizes wide, centred search_below face
 search_below: 2.5             # sizes below the face); off: more false hands (README)
-person_tiles_from: 0          # >0 px: images this wide are also searched for people in squares
-hand_check: false             # the hand landmark model looks at a landmark hand before
+person_tiles_from: 1000       # >0 px: images this wide are also searched for people in squares
+hand_check: true              # the hand landmark model looks at a landmark hand before
 hand_landmark_model: hand_landmark_lite  # a track is born on it: one it sees no hand in
 hand_presence: 0.25           # waits unborn (asked again next match) unless its arm points:
 arm_out_angle: 30.0           # deg out of hanging, and straight (shoulder to wrist over the
 arm_straight: 0.8             # arm's length in the image), or the wrist this many shoulder
-arm_toward_camera: 5.0        # widths in front of the shoulder (a fist seen end on); both off:
-                              # with tiles, the held-out guard failed by one box (README)
+arm_toward_camera: 5.0        # widths in front of the shoulder (a fist seen end on)
 
 # yolo backend
 model: ""                     # path to a YOLOv5 / YOLOv8 / YOLO11 ONNX export
@@ -74,7 +73,7 @@ pad_value: 114
 track: true
 iou_threshold: 0.2
 min_hits: 3                   # detections before a track is published
-hand_min_hits: 0              # the same for hands; 0: min_hits
+hand_min_hits: 2              # the same for hands (checked at birth); 0: min_hits
 max_misses: 5                 # frames a track is predicted without a detection
 position_noise: 0.05
 size_noise: 0.05

@@ -25,8 +25,9 @@ class TrackerOptions:
     iou_threshold: float = 0.2     # least IoU of a detection with a predicted box to match
     min_hits: int = 3              # matches before a track is reported (a birth)
     # The same for hand tracks; 0: min_hits. A hand is checked at birth (the palm and
-    # hand checks), so it may need fewer matches than a face.
-    hand_min_hits: int = 0
+    # hand checks), so it needs fewer matches than a face: 2 finds a raised hand a
+    # frame sooner (tuning photos: hands within 6 frames 39 -> 47 %, README).
+    hand_min_hits: int = 2
     max_misses: int = 5            # frames a track is predicted without a match (then dies)
     position_noise: float = 0.05   # process noise, fraction of box size per second
     size_noise: float = 0.05

@@ -366,7 +366,7 @@ def test_tracker_asks_vet_before_a_birth_and_again_while_it_says_no():
 
     hand = Detection(HAND, Box(100.0, 100.0, 30.0, 30.0), 0.9)
     knee = Detection(HAND, Box(300.0, 300.0, 30.0, 30.0), 0.4)
-    bank = TrackerBank(TrackerOptions(min_hits=3))
+    bank = TrackerBank(TrackerOptions(min_hits=3, hand_min_hits=0))
     outs = [bank.update([hand, knee], i / 30.0, vet) for i in range(7)]
     assert [len(o) for o in outs] == [0, 0, 1, 1, 1, 1, 1]   # the hand, born on frame 3
     assert all(o[0].box.cx == pytest.approx(100.0) for o in outs[2:])

@@ -19,6 +19,7 @@ from pointing_gesture.detection.landmarks import (  # noqa: E402
     AUX_CENTRE, AUX_SCALE, LANDMARK, POSE_DETECTOR, BodyLandmarks, PoseLandmarker,
     RotatedSquare, decode_poses)
 from pointing_gesture.detection.mediapipe import ssd_anchor_centres  # noqa: E402
+from pointing_gesture.tracking import TrackerOptions  # noqa: E402
 
 MODELS = os.path.join(REPO, ".models")
 BOXES = os.path.join(REPO, "test", "fixtures", "d435_boxes.yaml")
@@ -278,14 +279,14 @@ def test_a_far_person_the_whole_image_search_misses_is_found_around_their_face()
     image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color", "00006.png"))
     canvas, transform = shrink(image, 5.5 / 2.15, "1280x720")
     face = moved(Box.from_corners(*boxes["face"]), transform)
-    tracker = BodyTracker(BodyOptions(search_regions=1), MODELS)
+    tracker = BodyTracker(BodyOptions(search_regions=1, person_tiles_from=0), MODELS)
     assert tracker.update(canvas, 0.0) == []
     tracker.reset()
     bodies = tracker.update(canvas, 0.0, [face])
     assert len(bodies) == 1 and face.contains(*bodies[0].point("nose"), scale=1.5)
-    off = BodyTracker(BodyOptions(), MODELS)   # the default: no search, no tiles
+    off = BodyTracker(BodyOptions(person_tiles_from=0), MODELS)   # no search, no tiles
     assert off.update(canvas, 0.0, [face]) == []
-    tiled = BodyTracker(BodyOptions(person_tiles_from=1000), MODELS)
+    tiled = BodyTracker(BodyOptions(), MODELS)   # the default: tiles from 1000 px
     bodies = tiled.update(canvas, 0.0)
     assert len(bodies) == 1 and face.contains(*bodies[0].point("nose"), scale=1.5)
 
@@ -485,6 +486,9 @@ def test_pipeline_knows_the_hands_only_when_every_tracked_face_has_both_wrists()
     assert not pipeline.wrists_seen([seen])
 
 
+THIRD_FRAME = TrackerOptions(hand_min_hits=3)   # hands born on their third frame
+
+
 def test_pipeline_asks_the_palm_check_only_with_the_body_stage_and_off_the_wrists():
     """A palm box the detector's second look rejects is not born, unless it lies on a
     landmark hand (it stands for that hand, which the palm box kept out); without the
@@ -512,7 +516,7 @@ def test_pipeline_asks_the_palm_check_only_with_the_body_stage_and_off_the_wrist
 
     def born(options, bodies):
         palms = Palms([on_wrist, off_body])
-        pipeline = DetectionPipeline(palms, TrackerBank(), options)
+        pipeline = DetectionPipeline(palms, TrackerBank(THIRD_FRAME), options)
         for i in range(5):
             out = pipeline.process(image, i / 30.0, bodies)
         return sorted(round(d.box.cx) for d in out if d.label == HAND), palms.asked
@@ -547,7 +551,8 @@ def test_pipeline_asks_the_hand_check_of_landmark_hands_at_birth_only():
 
     def born(presence, boxes=()):
         check = hand_check(presence)
-        pipeline = DetectionPipeline(Boxes(list(boxes)), TrackerBank(), BodyOptions(), check)
+        pipeline = DetectionPipeline(Boxes(list(boxes)), TrackerBank(THIRD_FRAME),
+                                     BodyOptions(), check)
         for i in range(6):
             out = pipeline.process(image, i / 30.0, [body])
         return len([d for d in out if d.label == HAND]), len(check.model.crops)
@@ -555,7 +560,7 @@ def test_pipeline_asks_the_hand_check_of_landmark_hands_at_birth_only():
     assert born(0.1) == (0, 4)         # asked at frames 3-6, never born
     assert born(0.9) == (1, 1)         # born at its third frame, asked once
     assert born(0.1, [Box(100, 205, 30, 30)]) == (1, 0)   # a palm box on it
-    pipeline = DetectionPipeline(Boxes([]), TrackerBank(), BodyOptions(), None)
+    pipeline = DetectionPipeline(Boxes([]), TrackerBank(THIRD_FRAME), BodyOptions(), None)
     for i in range(3):                 # no hand check: born as before
         out = pipeline.process(image, i / 30.0, [body])
     assert len([d for d in out if d.label == HAND]) == 1

@@ -64,7 +64,7 @@ def test_prediction_through_misses_then_death():
 
 
 def test_labels_never_match_each_other():
-    bank = TrackerBank(TrackerOptions(min_hits=1))
+    bank = TrackerBank(TrackerOptions(min_hits=1, hand_min_hits=1))
     bank.update([det(FACE, 100, 100, 50)], 0.0)
     out = bank.update([det(HAND, 100, 100, 50)], DT)
     assert sorted(o.label for o in out) == [HAND, FACE]
@@ -91,6 +91,6 @@ def test_hands_may_be_born_after_fewer_hits_than_faces():
         out = bank.update([det(HAND, 100, 300, 40), det(FACE, 300, 100, 40)], i * DT)
         born.append(sorted(d.label for d in out))
     assert born == [[], [HAND], sorted([HAND, FACE])]
-    assert TrackerOptions(min_hits=4).hits_to_birth(HAND) == 4     # 0: as min_hits
+    assert TrackerOptions(min_hits=4, hand_min_hits=0).hits_to_birth(HAND) == 4  # 0: min_hits
     with pytest.raises(ValueError):
         TrackerOptions(hand_min_hits=-1)

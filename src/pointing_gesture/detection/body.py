@@ -69,10 +69,9 @@ class BodyOptions:
     # pixels are also searched for people in squares as tall as the image, side by
     # side (1280x720: two), which the person detector sees at twice the whole image's
     # scale (d435_pointing on 1280x720 at 5.5 m: the man found, the raised fist within
-    # 6 frames 71 -> 100 %). Off by default, as is `hand_check`: with them (and the
-    # palm check) the tuning photos' false hands fall from 0.33 to 0.13 a frame, but
-    # the held-out guard of `make test` failed by one box (README, "Benchmark").
-    person_tiles_from: int = 0
+    # 6 frames 71 -> 100 %). On by default with `hand_check` (whose look at birth
+    # takes away the wrists of the extra people it finds: README, "Benchmark").
+    person_tiles_from: int = 1000
     # Before a hand track is born on a landmark hand (`hand_check`), the hand landmark
     # model looks at it on mediapipe Holistic's crop from the pose (HandCheck); if it
     # sees no hand there (presence under `hand_presence`) and the arm does not point,
@@ -84,7 +83,7 @@ class BodyOptions:
     # knows: d435_pointing's 6.4, resting hands 2.0-3.7). The BlazePose wrists of
     # people the palm model does not see, on gloves, inside jackets, beside hands,
     # are the most false hands (README).
-    hand_check: bool = False
+    hand_check: bool = True
     hand_landmark_model: str = "hand_landmark_lite"
     hand_presence: float = 0.25        # as the palm check's (README)
     arm_out_angle: float = 30.0
