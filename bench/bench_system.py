@@ -71,8 +71,9 @@ def main() -> int:
     parser.add_argument("--testdata", default=os.path.join(REPO, "..", "shared", "testdata"))
     parser.add_argument("--body", default="true", choices=("true", "false"),
                         help="the detector's body stage (default: on, as the node's default)")
-    parser.add_argument("--hand-check", action="store_true",
-                        help="the body stage's hand_check and person_tiles_from 1000 on")
+    parser.add_argument("--hand-check", default="true", choices=("true", "false"),
+                        help="the hand check and person_tiles_from 1000 (default: on, as "
+                             "the node's default; false: both off)")
     parser.add_argument("--palm-check", default="true", choices=("true", "false"),
                         help="the detector's palm check (default: on, as the node's default)")
     args = parser.parse_args()
@@ -88,8 +89,9 @@ def main() -> int:
     launch = subprocess.Popen(["roslaunch", "-p", str(port), os.path.join(REPO, "bench",
                                                                          "system.launch"),
                                "folder:=" + folder, "body:=" + args.body,
-                               "hand_check:=%s" % str(args.hand_check).lower(),
-                               "person_tiles_from:=%d" % (1000 if args.hand_check else 0),
+                               "hand_check:=" + args.hand_check,
+                               "person_tiles_from:=%d" % (1000 if args.hand_check == "true"
+                                                          else 0),
                                "palm_check:=" + args.palm_check],
                               stdout=log, stderr=subprocess.STDOUT)
     try:

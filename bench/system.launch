@@ -4,10 +4,10 @@
        pointing and behaviour nodes with their defaults. -->
   <arg name="folder"/>
   <arg name="body" default="true"/>
-  <!-- Body stage options that are off by default (README, "The hand check and person
-       tiles"): set after pointing.launch has loaded config/detector.yaml. -->
-  <arg name="hand_check" default="false"/>
-  <arg name="person_tiles_from" default="0"/>
+  <!-- Checks that may be turned off for an A/B run (README, "Benchmark"): set after
+       pointing.launch has loaded config/detector.yaml; the defaults are its own. -->
+  <arg name="hand_check" default="true"/>
+  <arg name="person_tiles_from" default="1000"/>
   <arg name="palm_check" default="true"/>
   <node pkg="pointing_gesture" type="frame_player_node" name="frame_player" ns="camera">
     <param name="folder" value="$(arg folder)"/>
