@@ -27,6 +27,7 @@ except ImportError:
 
 import cv2  # noqa: E402
 
+from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
     CANVASES, SEATED_DISTANCE, SPLITS, PeopleRecall, evaluate, evaluate_people, load_people)
@@ -111,12 +112,14 @@ def main() -> int:
     start = time.perf_counter()
     for i in range(args.frames + warm):
         t0 = time.perf_counter()
-        pipeline.process(images[i % len(images)], i / 30.0, bodies)
+        detections = pipeline.process(images[i % len(images)], i / 30.0, bodies)
         ours.append((time.perf_counter() - t0) * 1000.0)
         both.append(ours[-1])
         if i % every == 0:   # the node runs this in its own thread, at body_rate
             t0 = time.perf_counter()
-            bodies = body.update(images[i % len(images)], i / 30.0)
+            bodies = body.update(images[i % len(images)], i / 30.0,   # as the node does
+                                 [d.box for d in detections if d.label == FACE],
+                                 [d.box for d in detections if d.label == HAND])
             body_ms.append((time.perf_counter() - t0) * 1000.0)
             both[-1] += body_ms[-1]   # the CPU both stages took for this frame
     sustained = (args.frames + warm) / (time.perf_counter() - start)

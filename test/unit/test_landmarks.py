@@ -183,6 +183,10 @@ def test_the_hand_check_sees_a_hand_the_model_sees_or_whose_arm_points():
     seen = hand_check(0.9)
     seen.sees(image, hanging, "right")
     assert seen.model.crops == [hanging.hand_crop("right")]   # Holistic's crop
+    # What the body stage's look found is used, without a look of its own.
+    hanging.hand_presence["right"] = 0.9
+    looked = hand_check(0.0)
+    assert looked.sees(image, hanging, "right") and looked.model.crops == []
 
 
 def test_a_box_is_over_the_landmark_hands_whose_centres_it_shares():
@@ -354,6 +358,23 @@ def test_blazepose_finds_every_hand_on_the_first_frame():
     assert counts["found"] >= 0.97 * counts["total"], counts
     assert counts["pointing_found"] == counts["pointing_seen"] == counts["pointing"] == 14, \
         counts
+
+
+@real
+def test_the_body_stage_looks_at_the_wrists_no_tracked_hand_is_on():
+    from pointing_gesture.detection.body import BodyTracker, hand_box
+
+    pytest.importorskip("onnxruntime")
+    image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color", "00036.png"))
+    tracker = BodyTracker(BodyOptions(), MODELS)         # the hand check is on
+    body, = tracker.update(image, 0.0)
+    assert set(body.hand_presence) == {"left", "right"}
+    tracked = hand_box(body, "left", BodyOptions()).box
+    tracker.reset()
+    body, = tracker.update(image, 0.0, hands=[tracked])
+    assert set(body.hand_presence) == {"right"}
+    body, = BodyTracker(BodyOptions(hand_check=False), MODELS).update(image, 0.0)
+    assert body.hand_presence == {}
 
 
 @real

@@ -118,7 +118,7 @@ class BodyTracker:
                                      options.pose_threshold)
         self.landmarker = PoseLandmarker(path(options.pose_landmark_model),
                                          options.body_threads)
-        # Used by the detection pipeline at births (its thread), not by update.
+        # Looks in update, judged by the detection pipeline at births.
         self.hand_check = HandCheck(options, models_dir) if options.hand_check else None
         self.crops: List[RotatedSquare] = []
         self.last_detect: Optional[float] = None
@@ -129,10 +129,11 @@ class BodyTracker:
         self.last_detect = None
         self.searches = 0
 
-    def update(self, image: np.ndarray, stamp: float, faces: Sequence[Box] = ()
-               ) -> List[BodyLandmarks]:
+    def update(self, image: np.ndarray, stamp: float, faces: Sequence[Box] = (),
+               hands: Sequence[Box] = ()) -> List[BodyLandmarks]:
         """Landmarks of each person in this image; `faces`: the detector's tracked
-        faces, where a person too small for the whole-image search may be."""
+        faces, where a person too small for the whole-image search may be; `hands`:
+        its tracked hands, whose wrists the hand check need not look at."""
         o = self.options
         crops = list(self.crops)
         due = (self.last_detect is None or stamp - self.last_detect >= o.redetect_period
@@ -154,6 +155,14 @@ class BodyTracker:
             if body.score >= o.pose_presence and (not o.upright or upright(body)):
                 people.append(body)
         self.crops = merge_crops([], [b.crop for b in people])
+        if self.hand_check is not None:
+            # Here, in the body stage's thread, rather than at the birth in the
+            # detector's: a look costs 5 ms, and a hand it does not see is asked again
+            # at every match (a third of the frames of d435_pointing's varied stream).
+            for body, arm in visible_hands(people, o):
+                box = hand_box(body, arm, o).box
+                if not any(covers(h, box) or covers(box, h) for h in hands):
+                    body.hand_presence[arm] = self.hand_check.presence(image, body, arm)
         return people
 
     def people_in(self, image: np.ndarray, region: Optional[Region] = None
@@ -223,10 +232,16 @@ class HandCheck:
         self.model = HandLandmarker(os.path.join(models_dir, options.hand_landmark_model
                                                  + ".onnx"), options.body_threads)
 
+    def presence(self, image: np.ndarray, body: BodyLandmarks, arm: str) -> float:
+        return self.model.landmarks(image, body.hand_crop(arm)).presence
+
     def sees(self, image: np.ndarray, body: BodyLandmarks, arm: str) -> bool:
-        """The model sees a hand at this arm's wrist, or the arm points, which a fist
-        the hand model does not know may do."""
-        presence = self.model.landmarks(image, body.hand_crop(arm)).presence
+        """The model sees a hand at this arm's wrist (as the body stage's look found,
+        else looking now), or the arm points, which a fist the hand model does not know
+        may do."""
+        presence = body.hand_presence.get(arm)
+        if presence is None:
+            presence = self.presence(image, body, arm)
         return presence >= self.options.hand_presence or arm_points(body, arm, self.options)
 
 

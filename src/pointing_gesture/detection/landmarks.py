@@ -10,8 +10,8 @@ transform, so a tilted or lying person is read as well as an upright one.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import List, Optional, Tuple
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Tuple
 
 import cv2
 import numpy as np
@@ -103,6 +103,9 @@ class BodyLandmarks:
     presence: np.ndarray     # (33,) 0..1: inside the crop
     score: float             # the model's person-present probability
     crop: Optional[RotatedSquare] = None   # the crop they were read from
+    # The hand landmark model's hand-present probability at each wrist the body stage
+    # looked at ("left", "right"; see HandCheck); no entry: not looked at.
+    hand_presence: Dict[str, float] = field(default_factory=dict)
 
     def point(self, name: str) -> np.ndarray:
         return self.points[LANDMARK[name]]

@@ -17,7 +17,7 @@ from pointing_gesture.msg import BodyLandmarksArray, DetectionArray
 from ..detection.base import ModelError
 from ..detection.body import BodyOptions, BodyTracker
 from ..detection.pipeline import BACKENDS, DetectionPipeline
-from ..boxes import FACE
+from ..boxes import FACE, HAND
 from ..latest import LatestWorker
 from ..tracking import TrackerOptions
 from .conversions import bodies_to_msg, detections_to_msg
@@ -194,7 +194,8 @@ class BodyStage:
                 1.0 / self.options.body_rate:
             return
         self.last_offer = stamp
-        self.worker.offer((image, header, [d.box for d in detections if d.label == FACE]))
+        self.worker.offer((image, header, [d.box for d in detections if d.label == FACE],
+                           [d.box for d in detections if d.label == HAND]))
 
     def newest(self, stamp: float):
         with self.lock:
@@ -210,14 +211,14 @@ class BodyStage:
             self.reset_wanted = True   # the tracker is the worker's: it resets it
 
     def read(self, item) -> None:
-        image, header, faces = item
+        image, header, faces, hands = item
         stamp = header.stamp.to_sec()
         start = time.perf_counter()
         try:
             if self.reset_wanted:
                 self.reset_wanted = False
                 self.tracker.reset()
-            bodies = self.tracker.update(image, stamp, faces)
+            bodies = self.tracker.update(image, stamp, faces, hands)
         except Exception as why:  # noqa: BLE001 - the detector goes on without it
             self.log.error("body stage skipped a frame:\n%s" % traceback.format_exc())
             self.health.dropped_frame("error: %s" % why)
