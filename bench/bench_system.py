@@ -140,7 +140,8 @@ def main() -> int:
           "stage %s%s, palm check %s), pointing and behaviour nodes, defaults; %.0f s after "
           "%.0f s warm-up\n"
           % (os.cpu_count(), "on" if args.body == "true" else "off",
-             ", hand_check and person tiles on" if args.hand_check else "",
+             ", hand check and person tiles %s" % ("on" if args.hand_check == "true"
+                                                    else "off"),
              "on" if args.palm_check == "true" else "off", args.seconds, args.warmup))
     print("| measure | median | p95 | target | met |")
     print("|---|---:|---:|---:|:---:|")

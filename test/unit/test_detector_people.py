@@ -77,8 +77,9 @@ def test_the_resting_frame_before_a_pointing_frame_is_the_last_one_before_it():
 @pytest.mark.skipif(not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),
                     reason="no converted models: run `make models`")
 def test_faces_hands_and_false_hands_on_other_people():
-    """Measured: faces 38/40, hands 37/48 (77 %), false hands 0.08 a frame (0.13
-    before the palm check); the palm model alone finds 22/48 hands."""
+    """Measured: faces 38/40, hands 36/48 (75 %), false hands 0.13 a frame (3 in 24;
+    0.08 and 37/48 before the hand check at birth, 0.13 before the palm check); the
+    palm model alone finds 22/48 hands."""
     detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS))
     body = BodyTracker(BodyOptions(), MODELS)
     people = {k: v for k, v in load_people(PEOPLE, "held-out").items() if k in FIRST}
@@ -99,7 +100,10 @@ def test_every_held_out_photo_on_every_canvas_and_distance():
     mirrored and not (270 streams): the guard for a choice, as the first three's
     24 frames cannot tell one box from a change. Set before the next choice from the
     defaults of 9130038: faces 339/360 (94 %), hands 341/446 (76 %), 313 within 6
-    frames (70 %), false hands 65 and false faces 11 in 270 frames (0.24, 0.04)."""
+    frames (70 %), false hands 65 and false faces 11 in 270 frames (0.24, 0.04).
+    With the fifth session's (the hand check at birth, person tiles): faces 338,
+    hands 348 (78 %), 319 within 6 frames (72 %), false hands 37 (0.14), false
+    faces 12 (0.04)."""
     detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS))
     body = BodyTracker(BodyOptions(), MODELS)
     people = load_people(PEOPLE, "held-out")
