@@ -161,7 +161,7 @@ class BodyTracker:
             # at every match (a third of the frames of d435_pointing's varied stream).
             for body, arm in visible_hands(people, o):
                 box = hand_box(body, arm, o).box
-                if not any(covers(h, box) or covers(box, h) for h in hands):
+                if not any(on_one_another(h, box) for h in hands):
                     body.hand_presence[arm] = self.hand_check.presence(image, body, arm)
         return people
 
@@ -266,8 +266,7 @@ def hands_under(box: Box, bodies: Sequence[BodyLandmarks], options: BodyOptions
     """The body and arm of each landmark hand that `box` and it cover one another's
     centres (two, where BlazePose puts both wrists on one spot)."""
     return [(body, arm) for body, arm in visible_hands(bodies, options)
-            if covers(box, hand_box(body, arm, options).box)
-            or covers(hand_box(body, arm, options).box, box)]
+            if on_one_another(box, hand_box(body, arm, options).box)]
 
 
 def arm_points(body: BodyLandmarks, arm: str, options: BodyOptions) -> bool:
@@ -346,7 +345,7 @@ def with_missing(out: List[Detection], extra: Sequence[Detection], width: float,
             continue
         e = replace(e, box=next((t for t in tracked if covers(t, e.box)), e.box))
         boxes = label_boxes.setdefault(e.label, [])
-        if any(covers(b, e.box) or covers(e.box, b) for b in boxes):
+        if any(on_one_another(b, e.box) for b in boxes):
             continue
         out.append(e)
         boxes.append(e.box)
@@ -372,3 +371,8 @@ def off_the_hands(box: Box, bodies: Sequence[BodyLandmarks], options: BodyOption
 def covers(box: Box, other: Box) -> bool:
     """`other`'s centre lies inside `box`."""
     return box.contains(other.cx, other.cy)
+
+
+def on_one_another(a: Box, b: Box) -> bool:
+    """Either box covers the other's centre (boxes of one thing)."""
+    return covers(a, b) or covers(b, a)
