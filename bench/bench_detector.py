@@ -14,7 +14,9 @@ import argparse
 import json
 import os
 import subprocess
+import shutil
 import sys
+import tempfile
 import time
 
 import numpy as np
@@ -30,7 +32,8 @@ import cv2  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, SEATED_DISTANCE, SPLITS, PeopleRecall, evaluate, evaluate_people, load_people)
+    CANVASES, SEATED_DISTANCE, SPLITS, PeopleRecall, evaluate, evaluate_people, load_people,
+    shrink)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
 from pointing_gesture.threads import limit_library_threads  # noqa: E402
@@ -78,6 +81,10 @@ def main() -> int:
     parser.add_argument("--models", default=os.path.join(REPO, ".models"))
     parser.add_argument("--testdata", default=os.path.join(REPO, "..", "shared", "testdata"))
     parser.add_argument("--no-recall", action="store_true", help="speed table only")
+    parser.add_argument("--canvas", choices=sorted(CANVASES),
+                        help="time on the frames put on this stream's canvas (the man as "
+                             "far as recorded: 1280x720 is the stream whose person tiles "
+                             "run), both pipelines; default: the frames as recorded")
     parser.add_argument("--people-only", action="store_true",
                         help="only the tables of other people (test/data/people)")
     parser.add_argument("--split", choices=SPLITS, action="append",
@@ -103,6 +110,14 @@ def main() -> int:
     if not images or any(i is None for i in images):
         print("no test frames under %s" % args.testdata)
         return 1
+    size = "640x480"
+    if args.canvas:
+        size = args.canvas
+        images = [shrink(i, 1.0, args.canvas)[0] for i in images]
+        folder = tempfile.mkdtemp(prefix="bench_detector_")   # for mediapipe's run
+        paths = [os.path.join(folder, "%04d.png" % k) for k in range(len(images))]
+        for path, image in zip(paths, images):
+            cv2.imwrite(path, image)
     body = BodyTracker(body_options, args.models)
     pipeline = DetectionPipeline(detector, TrackerBank(), body_options, body.hand_check)
     warm = 30  # both pipelines: the first second finds the person, not timed
@@ -126,11 +141,13 @@ def main() -> int:
     body_ms = np.array(body_ms[warm // every:])
     both = np.array(both[warm:])
     theirs = mediapipe_times(paths, args.frames + warm)
+    if args.canvas:
+        shutil.rmtree(folder)
     ours = np.array(ours[warm:])
-    print("detector alone, 640x480, one person, d435_pointing forth and back (%d frames, "
+    print("detector alone, %s, one person, d435_pointing forth and back (%d frames, "
           "varied), %d CPU(s); ours: mediapipe face full-range + palm full as ONNX, "
           "tracked; theirs: mediapipe 0.10.21 FaceDetection(model_selection=1) + "
-          "Hands(model_complexity=1)\n" % (args.frames, os.cpu_count()))
+          "Hands(model_complexity=1)\n" % (size, args.frames, os.cpu_count()))
     print("| pipeline | median ms | p95 ms | sustained fps |")
     print("|---|---:|---:|---:|")
     print("| ours: detector pipeline, per frame | %.1f | %.1f | %.1f |" % (
