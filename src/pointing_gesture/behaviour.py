@@ -250,7 +250,12 @@ class Behaviour:
             return None
         if self.state == NAVIGATING and not self.options.allow_redirect:
             return None
-        steady = [(k, w) for k, w in self.windows.items() if w.is_steady()]
+        # Only a window still being fed: one filled during the cooldown by a gesture
+        # that has since ended (a person resting, or a track gone) must not send the
+        # robot when the cooldown is over (the real-frames rostest: a goal for a
+        # gesture 2 s old, then none for the next one, still in its cooldown).
+        steady = [(k, w) for k, w in self.windows.items() if w.is_steady()
+                  and obs.stamp - w.items[-1].stamp <= self.options.window.max_gap]
         if not steady:
             return None
         if self.options.person_selection == "steadiest":

@@ -115,6 +115,23 @@ def test_cooldown_and_return_to_observing():
     assert len(feed(b, obs[31 + 59:])) >= 1
 
 
+def test_a_window_filled_in_the_cooldown_by_a_gesture_that_ended_sends_nothing():
+    b = Behaviour(BehaviourOptions(cooldown=2.0))
+    first = list(stream(n=31))
+    assert len(feed(b, first)) == 1
+    b.goal_done(ABORTED, now=first[-1].stamp)
+    # Track 1 points 1.2 s more (a full, steady window, all inside the cooldown), then
+    # rests; 1 s after the cooldown, track 2 (another track of him) starts to point.
+    after = first[-1].stamp + 0.1
+    assert feed(b, stream(n=36, start=after, track=1)) == []
+    assert b.windows[("track", 1)].is_steady()
+    late = list(stream(n=40, start=first[-1].stamp + 3.0, track=2, target=(3.0, -1.0)))
+    goals = feed(b, late)
+    # No goal from track 1's stale window; track 2's own, once its window is full.
+    assert len(goals) == 1 and goals[0].person == ("track", 2)
+    assert goals[0].stamp == pytest.approx(late[29].stamp)
+
+
 def test_navigating_ignores_gestures_unless_redirect_allowed():
     obs = list(stream(n=200))
     b = Behaviour(BehaviourOptions(cooldown=0.5))
