@@ -76,6 +76,9 @@ def main() -> int:
                              "the node's default; false: both off)")
     parser.add_argument("--palm-check", default="true", choices=("true", "false"),
                         help="the detector's palm check (default: on, as the node's default)")
+    parser.add_argument("--canvas", default="", choices=("", "1280x720", "640x480", "640x360"),
+                        help="the D435 stream the frames are played as (frame_player_node's "
+                             "~canvas; default: as recorded, 640x480)")
     args = parser.parse_args()
     folder = os.path.abspath(os.path.join(args.testdata, "d435_pointing"))
     if not os.path.isdir(folder):
@@ -92,7 +95,7 @@ def main() -> int:
                                "hand_check:=" + args.hand_check,
                                "person_tiles_from:=%d" % (1000 if args.hand_check == "true"
                                                           else 0),
-                               "palm_check:=" + args.palm_check],
+                               "palm_check:=" + args.palm_check, "canvas:=" + args.canvas],
                               stdout=log, stderr=subprocess.STDOUT)
     try:
         import rosgraph
@@ -136,10 +139,11 @@ def main() -> int:
     processing_p95 = column(det, "processing ms p95")
     processing_median = column(det, "processing ms median")
     dropped = column(det, "frames dropped per second")
-    print("whole chain on %d CPU(s): roscore, 30 Hz real frames (varied), detector (body "
-          "stage %s%s, palm check %s), pointing and behaviour nodes, defaults; %.0f s after "
-          "%.0f s warm-up\n"
-          % (os.cpu_count(), "on" if args.body == "true" else "off",
+    print("whole chain on %d CPU(s): roscore, 30 Hz real frames (varied, %s), detector "
+          "(body stage %s%s, palm check %s), pointing and behaviour nodes, defaults; %.0f s "
+          "after %.0f s warm-up\n"
+          % (os.cpu_count(), args.canvas or "as recorded",
+             "on" if args.body == "true" else "off",
              ", hand check and person tiles %s" % ("on" if args.hand_check == "true"
                                                     else "off"),
              "on" if args.palm_check == "true" else "off", args.seconds, args.warmup))

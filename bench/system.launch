@@ -9,9 +9,12 @@
   <arg name="hand_check" default="true"/>
   <arg name="person_tiles_from" default="1000"/>
   <arg name="palm_check" default="true"/>
+  <!-- A D435 stream the recorded frames are put on ("" as recorded, "1280x720"). -->
+  <arg name="canvas" default=""/>
   <node pkg="pointing_gesture" type="frame_player_node" name="frame_player" ns="camera">
     <param name="folder" value="$(arg folder)"/>
     <param name="wait_for" value="2"/>
+    <param name="canvas" value="$(arg canvas)"/>
   </node>
   <include file="$(find pointing_gesture)/launch/pointing.launch">
     <arg name="rgb_image" value="camera/rgb/image_rect_color"/>

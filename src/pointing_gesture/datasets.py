@@ -15,6 +15,54 @@ from .boxes import FACE, HAND, Box, Detection
 from .keypoints import DepthImage
 
 
+# D435 colour streams: width, height and horizontal focal length in pixels.
+D435_STREAMS = {"1280x720": (1280, 720, 910.0), "640x480": (640, 480, 615.0),
+                "640x360": (640, 360, 455.0)}
+
+
+@dataclass(frozen=True)
+class StreamCanvas:
+    """Where a recorded frame goes to look as a D435 `stream` would show the same scene
+    from the same place: scaled by the stream's focal length over the recording's and
+    put at the centre of a canvas of the stream's size (black around; depth 0 there,
+    no reading), with the camera that goes with it."""
+
+    camera: PinholeCamera          # the canvas's camera
+    scale: float
+    x0: int
+    y0: int
+    width: int                     # of the scaled frame on the canvas
+    height: int
+
+    @classmethod
+    def of(cls, recorded: PinholeCamera, stream: str) -> "StreamCanvas":
+        if stream not in D435_STREAMS:
+            raise ValueError("unknown stream %r (have %s)" % (stream, sorted(D435_STREAMS)))
+        width, height, focal = D435_STREAMS[stream]
+        scale = focal / recorded.fx
+        w, h = int(round(recorded.width * scale)), int(round(recorded.height * scale))
+        if w > width or h > height:
+            raise ValueError("a %dx%d recording does not fit the %s stream's canvas"
+                             % (recorded.width, recorded.height, stream))
+        x0, y0 = (width - w) // 2, (height - h) // 2
+        camera = PinholeCamera(recorded.fx * scale, recorded.fy * scale,
+                               (recorded.cx + 0.5) * scale - 0.5 + x0,
+                               (recorded.cy + 0.5) * scale - 0.5 + y0, width, height)
+        return cls(camera, scale, x0, y0, w, h)
+
+    def place(self, image: np.ndarray, depth: bool = False) -> np.ndarray:
+        """The recorded colour (or registered depth: nearest, never blended) image on
+        the canvas."""
+        import cv2
+
+        small = cv2.resize(image, (self.width, self.height),
+                           interpolation=cv2.INTER_NEAREST if depth else cv2.INTER_AREA)
+        canvas = np.zeros((self.camera.height, self.camera.width) + image.shape[2:],
+                          image.dtype)
+        canvas[self.y0:self.y0 + self.height, self.x0:self.x0 + self.width] = small
+        return canvas
+
+
 @dataclass
 class LabelledFrame:
     name: str

@@ -57,3 +57,33 @@ def test_quaternion_round_trip_and_inverse():
         assert np.allclose(t.compose(t.inverse()).apply(p), p)
     with pytest.raises(ValueError):
         RigidTransform.from_quaternion([0, 0, 0], [0, 0, 0, 0])
+
+
+def test_a_frame_on_a_stream_canvas_shows_the_same_scene_from_the_same_place():
+    pytest.importorskip("cv2")
+    from pointing_gesture.camera import PinholeCamera
+    from pointing_gesture.datasets import StreamCanvas
+
+    recorded = PinholeCamera(615.0, 615.0, 320.0, 240.0, 640, 480)
+    canvas = StreamCanvas.of(recorded, "1280x720")
+    cam = canvas.camera
+    assert (cam.width, cam.height) == (1280, 720)
+    assert cam.fx == pytest.approx(910.0) and cam.fy == pytest.approx(910.0)
+    # A point in the scene lands where the canvas's camera projects it.
+    point = np.array([[0.4, -0.2, 2.5]])
+    u, v = recorded.project(point)[0]
+    uc, vc = cam.project(point)[0]
+    assert uc == pytest.approx((u + 0.5) * canvas.scale - 0.5 + canvas.x0)
+    assert vc == pytest.approx((v + 0.5) * canvas.scale - 0.5 + canvas.y0)
+    depth = np.full((480, 640), 2500, np.uint16)
+    depth[:, 320:] = 3000
+    placed = canvas.place(depth, depth=True)
+    assert placed.shape == (720, 1280) and placed.dtype == np.uint16
+    assert set(np.unique(placed)) == {0, 2500, 3000}        # nearest: never blended
+    assert placed[0, 0] == 0 and placed[360, 640 - 40] == 2500 and placed[360, 680] == 3000
+    colour = canvas.place(np.full((480, 640, 3), 200, np.uint8))
+    assert colour.shape == (720, 1280, 3) and colour[0, 0].tolist() == [0, 0, 0]
+    with pytest.raises(ValueError):
+        StreamCanvas.of(recorded, "1920x1080")
+    with pytest.raises(ValueError):      # a wide recording does not fit a smaller stream
+        StreamCanvas.of(PinholeCamera(455.0, 455.0, 640.0, 360.0, 1280, 720), "640x360")

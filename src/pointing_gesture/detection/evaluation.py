@@ -16,6 +16,7 @@ import numpy as np
 import yaml
 
 from ..boxes import FACE, HAND, Box, Detection
+from ..datasets import D435_STREAMS
 from .base import Detector
 from .body import BodyOptions, BodyTracker
 from .pipeline import DetectionPipeline
@@ -216,8 +217,7 @@ def evaluate(detector_factory: Callable[[], Detector], testdata: str, boxes_path
 
 # Issue 9's other people (test/data/people): canvases as a D435 colour stream gives
 # them, with its horizontal focal length in pixels, and distances by face size.
-CANVASES = {"1280x720": (1280, 720, 910.0), "640x480": (640, 480, 615.0),
-            "640x360": (640, 360, 455.0)}
+CANVASES = D435_STREAMS
 FACE_HEIGHT = 0.21   # metres, forehead to chin (the drawn boxes' extent)
 
 

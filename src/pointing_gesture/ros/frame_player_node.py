@@ -25,7 +25,7 @@ from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import String
 
 from .params import ParamError, ParamReader
-from ..datasets import d435_camera
+from ..datasets import StreamCanvas, d435_camera
 from ..geometry import level_camera_to_ground
 from .conversions import camera_info_msg, transform_msg
 from .node import run
@@ -69,6 +69,15 @@ class FramePlayerNode:
             with open(labels_path) as f:
                 self.labels = json.load(f)["frames"]
         self.camera = d435_camera(self.folder)
+        # ~canvas: a D435 stream ("1280x720", "640x360") the frames are put on, as that
+        # stream would show the same scene (bench_system times a 1280x720 stream so).
+        canvas = reader.get("canvas", "")
+        try:
+            self.canvas = StreamCanvas.of(self.camera, canvas) if canvas else None
+        except ValueError as why:
+            raise ParamError("canvas", str(why)) from why
+        if self.canvas is not None:
+            self.camera = self.canvas.camera
         self.frame_id = reader.get("camera_frame", "camera_color_optical_frame")
         base_frame = reader.get("base_frame", "base_footprint")
         mount = level_camera_to_ground(reader.get("camera_height", 1.0),
@@ -99,6 +108,8 @@ class FramePlayerNode:
             if rgb is None or depth is None or depth.dtype.name != "uint16":
                 raise OSError("cannot read frame %s (colour and 16-bit depth) in %s"
                               % (name, self.folder))
+            if self.canvas is not None:
+                rgb, depth = self.canvas.place(rgb), self.canvas.place(depth, depth=True)
             self.cache[name] = (self.bridge.cv2_to_imgmsg(rgb, "bgr8"),
                                 self.bridge.cv2_to_imgmsg(depth, "16UC1"))
         return self.cache[name]
