@@ -113,6 +113,10 @@ class TargetWindow:
             return math.inf
         return float(np.linalg.eigvalsh(np.cov(self.targets().T)).max())
 
+    def is_live(self, stamp: float) -> bool:
+        """Still being fed at `stamp`: its newest target no more than max_gap older."""
+        return bool(self.items) and stamp - self.items[-1].stamp <= self.options.max_gap
+
     def is_full(self) -> bool:
         return len(self.items) == self.options.window_size
 
@@ -254,8 +258,8 @@ class Behaviour:
         # that has since ended (a person resting, or a track gone) must not send the
         # robot when the cooldown is over (the real-frames rostest: a goal for a
         # gesture 2 s old, then none for the next one, still in its cooldown).
-        steady = [(k, w) for k, w in self.windows.items() if w.is_steady()
-                  and obs.stamp - w.items[-1].stamp <= self.options.window.max_gap]
+        steady = [(k, w) for k, w in self.windows.items()
+                  if w.is_steady() and w.is_live(obs.stamp)]
         if not steady:
             return None
         if self.options.person_selection == "steadiest":

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import os
 from dataclasses import dataclass
-from typing import Dict, List
+from typing import Dict, List, Tuple
 
 import numpy as np
 import yaml
@@ -13,6 +13,15 @@ import yaml
 from .camera import PinholeCamera
 from .boxes import FACE, HAND, Box, Detection
 from .keypoints import DepthImage
+
+
+def paste_centred(image: np.ndarray, width: int, height: int) -> Tuple[np.ndarray, int, int]:
+    """`image` at the centre of a zero (black, no depth) canvas of width x height, and
+    the column and row of its top-left corner there."""
+    x0, y0 = (width - image.shape[1]) // 2, (height - image.shape[0]) // 2
+    canvas = np.zeros((height, width) + image.shape[2:], image.dtype)
+    canvas[y0:y0 + image.shape[0], x0:x0 + image.shape[1]] = image
+    return canvas, x0, y0
 
 
 # D435 colour streams: width, height and horizontal focal length in pixels.
@@ -57,10 +66,7 @@ class StreamCanvas:
 
         small = cv2.resize(image, (self.width, self.height),
                            interpolation=cv2.INTER_NEAREST if depth else cv2.INTER_AREA)
-        canvas = np.zeros((self.camera.height, self.camera.width) + image.shape[2:],
-                          image.dtype)
-        canvas[self.y0:self.y0 + self.height, self.x0:self.x0 + self.width] = small
-        return canvas
+        return paste_centred(small, self.camera.width, self.camera.height)[0]
 
 
 @dataclass

@@ -16,7 +16,7 @@ import numpy as np
 import yaml
 
 from ..boxes import FACE, HAND, Box, Detection
-from ..datasets import D435_STREAMS
+from ..datasets import D435_STREAMS, paste_centred
 from .base import Detector
 from .body import BodyOptions, BodyTracker
 from .pipeline import DetectionPipeline
@@ -34,17 +34,13 @@ def shrink(image: np.ndarray, factor: float, canvas_name: Optional[str] = None):
     if factor == 1.0 and canvas_name is None:
         return image, (1.0, 0.0, 0.0)
     h, w = image.shape[:2]
+    width, height = w, h
     if canvas_name is not None:
         width, height, focal = CANVASES[canvas_name]
         factor = factor * CANVASES["640x480"][2] / focal
-        canvas = np.zeros((height, width) + image.shape[2:], image.dtype)
-    else:
-        canvas = np.zeros_like(image)
     small = cv2.resize(image, (int(round(w / factor)), int(round(h / factor))),
                        interpolation=cv2.INTER_AREA)
-    y0 = (canvas.shape[0] - small.shape[0]) // 2
-    x0 = (canvas.shape[1] - small.shape[1]) // 2
-    canvas[y0:y0 + small.shape[0], x0:x0 + small.shape[1]] = small
+    canvas, x0, y0 = paste_centred(small, width, height)
     return canvas, (1.0 / factor, float(x0), float(y0))
 
 
