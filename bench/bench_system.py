@@ -88,7 +88,11 @@ def main() -> int:
 
     port = free_port()
     os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
-    log = open(os.path.expanduser("~/.ros/pointing_gesture_bench_system.log"), "w")
+    # ROS's log folder, which a machine that never ran ROS does not have yet.
+    log_dir = os.environ.get("ROS_LOG_DIR") or os.path.join(
+        os.environ.get("ROS_HOME") or os.path.expanduser("~/.ros"), "log")
+    os.makedirs(log_dir, exist_ok=True)
+    log = open(os.path.join(log_dir, "pointing_gesture_bench_system.log"), "w")
     launch = subprocess.Popen(["roslaunch", "-p", str(port), os.path.join(REPO, "bench",
                                                                          "system.launch"),
                                "folder:=" + folder, "body:=" + args.body,
@@ -129,7 +133,7 @@ def main() -> int:
             launch.kill()
         log.close()
     if len(detections) < 2:
-        print("no detections arrived: see ~/.ros/pointing_gesture_bench_system.log")
+        print("no detections arrived: see %s" % log.name)
         return 1
     det = next((v for k, v in stats.items() if k.endswith("detector_node: frames")), [])
     body = next((v for k, v in stats.items() if k.endswith("detector_node body: frames")), [])
