@@ -13,11 +13,8 @@ palm_threshold: 0.35
 nms_iou: 0.3
 hand_scale: 1.3               # palm box to hand box
 tiles: -1                     # tiles per side of the scan for far faces; 0: none; -1: from
-scan_face: 0.027              # the smallest face wanted, of the image's longer side (0.21 m
-                              # at 5.5 m on a D435 16:9 stream): 3x3 at every size
-max_tile: 512.0               # with someone tracked, newcomers: tiles of at most this (px)
+max_tile: 512.0               # the image size: tiles of at most max_tile px, 2x2 at least
 tile_overlap: 0.25
-scan_looks: 5                 # face runs a frame for the scan with nobody tracked; 0: all
 face_crop: 4.0                # face crop side, in face sizes
 reach_crop: 3.8               # hand crop side, in face sizes
 reach: 1.9                    # hand crop centre beside the face, in face sizes

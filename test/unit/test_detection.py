@@ -203,7 +203,7 @@ def test_interleave_alternates_face_and_hand_looks_while_someone_is_tracked():
     # yet confirmed.
     detector.frame = 1
     faces, _ = detector.looks(640, 480, [born])
-    assert faces[0] in detector.scan_regions(640, 480, newcomers=True)
+    assert faces[0] in detector.scan_regions(640, 480)
     faces, hands = detector.looks(640, 480, [born, newcomer])
     assert len(hands) == 1 and len(faces) == 1
     assert faces[0] == detector.person_regions(newcomer.box)[0]
@@ -247,55 +247,14 @@ def test_scan_tiles_follow_the_image_size():
         detector.options = MediapipeOptions(**options)
         return detector.scan_regions(width, height)
 
-    # A face scan_face of the image's longer side comes to the model at least
-    # FACE_MODEL_LEAST of its input, whatever the image's size.
-    from pointing_gesture.detection.mediapipe import FACE_MODEL_LEAST
-
-    for width, height in ((640, 480), (640, 360), (1280, 720), (1920, 1080), (320, 240)):
-        scan = regions(width, height)
-        assert len(scan) == 1 + 9                 # the whole frame and 3x3 tiles
-        assert max(r.side for r in scan[1:]) * FACE_MODEL_LEAST <= 0.027 * width
-        assert all(0 <= r.cx - r.side / 2 and r.cx + r.side / 2 <= width for r in scan[1:])
-    # Farther faces wanted: more tiles; nearer: fewer, down to the whole frame alone.
-    assert len(regions(640, 480, scan_face=0.02)) == 1 + 25
-    assert len(regions(640, 480, scan_face=0.05)) == 1 + 4
-    assert len(regions(640, 480, scan_face=0.1)) == 1
-    assert len(regions(1280, 720, tiles=0)) == 1 and len(regions(640, 480, tiles=2)) == 5
-    # With someone tracked, the newcomers' scan: tiles of at most max_tile px, 2x2 at
-    # least, never finer than the scan with nobody tracked.
-    def newcomers(width, height, **options):
-        detector = MediapipeDetector.__new__(MediapipeDetector)
-        detector.options = MediapipeOptions(**options)
-        return detector.scan_regions(width, height, newcomers=True)
-
-    assert len(newcomers(640, 480)) == 1 + 4 and len(newcomers(256, 192)) == 1 + 4
-    big = newcomers(1280, 720)
+    assert len(regions(640, 480)) == 1 + 4        # the whole frame and 2x2, as before
+    assert len(regions(256, 192)) == 1 + 4        # small images still get 2x2
+    big = regions(1280, 720)
     assert len(big) == 1 + 9 and max(r.side for r in big[1:]) <= 512.0
-    assert len(newcomers(1920, 1080)) == 1 + 9                 # not finer than 3x3
-    assert len(newcomers(640, 480, scan_face=0.1)) == 1
-    assert len(newcomers(640, 480, tiles=3)) == 1 + 9
-    for bad in ({"tiles": -2}, {"scan_face": 0.0}, {"scan_looks": -1}, {"max_tile": 10}):
-        with pytest.raises(ValueError):
-            MediapipeOptions(**bad)
-
-
-def test_with_nobody_tracked_the_scan_takes_its_tiles_in_turn():
-    """The whole frame every frame and scan_looks - 1 tiles in turn: every tile within
-    a few frames, at a fixed cost (0: every region every frame, as before)."""
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
-
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-    detector.options = MediapipeOptions()                     # scan_looks: 5
-    scan = detector.scan_regions(1280, 720)
-    seen = []
-    for frame in range(3):
-        detector.frame = frame
-        faces, hands = detector.looks(1280, 720, [])
-        assert len(faces) == 5 and faces[0] == scan[0] and hands == []
-        seen += faces[1:]
-    assert all(tile in seen[:len(scan) - 1] for tile in scan[1:])   # all in 2-3 frames
-    detector.options = MediapipeOptions(scan_looks=0)
-    assert detector.looks(1280, 720, [])[0] == scan
+    assert len(regions(1920, 1080)) == 1 + 25
+    assert len(regions(1280, 720, tiles=0)) == 1 and len(regions(640, 480, tiles=3)) == 10
+    with pytest.raises(ValueError):
+        MediapipeOptions(tiles=-2)
 
 
 @pytest.mark.parametrize("low, high", [(-1.0, 1.0), (0.0, 1.0)])

@@ -26,10 +26,6 @@ from .landmarks import HandLandmarker, RotatedSquare, unit
 FACE_FULL_RANGE = SsdSpec(192, (4,), interpolated_scale_aspect_ratio=0.0, num_coords=16)
 FACE_SHORT_RANGE = SsdSpec(128, (8, 16, 16, 16), num_coords=16)
 PALM = SsdSpec(192, (8, 16, 16, 16), num_coords=18)
-# The smallest face, as a fraction of its input, that the full-range face model finds
-# well: 92-94 % of faces 13 px tall at its 192 px (other people's photos, 5.5 m on
-# 1280x720 in 512 px tiles), 61 % of 9 px ones (640x360 in 366 px tiles).
-FACE_MODEL_LEAST = 12.5 / 192
 
 
 def decode(raw_boxes: np.ndarray, raw_scores: np.ndarray, anchors: np.ndarray,
@@ -105,28 +101,13 @@ class MediapipeOptions:
     face_threads: int = 1
     hand_scale: float = 1.3             # palm box to hand box
     # Tiles per side of the scan for small (far) faces; 0: none; -1: from the image
-    # size and the smallest face wanted, `scan_face` of the image's longer side: the
-    # fewest tiles that show such a face to the full-range face model at least
-    # FACE_MODEL_LEAST of its input. Through a given lens a face at a given distance is
-    # a fixed fraction of the image, so the count follows the farthest distance, not
-    # the pixels: 0.027 is a 0.21 m face at 5.5 m on a D435's 16:9 streams (1280x720,
-    # 640x360; at 4 m on its 4:3 640x480 one), 3x3 tiles at every size. (Before: tiles
-    # of at most 512 px, 2x2 up to 896 px wide: 17 px faces at 5.5 m on 640x360 came
-    # to the model as 9 px, and the tuning photos' faces there were 61 % found, 89 %
-    # with 3x3.)
+    # size, the fewest whose side is at most max_tile pixels. The full-range face model
+    # finds faces down to ~15 px of its 192 px input, so a 512 px tile finds 40 px faces
+    # (women 4.7 m away in 1280x720 frames: 93 % with 3x3 tiles, 70 % with 2x2, which
+    # are 853 px). Up to 896 px wide 2x2 (as before), 1280x720 3x3, 1920x1080 5x5.
     tiles: int = -1
-    scan_face: float = 0.027
-    # With someone tracked the scan goes on, one region a frame, for newcomers: in
-    # tiles of at most max_tile px (2x2 up to 896 px wide, 3x3 at 1280x720, and never
-    # finer than the scan above), so that it comes round every 5 frames at 640 px. In
-    # 3x3 there a second person of d435_two_people was found in 0.5 s at 3.2-5.4 m in
-    # 94 / 89 / 83 % of frames, against 100 / 100 / 89 %.
     max_tile: float = 512.0
     tile_overlap: float = 0.25
-    # With nobody tracked, the scan's face runs a frame: the whole frame and the tiles
-    # in turn (0: all of them every frame). 5: a 3x3 scan in about two frames, at the
-    # cost of a 2x2 one (1280x720 before: 10 runs a frame, 54 ms on two slow cores).
-    scan_looks: int = 5
     # Measured on d435_pointing: pointing fists lie 1.3-2.5 face sizes beside the face
     # and 1.2-2.8 below it.
     face_crop: float = 4.0              # face crop side, in face sizes
@@ -166,27 +147,19 @@ class MediapipeOptions:
             raise ValueError("face_looks, hand_looks and max_people must be at least 1")
         if not 0.0 <= self.palm_presence <= 1.0:
             raise ValueError("palm_presence must be in [0, 1]")
-        if (self.tiles < -1 or not 0.0 < self.scan_face < 1.0 or self.max_tile < 64
-                or not 0.0 <= self.tile_overlap < 1.0 or self.scan_looks < 0):
-            raise ValueError("tiles must be -1 (auto), 0 or more, scan_face in (0, 1), "
-                             "max_tile at least 64, tile_overlap in [0, 1) and "
-                             "scan_looks 0 or more")
+        if self.tiles < -1 or self.max_tile < 64 or not 0.0 <= self.tile_overlap < 1.0:
+            raise ValueError("tiles must be -1 (auto), 0 or more, max_tile at least 64 and "
+                             "tile_overlap in [0, 1)")
 
-    def tiles_for(self, width: int, height: int, newcomers: bool = False) -> int:
-        """Tiles per side of the scan of an image of this size (under 2: no tiles),
-        with nobody tracked or (`newcomers`) while someone is."""
+    def tiles_for(self, width: int, height: int) -> int:
+        """Tiles per side for an image of this size."""
         if self.tiles >= 0:
             return self.tiles
-        # side = longest / (n - (n - 1) * overlap) <= longest * scan_face / least
-        need = ((FACE_MODEL_LEAST / self.scan_face - self.tile_overlap)
-                / (1.0 - self.tile_overlap))
-        fine = math.ceil(need - 1e-9)
-        if not newcomers:
-            return fine
-        # the same with side <= max_tile, and 2x2 at least: in small images the tiles
-        # still enlarge far faces for the model.
-        need = (max(width, height) / self.max_tile - self.tile_overlap) / (1.0 - self.tile_overlap)
-        return min(fine, max(2, math.ceil(need - 1e-9)))
+        # side = longest / (n - (n - 1) * overlap) <= max_tile, and 2x2 at least: in
+        # small images the tiles still enlarge far faces for the model.
+        longest = max(width, height)
+        need = (longest / self.max_tile - self.tile_overlap) / (1.0 - self.tile_overlap)
+        return max(2, math.ceil(need - 1e-9))
 
 
 class MediapipeDetector(Detector):
@@ -226,11 +199,10 @@ class MediapipeDetector(Detector):
         self.image, self.palms = None, {}
 
     # --- where to look ----------------------------------------------------------------
-    def scan_regions(self, width: int, height: int, newcomers: bool = False) -> List[Region]:
-        """The whole frame and overlapping tiles, for new and far-away faces (with
-        someone tracked: `newcomers`)."""
+    def scan_regions(self, width: int, height: int) -> List[Region]:
+        """The whole frame and overlapping tiles, for new and far-away faces."""
         regions = [Region.whole(width, height)]
-        n = self.options.tiles_for(width, height, newcomers)
+        n = self.options.tiles_for(width, height)
         if n >= 2:
             side = max(width, height) / (n - (n - 1) * self.options.tile_overlap)
             for i in range(n):
@@ -270,9 +242,9 @@ class MediapipeDetector(Detector):
         body stage sees every tracked person's wrists), the palm model runs only on
         every other frame."""
         o = self.options
+        scans = self.scan_regions(width, height)
         if not faces:
-            return self._scan_in_turn(self.scan_regions(width, height)), []
-        scans = self.scan_regions(width, height, newcomers=True)
+            return scans, []
         regions = [self.person_regions(f.box) for f in faces]
         face_cycle = [face for face, _ in regions] + [scans[self.frame % len(scans)]]
         born = [r for f, r in zip(faces, regions) if f.track_id] or regions
@@ -300,14 +272,6 @@ class MediapipeDetector(Detector):
                 scans[self.frame % len(scans)]
             return [look], hand_regions
         return face_regions, hand_regions
-
-    def _scan_in_turn(self, scans: List[Region]) -> List[Region]:
-        """With nobody tracked: the whole frame, and tiles in turn, `scan_looks` face
-        runs in all."""
-        whole, tiles = scans[:1], scans[1:]
-        if self.options.scan_looks == 0:
-            return scans
-        return whole + self._in_turn(tiles, self.options.scan_looks - 1)
 
     def _in_turn(self, cycle: List[Region], count: int) -> List[Region]:
         """This frame's `count` regions of `cycle`, going round it frame by frame."""
