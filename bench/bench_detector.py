@@ -32,8 +32,8 @@ import cv2  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, SEATED_DISTANCE, SPLITS, PeopleRecall, evaluate, evaluate_people, load_people,
-    shrink)
+    CANVASES, LOOKS, SEATED_DISTANCE, SPLITS, PeopleRecall, evaluate, evaluate_people,
+    load_people, shrink)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
 from pointing_gesture.threads import limit_library_threads  # noqa: E402
@@ -227,15 +227,39 @@ def people_table(detector, body, split: str) -> None:
             100 * row["hand_recall"], 100 * row["hand_within_6"],
             row["false_hands_per_frame"], row["false_faces_per_frame"]))
 
+    distances = (1.5, 2.5, 3.5, 4.5, 5.5)
+    by_canvas = {}   # the default stages' totals on each canvas, as photographed
     for canvas in CANVASES:
-        for distance in (1.5, 2.5, 3.5, 4.5, 5.5):
+        for distance in distances:
             for stages, tracker in (("face + palm + body (default)", body),
                                     ("face + palm", None)):
                 r = evaluate_people(detector, tracker, people, canvas, distance)
                 totals.setdefault(stages, PeopleRecall()).add(r)
+                if tracker is body:
+                    by_canvas.setdefault(canvas, PeopleRecall()).add(r)
                 print_row(canvas, "%.1f m" % distance, stages, r)
     for stages, r in totals.items():
         print_row("all", "", stages, r)
+
+    print("\nthe same %s photos made to look otherwise (evaluation.LOOKS: dim, the "
+          "camera's gain up 3x; motion blur, the camera turning 19 deg/s in a 33 ms "
+          "exposure), default stages, each canvas over 1.5-5.5 m: augmentation, not more "
+          "people\n" % split)
+    print("| canvas | look | stages | face recall | faces within 10 frames | hand recall "
+          "| hands within 6 frames | false hands / frame | false faces / frame |")
+    print("|---|---|---|---:|---:|---:|---:|---:|---:|")
+    for look in LOOKS:
+        total = PeopleRecall()
+        for canvas in CANVASES:
+            if look == LOOKS[0]:
+                r = by_canvas[canvas]
+            else:
+                r = PeopleRecall()
+                for distance in distances:
+                    r.add(evaluate_people(detector, body, people, canvas, distance, look=look))
+            total.add(r)
+            print_row(canvas, look, "default", r)
+        print_row("all", look, "default", total)
 
 
 if __name__ == "__main__":

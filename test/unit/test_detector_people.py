@@ -15,8 +15,8 @@ pytest.importorskip("filterpy")
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    PeopleRecall, evaluate_people, false_boxes, first_found, load_people, place,
-    resting_before, within)
+    CANVASES, PeopleRecall, degrade, evaluate_people, false_boxes, first_found,
+    load_people, place, resting_before, within)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 
 MODELS = os.path.join(REPO, ".models")
@@ -41,6 +41,32 @@ def test_the_photos_and_their_boxes_place_onto_canvases():
     for face in truth["faces"]:
         assert face.height == pytest.approx(615.0 * 0.21 / 2.5, rel=0.25)
     assert len(truth["faces"]) == 3 and len(truth["hands"]) == 2
+
+
+def test_the_looks_dim_and_blur_as_their_constants_say_and_leave_the_photo_alone():
+    import numpy as np
+
+    grey = np.full((90, 120, 3), 120, np.uint8)
+    assert degrade(grey, "as photographed", 910.0) is grey
+    dim = degrade(grey, "dim", 910.0, seed=1)
+    # A third of the light with 2 grey levels of read noise, then a gain of 3: as
+    # bright as before, in steps of 3, the noise 6 levels.
+    assert dim.dtype == np.uint8 and abs(dim.mean() - 120) < 1.0
+    assert np.all(dim % 3 == 0) and 5.0 < dim.astype(float).std() < 7.0
+    assert np.array_equal(dim, degrade(grey, "dim", 910.0, seed=1))
+    assert not np.array_equal(dim, degrade(grey, "dim", 910.0, seed=2))
+    # Motion blur: a vertical line spread sideways only, as far as the image turns in
+    # 33 ms at 1/3 rad/s.
+    line = np.zeros((40, 100, 3), np.uint8)
+    line[:, 50] = 255
+    for canvas, length in (("1280x720", 10), ("640x480", 7), ("640x360", 5)):
+        blurred = degrade(line, "motion blur", CANVASES[canvas][2])
+        lit = np.flatnonzero(blurred[20, :, 0])
+        assert len(lit) == length, (canvas, lit)
+        assert np.all(blurred[0] == blurred[39])                 # nothing moved vertically
+        assert abs(int(blurred[20, :, 0].astype(int).sum()) - 255) <= length
+    with pytest.raises(ValueError):
+        degrade(grey, "fog", 910.0)
 
 
 def test_false_boxes_are_of_their_label_on_no_truth_and_off_the_ignored():

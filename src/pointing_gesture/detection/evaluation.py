@@ -283,6 +283,35 @@ def place(image: np.ndarray, boxes: Dict[str, List[Box]], canvas: str, distance:
     return out, inside
 
 
+# How a placed photo may look besides as photographed (issue 9's augmentations: the
+# same photos, not more people). Dim: a room with a third of the light, the camera's
+# gain raised threefold to make up for it (its read noise, 2 grey levels, and the
+# quantisation come up with it). Motion blur: the camera turning at 19 deg/s (a robot
+# turning in place) during a 33 ms exposure, the whole image smeared sideways (10 px at
+# 1280x720, 7 at 640x480, 5 at 640x360; as much as a person 3 m away crossing at 1 m/s).
+LOOKS = ("as photographed", "dim", "motion blur")
+DIM_LIGHT = 1.0 / 3.0
+DIM_READ_NOISE = 2.0       # grey levels, before the gain
+BLUR_TURN_RATE = 1.0 / 3.0  # rad/s
+EXPOSURE = 0.033           # s
+
+
+def degrade(image: np.ndarray, look: str, focal: float, seed: int = 0) -> np.ndarray:
+    """`image` (BGR, uint8) as a camera of horizontal focal length `focal` px would
+    give it in `look` (LOOKS); the same `seed`, the same noise."""
+    if look == "as photographed":
+        return image
+    if look == "dim":
+        noise = np.random.default_rng(seed).normal(0.0, DIM_READ_NOISE, image.shape)
+        raw = np.clip(np.rint(image * DIM_LIGHT + noise), 0, 255)
+        return np.clip(raw / DIM_LIGHT, 0, 255).astype(np.uint8)
+    if look == "motion blur":
+        length = max(1, int(round(focal * BLUR_TURN_RATE * EXPOSURE)))
+        kernel = np.full((1, length), 1.0 / length, np.float32)
+        return cv2.filter2D(image, -1, kernel, borderType=cv2.BORDER_REPLICATE)
+    raise ValueError("look must be one of %s, not %r" % (LOOKS, look))
+
+
 def false_boxes(out: List[Detection], label: int, truths: List[Box], ignore: List[Box]
                 ) -> int:
     """Detections of `label` on no truth box of theirs and off every ignored region."""
@@ -321,14 +350,17 @@ def load_people(folder: str, split: Optional[str] = None):
 
 
 def evaluate_people(detector: Detector, body: Optional[BodyTracker], people, canvas: str,
-                    distance: float, frames: int = 15) -> PeopleRecall:
+                    distance: float, frames: int = 15, look: str = "as photographed"
+                    ) -> PeopleRecall:
     """Face and hand recall and false hands on the labelled photos, each mirrored and
-    not, placed on `canvas` at `distance`, each a `frames`-frame stream from a cold
-    start: recall after it, and within FACE_WITHIN / HAND_WITHIN frames of its start."""
+    not, placed on `canvas` at `distance` (and made to `look` so), each a
+    `frames`-frame stream from a cold start: recall after it, and within FACE_WITHIN /
+    HAND_WITHIN frames of its start."""
     total = PeopleRecall()
-    for image, boxes in people.values():
+    for index, (image, boxes) in enumerate(people.values()):
         for mirror in (False, True):
             placed, truth = place(image, boxes, canvas, distance, mirror)
+            placed = degrade(placed, look, CANVASES[canvas][2], seed=2 * index + mirror)
             outputs = [out for out, _ in play(detector, placed, frames, body)]
             out = outputs[-1]
             r = PeopleRecall(faces=len(truth["faces"]), hands=len(truth["hands"]), frames=1)
