@@ -69,6 +69,32 @@ def test_the_looks_dim_and_blur_as_their_constants_say_and_leave_the_photo_alone
         degrade(grey, "fog", 910.0)
 
 
+def test_evaluate_people_shows_the_detector_the_photos_in_the_look_asked():
+    import numpy as np
+
+    from pointing_gesture.detection.base import Detector
+
+    class Seen(Detector):   # finds nothing, keeps what it was shown
+        def __init__(self):
+            self.images = []
+
+        def detect(self, image, hints=(), hands_known=False):
+            self.images.append(image)
+            return []
+
+    people = {k: v for k, v in load_people(PEOPLE, "held-out").items() if k in FIRST[:1]}
+    shown = {}
+    for look in ("as photographed", "dim", "motion blur"):
+        detector = Seen()
+        r = evaluate_people(detector, None, people, "640x480", 3.5, frames=2, look=look)
+        assert r.frames == 2 and r.faces_found == 0 and len(detector.images) == 4
+        shown[look] = detector.images[0]
+    placed, _ = place(*people[FIRST[0]], "640x480", 3.5, False)
+    assert np.array_equal(shown["as photographed"], placed)
+    assert np.array_equal(shown["dim"], degrade(placed, "dim", 615.0, seed=0))
+    assert np.array_equal(shown["motion blur"], degrade(placed, "motion blur", 615.0))
+
+
 def test_false_boxes_are_of_their_label_on_no_truth_and_off_the_ignored():
     face = Box.from_corners(100, 100, 140, 150)
     ignored = Box.from_corners(300, 300, 400, 400)
