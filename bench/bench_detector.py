@@ -32,8 +32,8 @@ import cv2  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, LOOKS, SEATED_DISTANCE, SPLITS, PeopleRecall, evaluate, evaluate_people,
-    load_people, shrink)
+    CANVASES, LOOKS, PEOPLE_DISTANCES, SEATED_DISTANCE, SPLITS, PeopleRecall, evaluate,
+    evaluate_people, load_people, shrink)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
 from pointing_gesture.threads import limit_library_threads  # noqa: E402
@@ -227,10 +227,9 @@ def people_table(detector, body, split: str) -> None:
             100 * row["hand_recall"], 100 * row["hand_within_6"],
             row["false_hands_per_frame"], row["false_faces_per_frame"]))
 
-    distances = (1.5, 2.5, 3.5, 4.5, 5.5)
     by_canvas = {}   # the default stages' totals on each canvas, as photographed
     for canvas in CANVASES:
-        for distance in distances:
+        for distance in PEOPLE_DISTANCES:
             for stages, tracker in (("face + palm + body (default)", body),
                                     ("face + palm", None)):
                 r = evaluate_people(detector, tracker, people, canvas, distance)
@@ -255,7 +254,7 @@ def people_table(detector, body, split: str) -> None:
                 r = by_canvas[canvas]
             else:
                 r = PeopleRecall()
-                for distance in distances:
+                for distance in PEOPLE_DISTANCES:
                     r.add(evaluate_people(detector, body, people, canvas, distance, look=look))
             total.add(r)
             print_row(canvas, look, "default", r)

@@ -6,6 +6,7 @@ The floors are what it reaches (bench/bench_detector.py prints the whole table a
 issue 9's targets, which are not all met)."""
 import os
 
+import numpy as np
 import pytest
 
 from conftest import REPO
@@ -15,8 +16,8 @@ pytest.importorskip("filterpy")
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, PeopleRecall, degrade, evaluate_people, false_boxes, first_found,
-    load_people, place, resting_before, within)
+    CANVASES, PEOPLE_DISTANCES, PeopleRecall, degrade, evaluate_people, false_boxes,
+    first_found, load_people, place, resting_before, within)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 
 MODELS = os.path.join(REPO, ".models")
@@ -44,8 +45,6 @@ def test_the_photos_and_their_boxes_place_onto_canvases():
 
 
 def test_the_looks_dim_and_blur_as_their_constants_say_and_leave_the_photo_alone():
-    import numpy as np
-
     grey = np.full((90, 120, 3), 120, np.uint8)
     assert degrade(grey, "as photographed", 910.0) is grey
     dim = degrade(grey, "dim", 910.0, seed=1)
@@ -70,8 +69,6 @@ def test_the_looks_dim_and_blur_as_their_constants_say_and_leave_the_photo_alone
 
 
 def test_evaluate_people_shows_the_detector_the_photos_in_the_look_asked():
-    import numpy as np
-
     from pointing_gesture.detection.base import Detector
 
     class Seen(Detector):   # finds nothing, keeps what it was shown
@@ -161,7 +158,7 @@ def test_every_held_out_photo_on_every_canvas_and_distance():
     people = load_people(PEOPLE, "held-out")
     total = PeopleRecall()
     for canvas in ("1280x720", "640x480", "640x360"):
-        for distance in (1.5, 2.5, 3.5, 4.5, 5.5):
+        for distance in PEOPLE_DISTANCES:
             total.add(evaluate_people(detector, body, people, canvas, distance))
     row = total.row()
     assert row["frames"] == 270, row

@@ -214,6 +214,7 @@ def evaluate(detector_factory: Callable[[], Detector], testdata: str, boxes_path
 # Issue 9's other people (test/data/people): canvases as a D435 colour stream gives
 # them, with its horizontal focal length in pixels, and distances by face size.
 CANVASES = D435_STREAMS
+PEOPLE_DISTANCES = (1.5, 2.5, 3.5, 4.5, 5.5)   # metres, by face size
 FACE_HEIGHT = 0.21   # metres, forehead to chin (the drawn boxes' extent)
 
 
