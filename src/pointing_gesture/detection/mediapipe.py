@@ -108,16 +108,12 @@ class MediapipeOptions:
     tiles: int = -1
     max_tile: float = 512.0
     tile_overlap: float = 0.25
-    # The hand crops span 0-4.4 face sizes beside the face and 0.3 above its centre to
-    # 4.1 below: d435_pointing's pointing fists lie 1.3-2.5 beside and 1.2-2.8 below,
-    # but other people's raised hands lie level with the face, out to 1.9 beside,
-    # where the crops of 3.8 at (1.9, 2.0), whose top edge was 0.1 below the face's
-    # centre, cut them off (tuning photos of test/data/people and hagrid: hands 832 ->
-    # 903 of 1200, false hands 102 -> 93 in 780 frames; README "Benchmark").
+    # Measured on d435_pointing: pointing fists lie 1.3-2.5 face sizes beside the face
+    # and 1.2-2.8 below it.
     face_crop: float = 4.0              # face crop side, in face sizes
-    reach_crop: float = 4.4             # hand crop side, in face sizes
-    reach: float = 2.2                  # hand crop centre beside the face, in face sizes
-    drop: float = 1.9                   # and below it, in face sizes
+    reach_crop: float = 3.8             # hand crop side, in face sizes
+    reach: float = 1.9                  # hand crop centre beside the face, in face sizes
+    drop: float = 2.0                   # and below it, in face sizes
     max_people: int = 4                 # tracked faces that get crops, biggest first
     # Model runs per frame while someone is tracked (see MediapipeDetector.looks).
     face_looks: int = 2
