@@ -32,8 +32,8 @@ import cv2  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, HAND_HEIGHTS, LOOKS, PEOPLE_DISTANCES, SEATED_DISTANCE, SPLITS, PeopleRecall,
-    evaluate, evaluate_people, load_people, shrink)
+    CANVASES, HAND_HEIGHTS, LOOKS, MISSES, NEAR, PEOPLE_DISTANCES, SEATED_DISTANCE, SPLITS,
+    PeopleRecall, evaluate, evaluate_people, load_people, shrink)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
 from pointing_gesture.threads import limit_library_threads  # noqa: E402
@@ -287,6 +287,16 @@ def people_table(detector, body, people_set: str, split: str) -> None:
             cells.append("%d, %.0f %%, %.0f %%" % (row["hands"], 100 * row["hand_recall"],
                                                    100 * row["hand_within_6"]))
         print("| %s | %s |" % (canvas, " | ".join(cells)))
+
+    print("\nthe same %s %s photos as photographed, default stages: why each hand not "
+          "reported after 0.5 s was missed (evaluation.MISSES, on the last frame: a hand "
+          "box within %.2f hand sizes, a visible wrist's hand there, a body read at all)\n"
+          % (people_set, split, NEAR))
+    print("| canvas | hands missed | " + " | ".join(MISSES) + " |")
+    print("|---|---:|" + "---:|" * len(MISSES))
+    for canvas, r in list(by_canvas.items()) + [("all", look_totals[LOOKS[0]])]:
+        print("| %s | %d | %s |" % (canvas, r.hands - r.hands_found,
+                                    " | ".join(str(r.missed.get(m, 0)) for m in MISSES)))
 
 
 if __name__ == "__main__":

@@ -17,8 +17,8 @@ pytest.importorskip("filterpy")
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, PEOPLE_DISTANCES, PeopleRecall, degrade, evaluate_people, false_boxes,
-    first_found, hand_height, load_people, place, resting_before, within)
+    CANVASES, MISSES, PEOPLE_DISTANCES, PeopleRecall, degrade, evaluate_people, false_boxes,
+    first_found, hand_height, load_people, place, resting_before, why_missed, within)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 
 MODELS = os.path.join(REPO, ".models")
@@ -83,6 +83,32 @@ def test_hands_are_banded_by_height_below_the_nearest_face_and_bands_add_up():
     assert total.height_row("by the face")["hand_recall"] == pytest.approx(2 / 3)
     assert total.height_row("chest to waist") == {"hands": 0, "hand_recall": 0.0,
                                                   "hand_within_6": 0.0}
+
+
+def test_a_missed_hand_is_put_down_to_its_first_cause_and_causes_add_up():
+    from pointing_gesture.detection.landmarks import LANDMARK, BodyLandmarks, RotatedSquare
+
+    hand = Box(200.0, 200.0, 40.0, 40.0)
+    points = np.zeros((33, 2))
+    visibility = np.zeros(33)
+    for name in ("left_wrist", "left_index", "left_pinky"):
+        points[LANDMARK[name]] = (230.0, 210.0)      # 0.75 hand sizes off: near
+        visibility[LANDMARK[name]] = 1.0
+    body = BodyLandmarks(points, np.zeros(33), visibility, np.ones(33), 1.0,
+                         RotatedSquare(200.0, 300.0, 400.0))
+    options = BodyOptions()
+    off = Detection(HAND, Box(245.0, 200.0, 40.0, 40.0), 0.9, 1)   # near, off the box
+    face = Detection(FACE, Box(200.0, 200.0, 40.0, 40.0), 0.9, 2)  # a face is no hand box
+    assert why_missed(hand, [off], [body], options) == MISSES[0]
+    assert why_missed(hand, [face], [body], options) == MISSES[1]
+    hidden = BodyLandmarks(points, np.zeros(33), np.zeros(33), np.ones(33), 1.0, body.crop)
+    assert why_missed(hand, [face], [hidden], options) == MISSES[2]   # wrist not visible
+    far = Detection(HAND, Box(260.0, 200.0, 40.0, 40.0), 0.9, 1)     # 1.5 hand sizes off
+    assert why_missed(hand, [far], [], options) == MISSES[3]
+    total = PeopleRecall()
+    total.add(PeopleRecall(missed={MISSES[0]: 2}))
+    total.add(PeopleRecall(missed={MISSES[0]: 1, MISSES[3]: 4}))
+    assert total.missed == {MISSES[0]: 3, MISSES[3]: 4}
 
 
 def test_the_looks_dim_and_blur_as_their_constants_say_and_leave_the_photo_alone():

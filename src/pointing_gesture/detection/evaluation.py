@@ -18,7 +18,8 @@ import yaml
 from ..boxes import FACE, HAND, Box, Detection
 from ..datasets import D435_STREAMS, paste_centred
 from .base import Detector
-from .body import BodyOptions, BodyTracker
+from .body import BodyOptions, BodyTracker, hands_of
+from .landmarks import BodyLandmarks
 from .pipeline import DetectionPipeline
 from ..tracking import TrackerBank
 
@@ -225,6 +226,30 @@ HAND_HEIGHTS = (("by the face", -np.inf, 1.0), ("chest to waist", 1.0, 3.0),
                 ("lower", 3.0, np.inf))
 
 
+# Why a labelled hand was not reported at the end of its stream, first cause first:
+# a hand box was near it but its centre off the drawn box (placing); the body stage
+# put a visible wrist's hand on it and nothing was reported (the hand check or the
+# tracker held it back); a body was read but no visible wrist of it is near (BlazePose
+# put the wrist elsewhere or thought it hidden); no body was read on that frame.
+MISSES = ("hand box near, off the drawn box", "wrist on it, not reported",
+          "body read, no wrist near", "no body read")
+NEAR = 1.25   # hand sizes, centre to centre, each way
+
+
+def why_missed(hand: Box, out: Sequence[Detection], bodies: Sequence[BodyLandmarks],
+               options: BodyOptions) -> str:
+    """The MISSES cause of a hand `out` (the frame's detections) did not find."""
+    def near(box: Box) -> bool:
+        return (abs(box.cx - hand.cx) <= NEAR * hand.width
+                and abs(box.cy - hand.cy) <= NEAR * hand.height)
+
+    if any(d.label == HAND and near(d.box) for d in out):
+        return MISSES[0]
+    if any(near(d.box) for d in hands_of(bodies, options)):
+        return MISSES[1]
+    return MISSES[2] if bodies else MISSES[3]
+
+
 def hand_height(hand: Box, faces: Sequence[Box]) -> str:
     """The HAND_HEIGHTS band `hand` is in, measured from the face nearest it."""
     face = min(faces, key=lambda f: (f.cx - hand.cx) ** 2 + (f.cy - hand.cy) ** 2)
@@ -245,15 +270,22 @@ class PeopleRecall:
     false_faces: int = 0
     # HAND_HEIGHTS band: [hands, found at the end, found within HAND_WITHIN frames]
     by_height: Dict[str, List[int]] = field(default_factory=dict)
+    # MISSES cause: hands not found at the end (with a body stage only)
+    missed: Dict[str, int] = field(default_factory=dict)
 
     def add(self, other: "PeopleRecall") -> None:
+        """Add `other`'s counts to these (the dicts' counts key by key)."""
         for f in dataclasses.fields(self):
-            if f.name != "by_height":
-                setattr(self, f.name, getattr(self, f.name) + getattr(other, f.name))
-        for band, counts in other.by_height.items():
-            mine = self.by_height.setdefault(band, [0, 0, 0])
-            for i, n in enumerate(counts):
-                mine[i] += n
+            mine, theirs = getattr(self, f.name), getattr(other, f.name)
+            if not isinstance(mine, dict):
+                setattr(self, f.name, mine + theirs)
+                continue
+            for key, counts in theirs.items():
+                if isinstance(counts, list):
+                    total = mine.setdefault(key, [0] * len(counts))
+                    total[:] = [a + b for a, b in zip(total, counts)]
+                else:
+                    mine[key] = mine.get(key, 0) + counts
 
     def height_row(self, band: str) -> Dict[str, float]:
         hands, hands_found, hands_quick = self.by_height.get(band, (0, 0, 0))
@@ -388,8 +420,9 @@ def evaluate_people(detector: Detector, body: Optional[BodyTracker], people, can
         for mirror in (False, True):
             placed, truth = place(image, boxes, canvas, distance, mirror)
             placed = degrade(placed, look, CANVASES[canvas][2], seed=2 * index + mirror)
-            outputs = [out for out, _ in play(detector, placed, frames, body)]
-            out = outputs[-1]
+            played = list(play(detector, placed, frames, body))
+            outputs = [out for out, _ in played]
+            out, bodies = played[-1]
             r = PeopleRecall(faces=len(truth["faces"]), hands=len(truth["hands"]), frames=1)
             r.faces_found = sum(found(b, out, FACE) for b in truth["faces"])
             r.faces_quick = sum(within(first_found(b, outputs, FACE), FACE_WITHIN)
@@ -399,6 +432,9 @@ def evaluate_people(detector: Detector, body: Optional[BodyTracker], people, can
                 quick = within(first_found(b, outputs, HAND), HAND_WITHIN)
                 r.hands_found += hit
                 r.hands_quick += quick
+                if body is not None and not hit:
+                    cause = why_missed(b, out, bodies, body.options)
+                    r.missed[cause] = r.missed.get(cause, 0) + 1
                 if not truth["faces"]:
                     continue   # no face on the canvas to measure from
                 counts = r.by_height.setdefault(hand_height(b, truth["faces"]), [0, 0, 0])
