@@ -274,13 +274,15 @@ def people_table(detector, body, people_set: str, split: str) -> None:
             print_row(canvas, look, "default", r)
         print_row("all", look, "default", total)
 
+    # Each canvas, then all of them: the rows of the last two tables.
+    photographed = list(by_canvas.items()) + [("all", look_totals[LOOKS[0]])]
     print("\nthe same %s %s photos as photographed, default stages, by where the hand "
           "is (evaluation.HAND_HEIGHTS, face heights below the nearest face's centre)\n"
           % (people_set, split))
     print("| canvas | " + " | ".join("%s: hands, recall, within 6 frames" % name
                                      for name, _, _ in HAND_HEIGHTS) + " |")
     print("|---|" + "---|" * len(HAND_HEIGHTS))
-    for canvas, r in list(by_canvas.items()) + [("all", look_totals[LOOKS[0]])]:
+    for canvas, r in photographed:
         cells = []
         for name, _, _ in HAND_HEIGHTS:
             row = r.height_row(name)
@@ -294,7 +296,7 @@ def people_table(detector, body, people_set: str, split: str) -> None:
           % (people_set, split, NEAR))
     print("| canvas | hands missed | " + " | ".join(MISSES) + " |")
     print("|---|---:|" + "---:|" * len(MISSES))
-    for canvas, r in list(by_canvas.items()) + [("all", look_totals[LOOKS[0]])]:
+    for canvas, r in photographed:
         print("| %s | %d | %s |" % (canvas, r.hands - r.hands_found,
                                     " | ".join(str(r.missed.get(m, 0)) for m in MISSES)))
 
