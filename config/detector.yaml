@@ -16,9 +16,9 @@ tiles: -1                     # tiles per side of the scan for far faces; 0: non
 max_tile: 512.0               # the image size: tiles of at most max_tile px, 2x2 at least
 tile_overlap: 0.25
 face_crop: 4.0                # face crop side, in face sizes
-reach_crop: 3.8               # hand crop side, in face sizes
+reach_crop: 4.2               # hand crop side, in face sizes
 reach: 1.9                    # hand crop centre beside the face, in face sizes
-drop: 2.0                     # and below it, in face sizes
+drop: 1.8                     # and below it, in face sizes
 max_people: 4                 # tracked faces that get crops, biggest first
 face_looks: 2                 # face-model runs per frame while someone is tracked
 hand_looks: 1                 # palm-model runs per frame (each costs ~3 face runs)

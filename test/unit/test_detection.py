@@ -154,6 +154,36 @@ def test_mediapipe_without_models_says_how_to_get_them(tmp_path):
         MediapipeDetector(MediapipeOptions(models_dir=str(tmp_path)))
 
 
+def test_the_hand_crops_hold_raised_palms_pointing_fists_and_a_fist_under_the_chin():
+    """A hand crop wholly holds a palm (half a face size: what the palm model finds)
+    raised level with the face a face width beside it (other people's raised hands),
+    and one where d435_pointing's pointing fists are (1.3-2.5 beside, 1.2-2.8 below),
+    on either side; and a palm's centre under the chin (d435 frame 00044) lies 0.1
+    face sizes inside a crop, not on its edge. The crops of 3.8 face sizes at (1.9,
+    2.0) began 0.1 below the face's centre and ended on its centre line."""
+    from pointing_gesture.boxes import Box
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    detector.options = MediapipeOptions()
+    face = Box(320.0, 200.0, 40.0, 40.0)
+    crops = detector.person_regions(face)[1]
+
+    def held(dx: float, dy: float, half: float = 0.25) -> bool:
+        x, y = face.cx + dx * 40.0, face.cy + dy * 40.0
+        return any(abs(x - c.cx) + half * 40.0 <= c.side / 2
+                   and abs(y - c.cy) + half * 40.0 <= c.side / 2 for c in crops)
+
+    for side in (-1.0, 1.0):
+        assert held(side * 1.0, 0.0)                     # raised, level with the face
+        assert held(side * 1.9, 0.0)                     # out to 1.9 beside
+        for dx in (1.3, 2.5):
+            for dy in (1.2, 2.8):
+                assert held(side * dx, dy), (side, dx, dy)
+    assert held(0.0, 1.5, half=0.1)                      # under the chin
+    assert not held(0.0, -1.0)                           # above the head: no crop
+
+
 def test_a_hand_not_yet_confirmed_keeps_its_crop_for_a_few_frames():
     """The palm model goes round the hand crops one a frame; a crop holding a hand the
     tracker has seen but not confirmed is looked at again, up to PENDING_LOOKS frames

@@ -108,12 +108,18 @@ class MediapipeOptions:
     tiles: int = -1
     max_tile: float = 512.0
     tile_overlap: float = 0.25
-    # Measured on d435_pointing: pointing fists lie 1.3-2.5 face sizes beside the face
-    # and 1.2-2.8 below it.
+    # The hand crops span from 0.2 past the face's centre line to 4.0 face sizes beside
+    # it, and from 0.3 above its centre to 3.9 below: d435_pointing's pointing fists
+    # lie 1.3-2.5 beside and 1.2-2.8 below, other people's raised hands level with the
+    # face, which the crops of 3.8 at (1.9, 2.0), beginning 0.1 below the face's centre,
+    # cut off; and the two crops overlap under the chin, where a crop that ends on the
+    # centre line shows the palm model half a fist and the chin (d435 frame 00044).
+    # Tuning photos of test/data/people and hagrid: hands 832 -> 884 of 1200, within 6
+    # frames 736 -> 798, false hands 102 -> 78 in 780 frames (README "Benchmark").
     face_crop: float = 4.0              # face crop side, in face sizes
-    reach_crop: float = 3.8             # hand crop side, in face sizes
+    reach_crop: float = 4.2             # hand crop side, in face sizes
     reach: float = 1.9                  # hand crop centre beside the face, in face sizes
-    drop: float = 2.0                   # and below it, in face sizes
+    drop: float = 1.8                   # and below it, in face sizes
     max_people: int = 4                 # tracked faces that get crops, biggest first
     # Model runs per frame while someone is tracked (see MediapipeDetector.looks).
     face_looks: int = 2
