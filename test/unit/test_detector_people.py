@@ -195,7 +195,8 @@ def test_the_resting_frame_before_a_pointing_frame_is_the_last_one_before_it():
 def test_faces_hands_and_false_hands_on_other_people():
     """Measured: faces 38/40, hands 36/48 (75 %), false hands 0.13 a frame (3 in 24;
     0.08 and 37/48 before the hand check at birth, 0.13 before the palm check); the
-    palm model alone finds 22/48 hands."""
+    palm model alone finds 22/48 hands. With the hand crops up to the face (1acbcf0):
+    faces 38, hands 37, false hands 3."""
     detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS))
     body = BodyTracker(BodyOptions(), MODELS)
     people = {k: v for k, v in load_people(PEOPLE, "held-out").items() if k in FIRST}
@@ -219,7 +220,8 @@ def test_every_held_out_photo_on_every_canvas_and_distance():
     frames (70 %), false hands 65 and false faces 11 in 270 frames (0.24, 0.04).
     With the fifth session's (the hand check at birth, person tiles): faces 338,
     hands 348 (78 %), 319 within 6 frames (72 %), false hands 37 (0.14), false
-    faces 12 (0.04)."""
+    faces 12 (0.04). With the hand crops up to the face (1acbcf0): faces 338, hands
+    353 (79 %), 335 within 6 (75 %), false hands 27 (0.10), false faces 13 (0.05)."""
     detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS))
     body = BodyTracker(BodyOptions(), MODELS)
     people = load_people(PEOPLE, "held-out")
@@ -244,7 +246,9 @@ def test_the_twenty_held_out_hagrid_people():
     Measured with the defaults of a448000 (the first to see them; one face box
     redrawn since): faces 80/80, hands 71/100, 66 within 6 frames, 11 false hands in
     80 frames. The floors are two boxes under that (CPUs' float differences flip a
-    box or two); issue 9's targets (85 % of hands, 85 % within 6) are not met."""
+    box or two); issue 9's targets (85 % of hands, 85 % within 6) are not met. With
+    the hand crops up to the face (1acbcf0): faces 80, hands 73, 66 within 6, 9 false
+    hands."""
     detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS))
     body = BodyTracker(BodyOptions(), MODELS)
     people = load_people(HAGRID, "held-out")
