@@ -248,7 +248,7 @@ def test_the_twenty_held_out_hagrid_people():
     80 frames. The floors are two boxes under that (CPUs' float differences flip a
     box or two); issue 9's targets (85 % of hands, 85 % within 6) are not met. With
     the hand crops up to the face (1acbcf0): faces 80, hands 73, 66 within 6, 9 false
-    hands."""
+    hands; the hands' and false hands' floors were raised to two boxes from those."""
     detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS))
     body = BodyTracker(BodyOptions(), MODELS)
     people = load_people(HAGRID, "held-out")
@@ -257,6 +257,6 @@ def test_the_twenty_held_out_hagrid_people():
         total.add(evaluate_people(detector, body, people, canvas, distance))
     assert (total.frames, total.faces, total.hands) == (80, 80, 100), total
     assert total.faces_found >= 78, total
-    assert total.hands_found >= 69, total
+    assert total.hands_found >= 71, total
     assert total.hands_quick >= 64, total
-    assert total.false_hands <= 13, total
+    assert total.false_hands <= 11, total
