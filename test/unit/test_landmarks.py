@@ -587,6 +587,37 @@ def test_pipeline_asks_the_hand_check_of_landmark_hands_at_birth_only():
     assert len([d for d in out if d.label == HAND]) == 1
 
 
+def test_the_body_stage_is_given_each_face_from_its_first_frame():
+    """faces_seen: every face track, born or not yet, so the body stage's search
+    around faces (`search_regions`) can find a newcomer too small for its whole-image
+    search on the face's first frame rather than after its birth on the third."""
+    from pointing_gesture.detection.base import Detector
+    from pointing_gesture.detection.pipeline import DetectionPipeline
+    from pointing_gesture.tracking import TrackerBank
+
+    class Fixed(Detector):
+        def __init__(self, found):
+            self.found = found
+
+        def detect(self, image, hints=(), hands_known=False):
+            return list(self.found)
+
+    image = np.zeros((480, 640, 3), np.uint8)
+    face = Detection(FACE, Box(300.0, 100.0, 20.0, 20.0), 0.9)
+    hand = Detection(HAND, Box(100.0, 300.0, 20.0, 20.0), 0.9)
+    pipeline = DetectionPipeline(Fixed([face]), TrackerBank(THIRD_FRAME), BodyOptions())
+    assert pipeline.faces_seen() == []
+    out = pipeline.process(image, 0.0)
+    assert out == [] and len(pipeline.faces_seen()) == 1       # seen, not yet born
+    assert (pipeline.faces_seen()[0].cx, pipeline.faces_seen()[0].cy) == pytest.approx(
+        (300.0, 100.0))
+    pipeline.detector.found = [face, hand]
+    pipeline.process(image, 1 / 30.0)
+    assert len(pipeline.faces_seen()) == 1                     # faces only
+    out = pipeline.process(image, 2 / 30.0)
+    assert [d.label for d in out] == [FACE] and len(pipeline.faces_seen()) == 1
+
+
 FACE_AT = {"nose": (100, 60), "left_eye": (106, 54), "right_eye": (94, 54),
            "mouth_left": (104, 68), "mouth_right": (96, 68)}
 

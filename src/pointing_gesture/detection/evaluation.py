@@ -83,8 +83,7 @@ def play_sequence(detector: Detector, images: Iterable[np.ndarray],
         detections = pipeline.process(image, i / 30.0, bodies)
         yield detections, bodies
         if body is not None and i % every == 0:
-            bodies = body.update(image, i / 30.0,
-                                 [d.box for d in detections if d.label == FACE],
+            bodies = body.update(image, i / 30.0, pipeline.faces_seen(),
                                  [d.box for d in detections if d.label == HAND])
 
 

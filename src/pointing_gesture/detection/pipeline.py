@@ -5,7 +5,7 @@ from typing import List, Optional, Sequence
 
 import numpy as np
 
-from ..boxes import FACE, HAND, Detection
+from ..boxes import FACE, HAND, Box, Detection
 from ..tracking import TrackerBank, TrackerOptions
 from .base import Detector, ModelError
 from .body import (BodyOptions, HandCheck, hands_under, on_crop, with_body_faces,
@@ -92,6 +92,12 @@ class DetectionPipeline:
         # Look closer where anything is tracked, born or not, so newcomers are born fast.
         self.hints = self.tracker.live()
         return tracks
+
+    def faces_seen(self) -> List[Box]:
+        """Every tracked face, born or not yet: where the body stage looks for people
+        too small for its whole-image search, from a newcomer's first frame (a face
+        track is born on its third)."""
+        return [h.box for h in self.hints if h.label == FACE]
 
     def wrists_seen(self, bodies: Sequence[BodyLandmarks]) -> bool:
         """The body stage gives every tracked person's hands: some body has both wrists

@@ -140,7 +140,8 @@ class DetectorNode:
             if self.body is not None:
                 # After the frame, not beside it: the body stage then runs in the gap
                 # before the next frame instead of taking a core from the palm model.
-                self.body.offer(image, msg.header, detections)
+                self.body.offer(image, msg.header, self.pipeline.faces_seen(),
+                                [d.box for d in detections if d.label == HAND])
         except (ValueError, CvBridgeError, TypeError) as why:
             self.log.error("frame skipped: %s" % why)
             self.health.dropped_frame(str(why))
@@ -185,17 +186,17 @@ class BodyStage:
         self.pub = rospy.Publisher("body_landmarks", BodyLandmarksArray, queue_size=2)
         self.worker = LatestWorker(self.read, lambda: None, "body")
 
-    def offer(self, image: np.ndarray, header, detections=()) -> None:
+    def offer(self, image: np.ndarray, header, faces=(), hands=()) -> None:
         """Hands the image to the stage if a run is due (image not copied: the
-        detector does not write to it), with the frame's tracked faces (where people
-        too small for the whole-image person search may be)."""
+        detector does not write to it), with the faces tracked, born or not (where
+        people too small for the whole-image person search may be), and the hands
+        reported (whose wrists the hand check need not look at)."""
         stamp = header.stamp.to_sec()
         if self.last_offer is not None and 0 <= stamp - self.last_offer < \
                 1.0 / self.options.body_rate:
             return
         self.last_offer = stamp
-        self.worker.offer((image, header, [d.box for d in detections if d.label == FACE],
-                           [d.box for d in detections if d.label == HAND]))
+        self.worker.offer((image, header, list(faces), list(hands)))
 
     def newest(self, stamp: float):
         with self.lock:
