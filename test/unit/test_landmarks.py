@@ -288,7 +288,7 @@ def test_a_far_person_the_whole_image_search_misses_is_found_around_their_face()
     tracker.reset()
     bodies = tracker.update(canvas, 0.0, [face])
     assert len(bodies) == 1 and face.contains(*bodies[0].point("nose"), scale=1.5)
-    off = BodyTracker(BodyOptions(person_tiles_from=0), MODELS)   # no search, no tiles
+    off = BodyTracker(BodyOptions(search_regions=0, person_tiles_from=0), MODELS)  # neither
     assert off.update(canvas, 0.0, [face]) == []
     tiled = BodyTracker(BodyOptions(), MODELS)   # the default: tiles from 1000 px
     bodies = tiled.update(canvas, 0.0)

@@ -59,9 +59,10 @@ class BodyOptions:
     # from a 1280x720 camera is a few pixels: with `search_regions` > 0, a tracked face
     # no body is on, and under `search_max_face` of the image's longer side, gets it
     # run on a square around the face (`search_side` face sizes, centred
-    # `search_below` face sizes below it), that many faces a run in turn. Off by
-    # default: more false hands on other people (README, "Benchmark").
-    search_regions: int = 0
+    # `search_below` face sizes below it), that many faces a run in turn, from the
+    # face's first frame (its track not yet born). 0: off (README, "Benchmark": more
+    # hands of other people, raised ones sooner, a few more false hands).
+    search_regions: int = 1
     search_max_face: float = 0.06
     search_side: float = 9.0
     search_below: float = 2.5
