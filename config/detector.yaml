@@ -49,10 +49,10 @@ body_faces: true              # a face from the landmarks where the face model f
 face_size: 0.083              # its side, of the body crop (measured on d435_pointing)
 face_visibility: 0.5          # least visibility of the nose and both eyes for it
 upright: true                 # only bodies read upright: nose above shoulders above hips
-search_regions: 1             # >0: tracked faces a run, no body on them, whose body is searched
+search_regions: 0             # >0: tracked faces a run, no body on them, whose body is searched
 search_max_face: 0.06         # for around them (faces under this of the image's longer side: a
 search_side: 9.0              # square this many face sizes wide, centred search_below face
-search_below: 2.5             # sizes below the face), from a face's first frame; 0: off
+search_below: 2.5             # sizes below the face), from a face's first frame (README)
 person_tiles_from: 1000       # >0 px: images this wide are also searched for people in squares
 hand_check: true              # the hand landmark model looks at a landmark hand before
 hand_landmark_model: hand_landmark_lite  # a track is born on it: one it sees no hand in

@@ -60,9 +60,9 @@ class BodyOptions:
     # no body is on, and under `search_max_face` of the image's longer side, gets it
     # run on a square around the face (`search_side` face sizes, centred
     # `search_below` face sizes below it), that many faces a run in turn, from the
-    # face's first frame (its track not yet born). 0: off (README, "Benchmark": more
-    # hands of other people, raised ones sooner, a few more false hands).
-    search_regions: int = 1
+    # face's first frame (its track not yet born). Off by default: more hands of other
+    # people, but more false hands and faces where it was judged (README, "Benchmark").
+    search_regions: int = 0
     search_max_face: float = 0.06
     search_side: float = 9.0
     search_below: float = 2.5
