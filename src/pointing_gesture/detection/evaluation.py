@@ -420,27 +420,37 @@ def evaluate_people(detector: Detector, body: Optional[BodyTracker], people, can
             placed, truth = place(image, boxes, canvas, distance, mirror)
             placed = degrade(placed, look, CANVASES[canvas][2], seed=2 * index + mirror)
             played = list(play(detector, placed, frames, body))
-            outputs = [out for out, _ in played]
-            out, bodies = played[-1]
-            r = PeopleRecall(faces=len(truth["faces"]), hands=len(truth["hands"]), frames=1)
-            r.faces_found = sum(found(b, out, FACE) for b in truth["faces"])
-            r.faces_quick = sum(within(first_found(b, outputs, FACE), FACE_WITHIN)
-                                for b in truth["faces"])
-            for b in truth["hands"]:
-                hit = found(b, out, HAND)
-                quick = within(first_found(b, outputs, HAND), HAND_WITHIN)
-                r.hands_found += hit
-                r.hands_quick += quick
-                if body is not None and not hit:
-                    cause = why_missed(b, out, bodies, body.options)
-                    r.missed[cause] = r.missed.get(cause, 0) + 1
-                if not truth["faces"]:
-                    continue   # no face on the canvas to measure from
-                counts = r.by_height.setdefault(hand_height(b, truth["faces"]), [0, 0, 0])
-                counts[0] += 1
-                counts[1] += hit
-                counts[2] += quick
-            r.false_hands = false_boxes(out, HAND, truth["hands"], truth["ignore"])
-            r.false_faces = false_boxes(out, FACE, truth["faces"], truth["ignore"])
-            total.add(r)
+            total.add(score_stream(truth, [out for out, _ in played], played[-1][1],
+                                   body.options if body is not None else None))
     return total
+
+
+def score_stream(truth: Dict[str, List[Box]], outputs: Sequence[List[Detection]],
+                 bodies: Sequence[BodyLandmarks] = (),
+                 body_options: Optional[BodyOptions] = None) -> PeopleRecall:
+    """One placed photo's stream scored: recall on its last frame's detections, and
+    within FACE_WITHIN / HAND_WITHIN frames of its start (`outputs`: each frame's
+    detections, [] for a frame that gave none), false boxes on the last frame; with
+    `body_options`, why each hand was missed, from the `bodies` that frame used."""
+    out = outputs[-1] if outputs else []
+    r = PeopleRecall(faces=len(truth["faces"]), hands=len(truth["hands"]), frames=1)
+    r.faces_found = sum(found(b, out, FACE) for b in truth["faces"])
+    r.faces_quick = sum(within(first_found(b, outputs, FACE), FACE_WITHIN)
+                        for b in truth["faces"])
+    for b in truth["hands"]:
+        hit = found(b, out, HAND)
+        quick = within(first_found(b, outputs, HAND), HAND_WITHIN)
+        r.hands_found += hit
+        r.hands_quick += quick
+        if body_options is not None and not hit:
+            cause = why_missed(b, out, bodies, body_options)
+            r.missed[cause] = r.missed.get(cause, 0) + 1
+        if not truth["faces"]:
+            continue   # no face on the canvas to measure from
+        counts = r.by_height.setdefault(hand_height(b, truth["faces"]), [0, 0, 0])
+        counts[0] += 1
+        counts[1] += hit
+        counts[2] += quick
+    r.false_hands = false_boxes(out, HAND, truth["hands"], truth["ignore"])
+    r.false_faces = false_boxes(out, FACE, truth["faces"], truth["ignore"])
+    return r

@@ -1,0 +1,214 @@
+#!/usr/bin/env python3
+"""Issue 9's other people through the nodes' topics, as an independent check runs
+them: `roslaunch pointing_gesture pointing.launch` with its defaults (detector_node
+with the body stage in its own thread, pointing_node beside it) on a private ROS
+master, and a publisher streaming each labelled photo (test/data/<set>, one split),
+placed on a D435 canvas at the face size of 1.5-5.5 m, mirrored and not, for 0.5 s
+at 30 Hz, then 10 black frames (the person gone: every track dies) before the next.
+Each stream is scored from the /detections of its own images, as
+bench/bench_detector.py scores the same streams in-process (evaluation.score_stream):
+a frame the node dropped (it keeps the newest image) counts as not found on that
+frame, and the newest answer of the stream gives recall and false boxes. Prints the in-process figures of the same streams beside these.
+
+Run: make models, then bench/bench_people_topics.py [--people-set hagrid] [--split
+tuning]; ~1 s a stream (test/data/people held-out: 270 streams; hagrid: 600)."""
+from __future__ import annotations
+
+import argparse
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from typing import Dict, List, Tuple
+
+try:
+    import pointing_gesture  # noqa: F401
+except ImportError:
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "src"))
+
+import numpy as np  # noqa: E402
+
+from pointing_gesture.detection.evaluation import (  # noqa: E402
+    CANVASES, PEOPLE_DISTANCES, SPLITS, PeopleRecall, evaluate_people, load_people, place,
+    score_stream)
+
+REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+FRAMES = 15       # 0.5 s at 30 Hz, as in-process
+GAP = 10          # black frames between streams
+TOPIC = "/camera/color/image_raw"   # pointing.launch's default rgb_image
+
+
+class Collector:
+    """Every /detections message, by its image's stamp."""
+
+    def __init__(self):
+        import rospy
+
+        from pointing_gesture.msg import DetectionArray
+
+        self.lock = threading.Lock()
+        self.by_stamp: Dict[int, list] = {}
+        self.sub = rospy.Subscriber("/detections", DetectionArray, self.on_detections,
+                                    queue_size=200)
+
+    def on_detections(self, msg):
+        from pointing_gesture.ros.conversions import detections_from_msg
+
+        detections, _ = detections_from_msg(msg)
+        with self.lock:
+            self.by_stamp[msg.header.stamp.to_nsec()] = detections
+
+
+def streams(people, canvases) -> List[Tuple[str, float, np.ndarray, dict]]:
+    out = []
+    for canvas in canvases:
+        for distance in PEOPLE_DISTANCES:
+            for image, boxes in people.values():
+                for mirror in (False, True):
+                    placed, truth = place(image, boxes, canvas, distance, mirror)
+                    out.append((canvas, distance, placed, truth))
+    return out
+
+
+def publish(pub, image: np.ndarray, rate, bridge) -> int:
+    """One frame, stamped now; returns its stamp in ns."""
+    import rospy
+
+    msg = bridge.cv2_to_imgmsg(image, "bgr8")
+    msg.header.stamp = rospy.Time.now()
+    msg.header.frame_id = "camera_color_optical_frame"
+    pub.publish(msg)
+    rate.sleep()
+    return msg.header.stamp.to_nsec()
+
+
+def in_process(people, canvases) -> Dict[Tuple[str, float], PeopleRecall]:
+    from pointing_gesture.detection.body import BodyOptions, BodyTracker
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.threads import limit_library_threads
+
+    limit_library_threads()
+    models = os.path.join(REPO, ".models")
+    detector = MediapipeDetector(MediapipeOptions(models_dir=models))
+    body = BodyTracker(BodyOptions(), models)
+    return {(c, d): evaluate_people(detector, body, people, c, d)
+            for c in canvases for d in PEOPLE_DISTANCES}
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--people-set", default="people", choices=("people", "hagrid"))
+    parser.add_argument("--split", default="held-out", choices=SPLITS)
+    parser.add_argument("--canvas", action="append", choices=sorted(CANVASES),
+                        help="canvases to play (default: all three)")
+    parser.add_argument("--no-in-process", action="store_true",
+                        help="skip the in-process figures of the same streams")
+    args = parser.parse_args()
+    canvases = args.canvas or list(CANVASES)
+    people = load_people(os.path.join(REPO, "test", "data", args.people_set), args.split)
+    played = streams(people, canvases)
+
+    from pointing_gesture.ros.sim.demo import free_port
+
+    port = free_port()
+    os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
+    log_dir = os.environ.get("ROS_LOG_DIR") or os.path.join(
+        os.environ.get("ROS_HOME") or os.path.expanduser("~/.ros"), "log")
+    os.makedirs(log_dir, exist_ok=True)
+    log = open(os.path.join(log_dir, "pointing_gesture_bench_people_topics.log"), "w")
+    launch = subprocess.Popen(["roslaunch", "-p", str(port), "pointing_gesture",
+                               "pointing.launch"], stdout=log, stderr=subprocess.STDOUT)
+    stamps: List[List[int]] = []
+    try:
+        import rosgraph
+        import rospy
+        from cv_bridge import CvBridge
+        from sensor_msgs.msg import Image
+
+        deadline = time.monotonic() + 30
+        while not rosgraph.is_master_online():
+            if time.monotonic() > deadline:
+                print("the ROS master did not start")
+                return 1
+            time.sleep(0.2)
+        rospy.init_node("bench_people_topics", disable_signals=True)
+        collector = Collector()
+        pub = rospy.Publisher(TOPIC, Image, queue_size=1)
+        bridge, rate = CvBridge(), rospy.Rate(30)
+        # Models loading: the first photo until detections come back, then 3 s more.
+        warm = played[0][2]
+        deadline = time.monotonic() + 90
+        while not collector.by_stamp:
+            if time.monotonic() > deadline:
+                print("no detections arrived: see %s" % log.name)
+                return 1
+            publish(pub, warm, rate, bridge)
+        for _ in range(90):
+            publish(pub, warm, rate, bridge)
+        for canvas, _, image, _ in played:
+            black = np.zeros_like(image)
+            for _ in range(GAP):
+                publish(pub, black, rate, bridge)
+            stamps.append([publish(pub, image, rate, bridge) for _ in range(FRAMES)])
+        time.sleep(1.0)
+        with collector.lock:
+            answers = dict(collector.by_stamp)
+    finally:
+        launch.send_signal(signal.SIGINT)
+        try:
+            launch.wait(20)
+        except subprocess.TimeoutExpired:
+            launch.kill()
+        log.close()
+
+    topics: Dict[Tuple[str, float], PeopleRecall] = {}
+    answered = dropped = 0
+    for (canvas, distance, _, truth), frame_stamps in zip(played, stamps):
+        outputs = [answers.get(s) for s in frame_stamps]
+        answered += sum(o is not None for o in outputs)
+        dropped += sum(o is None for o in outputs)
+        newest = next((o for o in reversed(outputs) if o is not None), [])
+        outputs = [o if o is not None else [] for o in outputs]
+        outputs[-1] = newest
+        topics.setdefault((canvas, distance), PeopleRecall()).add(score_stream(truth, outputs))
+    reference = {} if args.no_in_process else in_process(people, canvases)
+
+    print("\n%s, %s (test/data/%s: %d photos), through the nodes' topics (pointing.launch, "
+          "defaults) on %d CPU(s); %d streams, %d frames answered, %d not (dropped)%s\n"
+          % (args.people_set, args.split, args.people_set, len(people), os.cpu_count(),
+             len(played), answered, dropped,
+             "" if args.no_in_process else "; in brackets: in-process, the same streams"))
+    print("| canvas | distance | face recall | hand recall | hands within 6 frames "
+          "| false hands / frame | false faces / frame |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
+
+    def cells(r: PeopleRecall, ref) -> str:
+        row, base = r.row(), ref.row() if ref is not None else None
+
+        def cell(key, percent):
+            text = ("%.0f %%" if percent else "%.2f") % (row[key] * (100 if percent else 1))
+            if base is None:
+                return text
+            return text + (" (%.0f %%)" if percent else " (%.2f)") % (
+                base[key] * (100 if percent else 1))
+        return " | ".join([cell("face_recall", True), cell("hand_recall", True),
+                           cell("hand_within_6", True), cell("false_hands_per_frame", False),
+                           cell("false_faces_per_frame", False)])
+
+    totals, ref_totals = PeopleRecall(), PeopleRecall()
+    for canvas in canvases:
+        for distance in PEOPLE_DISTANCES:
+            key = (canvas, distance)
+            totals.add(topics[key])
+            if key in reference:
+                ref_totals.add(reference[key])
+            print("| %s | %.1f m | %s |" % (canvas, distance,
+                                            cells(topics[key], reference.get(key))))
+    print("| all | | %s |" % cells(totals, ref_totals if reference else None))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
