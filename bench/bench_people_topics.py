@@ -8,7 +8,8 @@ at 30 Hz, then 10 black frames (the person gone: every track dies) before the ne
 Each stream is scored from the /detections of its own images, as
 bench/bench_detector.py scores the same streams in-process (evaluation.score_stream):
 a frame the node dropped (it keeps the newest image) counts as not found on that
-frame, and the newest answer of the stream gives recall and false boxes. Prints the in-process figures of the same streams beside these.
+frame, and the newest answer of the stream gives recall and false boxes. Prints the
+in-process figures of the same streams beside these (unless --no-in-process).
 
 Run: make models, then bench/bench_people_topics.py [--people-set hagrid] [--split
 tuning]; ~1 s a stream (test/data/people held-out: 270 streams; hagrid: 600)."""
@@ -147,7 +148,7 @@ def main() -> int:
             publish(pub, warm, rate, bridge)
         for _ in range(90):
             publish(pub, warm, rate, bridge)
-        for canvas, _, image, _ in played:
+        for _, _, image, _ in played:
             black = np.zeros_like(image)
             for _ in range(GAP):
                 publish(pub, black, rate, bridge)
