@@ -42,24 +42,37 @@ TOPIC = "/camera/color/image_raw"   # pointing.launch's default rgb_image
 
 
 class Collector:
-    """Every /detections message, by its image's stamp."""
+    """Every /detections message, by its image's stamp, and how long after its image
+    each /detections and /body_landmarks message came (seconds)."""
 
     def __init__(self):
         import rospy
 
-        from pointing_gesture.msg import DetectionArray
+        from pointing_gesture.msg import BodyLandmarksArray, DetectionArray
 
+        self.rospy = rospy
         self.lock = threading.Lock()
         self.by_stamp: Dict[int, list] = {}
-        self.sub = rospy.Subscriber("/detections", DetectionArray, self.on_detections,
-                                    queue_size=200)
+        self.detection_lag: List[float] = []
+        self.body_lag: List[float] = []
+        self.subs = [rospy.Subscriber("/detections", DetectionArray, self.on_detections,
+                                      queue_size=200),
+                     rospy.Subscriber("/body_landmarks", BodyLandmarksArray, self.on_bodies,
+                                      queue_size=200)]
 
     def on_detections(self, msg):
         from pointing_gesture.ros.conversions import detections_from_msg
 
         detections, _ = detections_from_msg(msg)
+        lag = self.rospy.get_time() - msg.header.stamp.to_sec()
         with self.lock:
             self.by_stamp[msg.header.stamp.to_nsec()] = detections
+            self.detection_lag.append(lag)
+
+    def on_bodies(self, msg):
+        lag = self.rospy.get_time() - msg.header.stamp.to_sec()
+        with self.lock:
+            self.body_lag.append(lag)
 
 
 def streams(people, canvases) -> List[Tuple[str, float, np.ndarray, dict]]:
@@ -156,6 +169,8 @@ def main() -> int:
         time.sleep(1.0)
         with collector.lock:
             answers = dict(collector.by_stamp)
+            detection_lag = np.array(collector.detection_lag) * 1000.0
+            body_lag = np.array(collector.body_lag) * 1000.0
     finally:
         launch.send_signal(signal.SIGINT)
         try:
@@ -208,6 +223,12 @@ def main() -> int:
             print("| %s | %.1f m | %s |" % (canvas, distance,
                                             cells(topics[key], reference.get(key))))
     print("| all | | %s |" % cells(totals, ref_totals if reference else None))
+    print("\nimage to /detections %.0f / %.0f ms median / p95 (warm-up included); a body "
+          "stage run's /body_landmarks %.0f / %.0f ms after its image (%d runs): the "
+          "detector uses a run from the first frame after it is out"
+          % (np.median(detection_lag), np.percentile(detection_lag, 95),
+             np.median(body_lag) if body_lag.size else float("nan"),
+             np.percentile(body_lag, 95) if body_lag.size else float("nan"), body_lag.size))
     return 0
 
 
