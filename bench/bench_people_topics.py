@@ -143,8 +143,9 @@ def main() -> int:
 
         deadline = time.monotonic() + 30
         while not rosgraph.is_master_online():
-            if time.monotonic() > deadline:
-                print("the ROS master did not start")
+            if launch.poll() is not None or time.monotonic() > deadline:
+                print("the ROS master did not start (is the workspace sourced? see %s)"
+                      % log.name)
                 return 1
             time.sleep(0.2)
         rospy.init_node("bench_people_topics", disable_signals=True)
