@@ -116,6 +116,7 @@ bench: setup $(BENCH_VENV)/.installed
 	$(ROSENV) $(PY) bench/bench_detector.py
 	$(ROSENV) $(PY) bench/bench_is_pointing.py
 	$(ROSENV) $(PY) bench/bench_system.py
+	$(ROSENV) $(PY) bench/bench_people_topics.py
 
 clean:
 	rm -rf $(ROOT)/build $(dir $(SRC_SPACE)) $(VENV) $(TOOLS_VENV) $(MODELS) $(BENCH_VENV)
