@@ -86,6 +86,25 @@ def streams(people, canvases) -> List[Tuple[str, float, np.ndarray, dict]]:
     return out
 
 
+def launch_file(detector_params: List[str]) -> str:
+    """pointing.launch with its defaults, and each NAME=VALUE set on detector_node
+    after config/detector.yaml is loaded (as bench/system.launch sets its A/B checks)."""
+    import tempfile
+    from xml.sax.saxutils import quoteattr
+
+    lines = ['<launch>', '  <include file="$(find pointing_gesture)/launch/pointing.launch"/>']
+    for pair in detector_params:
+        name, sep, value = pair.partition("=")
+        if not sep or not name:
+            raise SystemExit("--detector takes NAME=VALUE, got %r" % pair)
+        lines.append('  <param name=%s value=%s/>' % (quoteattr("detector_node/" + name),
+                                                      quoteattr(value)))
+    handle, path = tempfile.mkstemp(suffix=".launch", prefix="bench_people_topics_")
+    with os.fdopen(handle, "w") as f:
+        f.write("\n".join(lines + ["</launch>", ""]))
+    return path
+
+
 def publish(pub, image: np.ndarray, rate, bridge) -> int:
     """One frame, stamped now; returns its stamp in ns."""
     import rospy
@@ -117,6 +136,9 @@ def main() -> int:
     parser.add_argument("--split", default="held-out", choices=SPLITS)
     parser.add_argument("--canvas", action="append", choices=sorted(CANVASES),
                         help="canvases to play (default: all three)")
+    parser.add_argument("--detector", action="append", default=[], metavar="NAME=VALUE",
+                        help="a detector_node parameter set over config/detector.yaml's "
+                             "(for A/B runs; the in-process figures stay the defaults')")
     parser.add_argument("--no-in-process", action="store_true",
                         help="skip the in-process figures of the same streams")
     args = parser.parse_args()
@@ -132,8 +154,9 @@ def main() -> int:
         os.environ.get("ROS_HOME") or os.path.expanduser("~/.ros"), "log")
     os.makedirs(log_dir, exist_ok=True)
     log = open(os.path.join(log_dir, "pointing_gesture_bench_people_topics.log"), "w")
-    launch = subprocess.Popen(["roslaunch", "-p", str(port), "pointing_gesture",
-                               "pointing.launch"], stdout=log, stderr=subprocess.STDOUT)
+    launch_path = launch_file(args.detector)
+    launch = subprocess.Popen(["roslaunch", "-p", str(port), launch_path],
+                              stdout=log, stderr=subprocess.STDOUT)
     stamps: List[List[int]] = []
     try:
         import rosgraph
@@ -179,6 +202,7 @@ def main() -> int:
         except subprocess.TimeoutExpired:
             launch.kill()
         log.close()
+        os.remove(launch_path)
 
     topics: Dict[Tuple[str, float], PeopleRecall] = {}
     answered = dropped = 0
@@ -193,9 +217,10 @@ def main() -> int:
     reference = {} if args.no_in_process else in_process(people, canvases)
 
     print("\n%s, %s (test/data/%s: %d photos), through the nodes' topics (pointing.launch, "
-          "defaults) on %d CPU(s); %d streams, %d frames answered, %d not (dropped)%s\n"
-          % (args.people_set, args.split, args.people_set, len(people), os.cpu_count(),
-             len(played), answered, dropped,
+          "%s) on %d CPU(s); %d streams, %d frames answered, %d not (dropped)%s\n"
+          % (args.people_set, args.split, args.people_set, len(people),
+             "defaults" if not args.detector else "defaults but " + ", ".join(args.detector),
+             os.cpu_count(), len(played), answered, dropped,
              "" if args.no_in_process else "; in brackets: in-process, the same streams"))
     print("| canvas | distance | face recall | hand recall | hands within 6 frames "
           "| false hands / frame | false faces / frame |")

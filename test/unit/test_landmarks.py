@@ -227,6 +227,47 @@ def test_wide_images_are_searched_for_people_in_squares_too():
     assert [r.cy for r in tall[1:]] == pytest.approx([359.5, 919.5])
 
 
+def test_the_person_tiles_are_searched_only_while_a_face_is_on_nobody():
+    """With `person_tiles_always` false, a 1280x720 image's two person tiles are
+    searched only where the whole-image search found nobody or left a face (born or
+    not) on no crop, found or tracked; with it true, always."""
+    from pointing_gesture.detection.body import BodyTracker
+
+    whole_finds = []
+
+    class Detector:
+        def __init__(self):
+            self.asked = []
+
+        def detect(self, image, region=None):
+            self.asked.append(region)
+            return [(0.9, None, crop) for crop in whole_finds] if region is None else []
+
+        def crop_of(self, crop):
+            return crop
+
+    def regions_asked(faces, always=False, tracked=()):
+        tracker = BodyTracker.__new__(BodyTracker)   # no models: the search alone
+        tracker.options = BodyOptions(person_tiles_always=always)
+        tracker.detector = Detector()
+        found = tracker.people_in(np.zeros((720, 1280, 3), np.uint8), faces=faces,
+                                  known=list(tracked))
+        return len(tracker.detector.asked), len(found)
+
+    face = Box(640.0, 200.0, 40.0, 40.0)
+    elsewhere = Box(1100.0, 200.0, 40.0, 40.0)
+    person = RotatedSquare(640.0, 330.0, 400.0)
+    whole_finds[:] = [person]
+    assert regions_asked([face]) == (1, 1)                # found whole: no tiles
+    assert regions_asked([]) == (1, 1)
+    assert regions_asked([face, elsewhere]) == (3, 1)     # a face on nobody: tiles
+    assert regions_asked([face], always=True) == (3, 1)
+    whole_finds[:] = []
+    assert regions_asked([]) == (3, 0)                    # nobody found: tiles
+    assert regions_asked([face]) == (3, 0)
+    assert regions_asked([face], tracked=[person]) == (1, 0)   # the face's body tracked
+
+
 def test_merge_crops_keeps_tracked_and_adds_newcomers():
     tracked = [RotatedSquare(100, 100, 200)]
     same = RotatedSquare(110, 100, 190)

@@ -73,6 +73,12 @@ class BodyOptions:
     # 6 frames 71 -> 100 %). On by default with `hand_check` (whose look at birth
     # takes away the wrists of the extra people it finds: README, "Benchmark").
     person_tiles_from: int = 1000
+    # False: the tiles are searched only while the whole-image search leaves nobody
+    # found or a face (`faces` of update, born or not) on nobody's crop: a newcomer
+    # the whole image finds then costs one person-detector run, not three (17.5 ms
+    # each on this host; a newcomer's first run on 1280x720 72 ms median). Through
+    # the nodes, no clear gain in acquisition on the tuning photos (README).
+    person_tiles_always: bool = True
     # Before a hand track is born on a landmark hand (`hand_check`), the hand landmark
     # model looks at it on mediapipe Holistic's crop from the pose (HandCheck); if it
     # sees no hand there (presence under `hand_presence`) and the arm does not point,
@@ -141,7 +147,7 @@ class BodyTracker:
                or stamp < self.last_detect)
         if not crops or (due and len(crops) < o.body_people):
             self.last_detect = stamp
-            crops = merge_crops(crops, self.people_in(image))
+            crops = merge_crops(crops, self.people_in(image, faces=faces, known=crops))
         if o.search_regions and len(crops) < o.body_people:
             small = o.search_max_face * max(image.shape[:2])
             alone = [f for f in faces if max(f.width, f.height) < small
@@ -166,14 +172,22 @@ class BodyTracker:
                     body.hand_presence[arm] = self.hand_check.presence(image, body, arm)
         return people
 
-    def people_in(self, image: np.ndarray, region: Optional[Region] = None
+    def people_in(self, image: np.ndarray, region: Optional[Region] = None,
+                  faces: Sequence[Box] = (), known: Sequence[RotatedSquare] = ()
                   ) -> List[RotatedSquare]:
         """A landmark crop for each person the detector finds in `region` (default:
-        the whole image, and its tiles where it is `person_tiles_from` or wider)."""
+        the whole image, and its tiles where it is `person_tiles_from` or wider and,
+        unless `person_tiles_always`, the whole image leaves nobody found or one of
+        `faces` on no crop, found or `known`)."""
         regions = [region] if region is not None else person_regions(
             image.shape[1], image.shape[0], self.options.person_tiles_from)
         crops: List[RotatedSquare] = []
-        for r in regions:
+        for i, r in enumerate(regions):
+            if i == 1 and region is None and not self.options.person_tiles_always:
+                on_someone = list(known) + crops
+                if on_someone and all(any(on_crop(f, c) for c in on_someone)
+                                      for f in faces):
+                    break
             crops = merge_crops(crops, [self.detector.crop_of(k)
                                         for _, _, k in self.detector.detect(image, r)])
         return crops
