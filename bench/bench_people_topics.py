@@ -17,8 +17,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import signal
-import subprocess
 import sys
 import threading
 import time
@@ -31,6 +29,7 @@ except ImportError:
 
 import numpy as np  # noqa: E402
 
+from private_ros import LaunchFailed, launched  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
     CANVASES, PEOPLE_DISTANCES, SPLITS, PeopleRecall, evaluate_people, load_people, place,
     score_stream)
@@ -146,62 +145,42 @@ def main() -> int:
     people = load_people(os.path.join(REPO, "test", "data", args.people_set), args.split)
     played = streams(people, canvases)
 
-    from pointing_gesture.ros.sim.demo import free_port
-
-    port = free_port()
-    os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
-    log_dir = os.environ.get("ROS_LOG_DIR") or os.path.join(
-        os.environ.get("ROS_HOME") or os.path.expanduser("~/.ros"), "log")
-    os.makedirs(log_dir, exist_ok=True)
-    log = open(os.path.join(log_dir, "pointing_gesture_bench_people_topics.log"), "w")
     launch_path = launch_file(args.detector)
-    launch = subprocess.Popen(["roslaunch", "-p", str(port), launch_path],
-                              stdout=log, stderr=subprocess.STDOUT)
     stamps: List[List[int]] = []
     try:
-        import rosgraph
-        import rospy
-        from cv_bridge import CvBridge
-        from sensor_msgs.msg import Image
+        with launched([launch_path], "pointing_gesture_bench_people_topics.log") as log_path:
+            import rospy
+            from cv_bridge import CvBridge
+            from sensor_msgs.msg import Image
 
-        deadline = time.monotonic() + 30
-        while not rosgraph.is_master_online():
-            if launch.poll() is not None or time.monotonic() > deadline:
-                print("the ROS master did not start (is the workspace sourced? see %s)"
-                      % log.name)
-                return 1
-            time.sleep(0.2)
-        rospy.init_node("bench_people_topics", disable_signals=True)
-        collector = Collector()
-        pub = rospy.Publisher(TOPIC, Image, queue_size=1)
-        bridge, rate = CvBridge(), rospy.Rate(30)
-        # Models loading: the first photo until detections come back, then 3 s more.
-        warm = played[0][2]
-        deadline = time.monotonic() + 90
-        while not collector.by_stamp:
-            if time.monotonic() > deadline:
-                print("no detections arrived: see %s" % log.name)
-                return 1
-            publish(pub, warm, rate, bridge)
-        for _ in range(90):
-            publish(pub, warm, rate, bridge)
-        for _, _, image, _ in played:
-            black = np.zeros_like(image)
-            for _ in range(GAP):
-                publish(pub, black, rate, bridge)
-            stamps.append([publish(pub, image, rate, bridge) for _ in range(FRAMES)])
-        time.sleep(1.0)
-        with collector.lock:
-            answers = dict(collector.by_stamp)
-            detection_lag = np.array(collector.detection_lag) * 1000.0
-            body_lag = np.array(collector.body_lag) * 1000.0
+            rospy.init_node("bench_people_topics", disable_signals=True)
+            collector = Collector()
+            pub = rospy.Publisher(TOPIC, Image, queue_size=1)
+            bridge, rate = CvBridge(), rospy.Rate(30)
+            # Models loading: the first photo until detections come back, then 3 s more.
+            warm = played[0][2]
+            deadline = time.monotonic() + 90
+            while not collector.by_stamp:
+                if time.monotonic() > deadline:
+                    print("no detections arrived: see %s" % log_path)
+                    return 1
+                publish(pub, warm, rate, bridge)
+            for _ in range(90):
+                publish(pub, warm, rate, bridge)
+            for _, _, image, _ in played:
+                black = np.zeros_like(image)
+                for _ in range(GAP):
+                    publish(pub, black, rate, bridge)
+                stamps.append([publish(pub, image, rate, bridge) for _ in range(FRAMES)])
+            time.sleep(1.0)
+            with collector.lock:
+                answers = dict(collector.by_stamp)
+                detection_lag = np.array(collector.detection_lag) * 1000.0
+                body_lag = np.array(collector.body_lag) * 1000.0
+    except LaunchFailed as why:
+        print(why)
+        return 1
     finally:
-        launch.send_signal(signal.SIGINT)
-        try:
-            launch.wait(20)
-        except subprocess.TimeoutExpired:
-            launch.kill()
-        log.close()
         os.remove(launch_path)
 
     topics: Dict[Tuple[str, float], PeopleRecall] = {}

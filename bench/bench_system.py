@@ -13,13 +13,13 @@ from __future__ import annotations
 
 import argparse
 import os
-import signal
-import subprocess
 import sys
 import threading
 import time
 
 import numpy as np
+
+from private_ros import LaunchFailed, launched
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 
@@ -84,56 +84,34 @@ def main() -> int:
     if not os.path.isdir(folder):
         print("no test frames at %s" % folder)
         return 1
-    from pointing_gesture.ros.sim.demo import free_port
-
-    port = free_port()
-    os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
-    # ROS's log folder, which a machine that never ran ROS does not have yet.
-    log_dir = os.environ.get("ROS_LOG_DIR") or os.path.join(
-        os.environ.get("ROS_HOME") or os.path.expanduser("~/.ros"), "log")
-    os.makedirs(log_dir, exist_ok=True)
-    log = open(os.path.join(log_dir, "pointing_gesture_bench_system.log"), "w")
-    launch = subprocess.Popen(["roslaunch", "-p", str(port), os.path.join(REPO, "bench",
-                                                                         "system.launch"),
-                               "folder:=" + folder, "body:=" + args.body,
-                               "hand_check:=" + args.hand_check,
-                               "person_tiles_from:=%d" % (1000 if args.hand_check == "true"
-                                                          else 0),
-                               "palm_check:=" + args.palm_check, "canvas:=" + args.canvas],
-                              stdout=log, stderr=subprocess.STDOUT)
+    launch_args = [os.path.join(REPO, "bench", "system.launch"),
+                   "folder:=" + folder, "body:=" + args.body,
+                   "hand_check:=" + args.hand_check,
+                   "person_tiles_from:=%d" % (1000 if args.hand_check == "true" else 0),
+                   "palm_check:=" + args.palm_check, "canvas:=" + args.canvas]
     try:
-        import rosgraph
-        import rospy
+        with launched(launch_args, "pointing_gesture_bench_system.log") as log_path:
+            import rospy
 
-        deadline = time.monotonic() + 30
-        while not rosgraph.is_master_online():
-            if time.monotonic() > deadline:
-                print("the ROS master did not start")
-                return 1
-            time.sleep(0.2)
-        rospy.init_node("bench_system", disable_signals=True)
-        meter = Meter()
-        start = time.monotonic()
-        while not meter.detections and time.monotonic() - start < 60:  # models loading
+            rospy.init_node("bench_system", disable_signals=True)
+            meter = Meter()
+            start = time.monotonic()
+            while not meter.detections and time.monotonic() - start < 60:  # models loading
+                with meter.lock:
+                    meter.recording = True
+                time.sleep(0.2)
+            time.sleep(args.warmup)
             with meter.lock:
-                meter.recording = True
-            time.sleep(0.2)
-        time.sleep(args.warmup)
-        with meter.lock:
-            meter.detections, meter.gestures, meter.stats = [], [], {}
-        time.sleep(args.seconds)
-        with meter.lock:
-            meter.recording = False
-            detections, gestures, stats = meter.detections, meter.gestures, meter.stats
-    finally:
-        launch.send_signal(signal.SIGINT)
-        try:
-            launch.wait(20)
-        except subprocess.TimeoutExpired:
-            launch.kill()
-        log.close()
+                meter.detections, meter.gestures, meter.stats = [], [], {}
+            time.sleep(args.seconds)
+            with meter.lock:
+                meter.recording = False
+                detections, gestures, stats = meter.detections, meter.gestures, meter.stats
+    except LaunchFailed as why:
+        print(why)
+        return 1
     if len(detections) < 2:
-        print("no detections arrived: see %s" % log.name)
+        print("no detections arrived: see %s" % log_path)
         return 1
     det = next((v for k, v in stats.items() if k.endswith("detector_node: frames")), [])
     body = next((v for k, v in stats.items() if k.endswith("detector_node body: frames")), [])
