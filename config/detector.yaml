@@ -15,6 +15,7 @@ hand_scale: 1.3               # palm box to hand box
 tiles: -1                     # tiles per side of the scan for far faces; 0: none; -1: from
 max_tile: 512.0               # the image size: tiles of at most max_tile px, 2x2 at least
 tile_overlap: 0.25
+scan_looks: 5                 # face runs a frame of the scan with nobody tracked; 0: all
 face_crop: 4.0                # face crop side, in face sizes
 reach_crop: 4.2               # hand crop side, in face sizes
 reach: 1.9                    # hand crop centre beside the face, in face sizes
@@ -41,6 +42,7 @@ pose_threshold: 0.5           # person detector score
 pose_presence: 0.5            # the landmark model's person-present flag
 body_people: 2                # people read per run
 redetect_period: 1.0          # s: look for newcomers this often while tracking
+still_change: 5.0             # grey levels: nobody read and the image as still, no new search
 wrist_visibility: 0.5         # least wrist visibility that gives a hand
 hand_size: 0.076              # landmark hand box side, fraction of the body crop
 hand_score: 0.6               # score of a landmark hand (and face, times its nose visibility)
@@ -54,13 +56,14 @@ search_max_face: 0.06         # for around them (faces under this of the image's
 search_side: 9.0              # square this many face sizes wide, centred search_below face
 search_below: 2.5             # sizes below the face), from a face's first frame (README)
 person_tiles_from: 1000       # >0 px: images this wide are also searched for people in squares
-person_tiles_always: true     # false: only while the whole image finds nobody or leaves a face on nobody
+person_tiles_always: false    # true: every search; false: only while the whole image finds nobody or leaves a face on nobody
 hand_check: true              # the hand landmark model looks at a landmark hand before
 hand_landmark_model: hand_landmark_lite  # a track is born on it: one it sees no hand in
 hand_presence: 0.25           # waits unborn (asked again next match) unless its arm points:
 arm_out_angle: 30.0           # deg out of hanging, and straight (shoulder to wrist over the
 arm_straight: 0.8             # arm's length in the image), or the wrist this many shoulder
 arm_toward_camera: 5.0        # widths in front of the shoulder (a fist seen end on)
+quick_birth: true             # a landmark hand the hand check saw is born on its first match
 
 # yolo backend
 model: ""                     # path to a YOLOv5 / YOLOv8 / YOLO11 ONNX export

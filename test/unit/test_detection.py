@@ -287,6 +287,36 @@ def test_scan_tiles_follow_the_image_size():
         MediapipeOptions(tiles=-2)
 
 
+def test_the_scan_with_nobody_tracked_takes_the_whole_frame_and_tiles_in_turn():
+    """scan_looks: the whole frame on every frame and scan_looks - 1 tiles in turn,
+    all of them within a few frames; images of 2x2 tiles get the whole scan each
+    frame; 0: every tile every frame."""
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    def scans(width, height, frames=3, **options):
+        detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+        detector.options = MediapipeOptions(**options)
+        detector.frame, out = 0, []
+        for _ in range(frames):
+            faces, hands = detector.looks(width, height, [])
+            assert hands == []
+            out.append(faces)
+            detector.frame += 1
+        return out, detector.scan_regions(width, height)
+
+    looks, regions = scans(1280, 720)
+    assert [len(f) for f in looks] == [5, 5, 5]
+    assert all(f[0] == regions[0] for f in looks)                 # the whole frame
+    assert {r for f in looks for r in f} == set(regions)          # all 9 tiles by frame 3
+    assert {r for f in looks[:2] for r in f} != set(regions)
+    looks, regions = scans(640, 480)
+    assert all(f == regions for f in looks) and len(regions) == 5   # the whole scan
+    looks, regions = scans(1280, 720, scan_looks=0)
+    assert all(f == regions for f in looks) and len(regions) == 10
+    with pytest.raises(ValueError):
+        MediapipeOptions(scan_looks=1)
+
+
 @pytest.mark.parametrize("low, high", [(-1.0, 1.0), (0.0, 1.0)])
 def test_model_input_is_rgb_nchw_in_the_models_range(low, high):
     patch = np.zeros((4, 6, 3), np.uint8)

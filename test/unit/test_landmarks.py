@@ -268,6 +268,70 @@ def test_the_person_tiles_are_searched_only_while_a_face_is_on_nobody():
     assert regions_asked([face], tracked=[person]) == (1, 0)   # the face's body tracked
 
 
+def test_a_still_image_nobody_was_found_in_is_not_searched_again():
+    """With nobody read, the person detector runs again only when the image changed
+    by more than `still_change` grey levels in some thumbnail cell, or after
+    `redetect_period`; with `still_change` 0, at every run."""
+    from pointing_gesture.detection.body import BodyTracker
+
+    class Nobody:
+        runs = 0
+
+        def detect(self, image, region=None):
+            Nobody.runs += 1
+            return []
+
+    def runs(images_at, **options):
+        tracker = BodyTracker.__new__(BodyTracker)   # no models: the search alone
+        tracker.options = BodyOptions(person_tiles_from=0, hand_check=False, **options)
+        tracker.detector, tracker.hand_check = Nobody(), None
+        tracker.reset()
+        Nobody.runs = 0
+        for stamp, image in images_at:
+            assert tracker.update(image, stamp) == []
+        return Nobody.runs
+
+    room = np.full((360, 640, 3), 90, np.uint8)
+    noisy = room + np.random.default_rng(0).integers(0, 4, room.shape, dtype=np.uint8)
+    someone = room.copy()
+    someone[150:290, 300:340] = 200          # 40x140 px: a person at 5.5 m on 640x360
+    assert runs([(0.0, room), (0.1, room), (0.2, noisy), (0.3, room)]) == 1
+    assert runs([(0.0, room), (0.1, someone), (0.2, someone), (0.3, room)]) == 3
+    assert runs([(0.0, room), (0.5, room), (1.0, room), (1.1, room)]) == 2   # each 1 s
+    assert runs([(0.0, room), (0.1, room), (0.2, room)], still_change=0.0) == 3
+
+
+def test_the_body_stage_runs_at_its_rate_and_at_once_for_someone_arriving():
+    """RunSchedule: a frame every 1 / body_rate s; a frame with a face more than the
+    frame before, on no body of the newest run, at once; a face already on a body,
+    one seen again at the same count, or one fewer, waits for the rate."""
+    from pointing_gesture.detection.body import RunSchedule
+
+    schedule = RunSchedule(10.0)
+    face = Box(320.0, 100.0, 30.0, 30.0)
+    other = Box(500.0, 100.0, 30.0, 30.0)
+    on_face = body_at(TORSO, crop=RotatedSquare(320.0, 200.0, 300.0))
+    assert on_crop(face, on_face.crop) and not on_crop(other, on_face.crop)
+    due = [schedule.due(i / 30.0, faces, bodies) for i, (faces, bodies) in enumerate([
+        ([], []),                   # 0: the first frame
+        ([], []),                   # 1, 2: within the period
+        ([], []),
+        ([], []),                   # 3: 0.1 s on
+        ([face], []),               # 4: someone arrives: at once
+        ([face], []),               # 5: the same face: waits
+        ([face, other], [on_face]),  # 6: a second face, on nobody: at once
+        ([face, other], [on_face]),  # 7: waits
+        ([face], [on_face]),        # 8: one fewer: waits
+        ([face, other], [on_face]),  # 9: 0.1 s after 6 anyway
+        ([face], [on_face]),        # 10
+        ([face, other], [on_face, body_at(TORSO, crop=RotatedSquare(500.0, 200.0, 300.0))]),
+    ])]
+    assert due == [True, False, False, True, True, False, True, False, False, True, False,
+                   False]
+    schedule.reset()
+    assert schedule.due(5.0, [face], [on_face])
+
+
 def test_merge_crops_keeps_tracked_and_adds_newcomers():
     tracked = [RotatedSquare(100, 100, 200)]
     same = RotatedSquare(110, 100, 190)
@@ -626,6 +690,47 @@ def test_pipeline_asks_the_hand_check_of_landmark_hands_at_birth_only():
     for i in range(3):                 # no hand check: born as before
         out = pipeline.process(image, i / 30.0, [body])
     assert len([d for d in out if d.label == HAND]) == 1
+
+
+def test_with_quick_birth_a_landmark_hand_the_hand_check_saw_is_born_at_once():
+    """quick_birth: a landmark hand whose hand check (the body stage's run) saw a
+    hand is born on its first match; one it saw no hand at, or not yet looked at,
+    and the palm model's own boxes wait for their matches as before."""
+    from pointing_gesture.detection.base import Detector
+    from pointing_gesture.detection.pipeline import DetectionPipeline
+    from pointing_gesture.tracking import TrackerBank
+
+    class Boxes(Detector):
+        def __init__(self, boxes):
+            self.boxes = boxes
+
+        def detect(self, image, hints=(), hands_known=False):
+            return [Detection(HAND, b, 0.9) for b in self.boxes]
+
+        def is_hand(self, detection):
+            return True
+
+    image = np.zeros((480, 640, 3), np.uint8)
+
+    def first_frame_reported(presence, quick=True, boxes=()):
+        body = body_at(dict(TORSO, right_elbow=(100, 150), right_wrist=(100, 200),
+                            right_index=(100, 210), right_pinky=(96, 210)))
+        body.visibility[LANDMARK["left_wrist"]] = 0.0
+        if presence is not None:
+            body.hand_presence["right"] = presence
+        pipeline = DetectionPipeline(Boxes(list(boxes)), TrackerBank(THIRD_FRAME),
+                                     BodyOptions(quick_birth=quick), hand_check(0.9))
+        for i in range(5):
+            out = pipeline.process(image, i / 30.0, [body] if not boxes else [])
+            if any(d.label == HAND for d in out):
+                return i
+        return None
+
+    assert first_frame_reported(0.9) == 0
+    assert first_frame_reported(0.9, quick=False) == 2
+    assert first_frame_reported(0.1) is None          # hanging, no hand seen: waits
+    assert first_frame_reported(None) == 2            # not looked at in the run
+    assert first_frame_reported(None, boxes=[Box(300, 300, 30, 30)]) == 2   # palm box
 
 
 def test_the_body_stage_is_given_each_face_from_its_first_frame():

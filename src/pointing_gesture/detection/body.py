@@ -17,6 +17,7 @@ import os
 from dataclasses import dataclass, replace
 from typing import List, Optional, Sequence, Tuple
 
+import cv2
 import numpy as np
 
 from ..boxes import FACE, HAND, Box, Detection
@@ -37,6 +38,13 @@ class BodyOptions:
     pose_presence: float = 0.5         # the landmark model's own person-present flag
     body_people: int = 2               # people whose landmarks are read, per run
     redetect_period: float = 1.0       # s: look for newcomers this often while tracking
+    # With nobody read, an image that differs from the last one searched in vain by at
+    # most `still_change` grey levels in every cell of a 1/20-scale thumbnail is not
+    # searched again until `redetect_period` has passed: the person detector is
+    # deterministic, so it would find nobody again, and in an empty room on 1280x720
+    # those searches (three runs, 43 ms on one core, at `body_rate`) took the
+    # detector's second core. 0: search at every run.
+    still_change: float = 5.0
     wrist_visibility: float = 0.5      # least visibility of a wrist that gives a hand
     # Hand box side as a fraction of the body crop (0.076 on the d435_pointing man:
     # the hand-drawn boxes, IQR 0.073-0.079).
@@ -76,9 +84,11 @@ class BodyOptions:
     # False: the tiles are searched only while the whole-image search leaves nobody
     # found or a face (`faces` of update, born or not) on nobody's crop: a newcomer
     # the whole image finds then costs one person-detector run, not three (17.5 ms
-    # each on this host; a newcomer's first run on 1280x720 72 ms median). Through
-    # the nodes, no clear gain in acquisition on the tuning photos (README).
-    person_tiles_always: bool = True
+    # each on this host; a newcomer's first run on 1280x720 72 ms median). Default
+    # since 2026-12-18 with `quick_birth` and the detector's `scan_looks`, which
+    # together took a raised hand reported within 6 frames through the nodes on
+    # 1280x720 from 50 and 43 % to 74 and 82 % (hagrid's tuning photos; README).
+    person_tiles_always: bool = False
     # Before a hand track is born on a landmark hand (`hand_check`), the hand landmark
     # model looks at it on mediapipe Holistic's crop from the pose (HandCheck); if it
     # sees no hand there (presence under `hand_presence`) and the arm does not point,
@@ -92,6 +102,11 @@ class BodyOptions:
     # are the most false hands (README).
     hand_check: bool = True
     hand_landmark_model: str = "hand_landmark_lite"
+    # A landmark hand the hand check saw a hand at (in the body stage's run) is born
+    # on its first match, not its `min_hits`-th: a run's landmarks stand for the
+    # frames until the next run, so their later matches are the same reading again,
+    # and two models have seen a hand there.
+    quick_birth: bool = True
     hand_presence: float = 0.25        # as the palm check's (README)
     arm_out_angle: float = 30.0
     arm_straight: float = 0.8
@@ -104,6 +119,8 @@ class BodyOptions:
             raise ValueError("hand_size and face_size must be in (0, 1)")
         if self.search_regions < 0 or not self.search_side > 0:
             raise ValueError("search_regions must be >= 0 and search_side positive")
+        if self.still_change < 0:
+            raise ValueError("still_change must be 0 (off) or a number of grey levels")
         if self.person_tiles_from < 0:
             raise ValueError("person_tiles_from must be 0 (off) or a number of pixels")
         if not (0.0 <= self.hand_presence <= 1.0 and 0.0 <= self.arm_straight <= 1.0
@@ -130,11 +147,13 @@ class BodyTracker:
         self.crops: List[RotatedSquare] = []
         self.last_detect: Optional[float] = None
         self.searches = 0    # face searches so far: whose turn it is
+        self.empty_view: Optional[np.ndarray] = None   # thumbnail of a vain search
 
     def reset(self) -> None:
         self.crops = []
         self.last_detect = None
         self.searches = 0
+        self.empty_view = None
 
     def update(self, image: np.ndarray, stamp: float, faces: Sequence[Box] = (),
                hands: Sequence[Box] = ()) -> List[BodyLandmarks]:
@@ -145,6 +164,12 @@ class BodyTracker:
         crops = list(self.crops)
         due = (self.last_detect is None or stamp - self.last_detect >= o.redetect_period
                or stamp < self.last_detect)
+        # Nobody read: a fresh search, unless the image is as the last vain one was.
+        view = thumbnail(image) if not crops and o.still_change > 0 else None
+        if view is not None and not due and self.empty_view is not None and (
+                not o.search_regions or not faces) and still(view, self.empty_view,
+                                                             o.still_change):
+            return []
         if not crops or (due and len(crops) < o.body_people):
             self.last_detect = stamp
             crops = merge_crops(crops, self.people_in(image, faces=faces, known=crops))
@@ -162,6 +187,7 @@ class BodyTracker:
             if body.score >= o.pose_presence and (not o.upright or upright(body)):
                 people.append(body)
         self.crops = merge_crops([], [b.crop for b in people])
+        self.empty_view = view if not people else None
         if self.hand_check is not None:
             # Here, in the body stage's thread, rather than at the birth in the
             # detector's: a look costs 5 ms, and a hand it does not see is asked again
@@ -193,6 +219,32 @@ class BodyTracker:
         return crops
 
 
+class RunSchedule:
+    """Which frames the detector node gives its body stage: one at most every
+    1 / `body_rate` s, and at once a frame with more faces (`faces` of update, born
+    or not) than the frame before, one of them on no body of the newest run: someone
+    arriving, whose landmark hands then come a run sooner. A face seen again after
+    a miss, or one the body stage cannot read, asks once, not at every frame."""
+
+    def __init__(self, body_rate: float):
+        self.period = 1.0 / body_rate
+        self.reset()
+
+    def reset(self) -> None:
+        self.last: Optional[float] = None
+        self.faces_before = 0
+
+    def due(self, stamp: float, faces: Sequence[Box], bodies: Sequence[BodyLandmarks]
+            ) -> bool:
+        arrived = len(faces) > self.faces_before and any(
+            not any(on_crop(f, b.crop) for b in bodies) for f in faces)
+        self.faces_before = len(faces)
+        if not arrived and self.last is not None and 0 <= stamp - self.last < self.period:
+            return False
+        self.last = stamp
+        return True
+
+
 def person_regions(width: int, height: int, tiles_from: int) -> List[Optional[Region]]:
     """The whole image (None), and where its longer side is `tiles_from` (> 0) or
     more, squares as wide as its shorter side, spread evenly along the longer."""
@@ -206,6 +258,20 @@ def person_regions(width: int, height: int, tiles_from: int) -> List[Optional[Re
         regions.append(Region(centre, (height - 1) / 2.0, float(short)) if width >= height
                        else Region((width - 1) / 2.0, centre, float(short)))
     return regions
+
+
+def thumbnail(image: np.ndarray) -> np.ndarray:
+    """The image shrunk 20 times by cell means (a person 5.5 m from a 640x360
+    camera still covers several cells)."""
+    height, width = image.shape[:2]
+    small = cv2.resize(image, (max(1, width // 20), max(1, height // 20)),
+                       interpolation=cv2.INTER_AREA)
+    return small.astype(np.float32)
+
+
+def still(view: np.ndarray, before: np.ndarray, change: float) -> bool:
+    """No cell of the thumbnail changed by more than `change` grey levels."""
+    return view.shape == before.shape and float(np.max(np.abs(view - before))) <= change
 
 
 def upright(body: BodyLandmarks) -> bool:

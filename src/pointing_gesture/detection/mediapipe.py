@@ -108,6 +108,13 @@ class MediapipeOptions:
     tiles: int = -1
     max_tile: float = 512.0
     tile_overlap: float = 0.25
+    # Face-model runs a frame of that scan while nobody is tracked: the whole frame
+    # and `scan_looks` - 1 tiles in turn; 0: every tile every frame. Up to 2x2 tiles
+    # (896 px wide) the whole scan, as before; at 1280x720 its ten runs took 47 ms
+    # on this host's slower phases, over a 30 Hz frame, so the frames after each
+    # were dropped, and most when someone arrived (README, "Through the nodes'
+    # topics"); five a frame cover the nine tiles in three frames.
+    scan_looks: int = 5
     # The hand crops span from 0.2 past the face's centre line to 4.0 face sizes beside
     # it, and from 0.3 above its centre to 3.9 below: d435_pointing's pointing fists
     # lie 1.3-2.5 beside and 1.2-2.8 below, other people's raised hands level with the
@@ -153,6 +160,9 @@ class MediapipeOptions:
             raise ValueError("face_looks, hand_looks and max_people must be at least 1")
         if not 0.0 <= self.palm_presence <= 1.0:
             raise ValueError("palm_presence must be in [0, 1]")
+        if self.scan_looks < 0 or self.scan_looks == 1:
+            raise ValueError("scan_looks must be 0 (the whole scan) or at least 2 (the "
+                             "whole frame and a tile)")
         if self.tiles < -1 or self.max_tile < 64 or not 0.0 <= self.tile_overlap < 1.0:
             raise ValueError("tiles must be -1 (auto), 0 or more, max_tile at least 64 and "
                              "tile_overlap in [0, 1)")
@@ -234,9 +244,10 @@ class MediapipeDetector(Detector):
               ) -> Tuple[List[Region], List[Region]]:
         """This frame's face and palm regions, within a fixed budget of model runs.
 
-        With nobody tracked: the whole frame and the tiles, for faces (hands only
-        matter beside a face). With tracked faces: `face_looks` face-model runs per
-        frame, taken in turn from each face's crop and the scan regions (newcomers),
+        With nobody tracked: the whole frame and the tiles (`scan_looks` a frame),
+        for faces (hands only matter beside a face). With tracked faces:
+        `face_looks` face-model runs per frame, taken in turn from each face's crop
+        and the scan regions (newcomers),
         and `hand_looks` palm-model runs taken in turn from the two hand crops of each
         born face, except that a crop holding a hand the tracker has seen but not yet
         confirmed (`hands`, id 0) is looked at again on the next frames, so a raised
@@ -250,7 +261,9 @@ class MediapipeDetector(Detector):
         o = self.options
         scans = self.scan_regions(width, height)
         if not faces:
-            return scans, []
+            if not o.scan_looks or len(scans) <= o.scan_looks:
+                return scans, []
+            return scans[:1] + self._in_turn(scans[1:], o.scan_looks - 1), []
         regions = [self.person_regions(f.box) for f in faces]
         face_cycle = [face for face, _ in regions] + [scans[self.frame % len(scans)]]
         born = [r for f, r in zip(faces, regions) if f.track_id] or regions

@@ -86,9 +86,15 @@ class DetectionPipeline:
                     return bool(arms) or self.detector.is_hand(d)
                 return not arms or self.hand_check is None or any(
                     self.hand_check.sees(image, *arm) for arm in arms)
+        quick = None
+        if self.body_options.quick_birth and self.hand_check is not None:
+            def quick(d: Detection) -> bool:
+                return d.label == HAND and not any(d is f for f in own) and any(
+                    (body.hand_presence.get(arm) or 0.0) >= self.body_options.hand_presence
+                    for body, arm in hands_under(d.box, bodies, self.body_options))
         if self.tracker is None:
             return [d for d in found if vet is None or vet(d)]
-        tracks = self.tracker.update(found, stamp, vet=vet)
+        tracks = self.tracker.update(found, stamp, vet=vet, quick=quick)
         # Look closer where anything is tracked, born or not, so newcomers are born fast.
         self.hints = self.tracker.live()
         return tracks

@@ -15,7 +15,7 @@ from sensor_msgs.msg import Image
 from pointing_gesture.msg import BodyLandmarksArray, DetectionArray
 
 from ..detection.base import ModelError
-from ..detection.body import BodyOptions, BodyTracker
+from ..detection.body import BodyOptions, BodyTracker, RunSchedule
 from ..detection.pipeline import BACKENDS, DetectionPipeline
 from ..boxes import FACE, HAND
 from ..latest import LatestWorker
@@ -180,7 +180,7 @@ class BodyStage:
         self.health = FrameHealth("detector_node body", beside=health)
         self.lock = threading.Lock()
         self.result = (None, [])       # (stamp, bodies) of the newest run
-        self.last_offer = None
+        self.schedule = RunSchedule(options.body_rate)
         self.reset_wanted = False
         # Landmarks of each run, for the pointing node (torso cue) and for rviz users.
         self.pub = rospy.Publisher("body_landmarks", BodyLandmarksArray, queue_size=2)
@@ -190,13 +190,14 @@ class BodyStage:
         """Hands the image to the stage if a run is due (image not copied: the
         detector does not write to it), with the faces tracked, born or not (where
         people too small for the whole-image person search may be), and the hands
-        reported (whose wrists the hand check need not look at)."""
-        stamp = header.stamp.to_sec()
-        if self.last_offer is not None and 0 <= stamp - self.last_offer < \
-                1.0 / self.options.body_rate:
+        reported (whose wrists the hand check need not look at), when RunSchedule
+        says a run is due."""
+        faces = list(faces)
+        with self.lock:
+            bodies = self.result[1]
+        if not self.schedule.due(header.stamp.to_sec(), faces, bodies):
             return
-        self.last_offer = stamp
-        self.worker.offer((image, header, list(faces), list(hands)))
+        self.worker.offer((image, header, faces, list(hands)))
 
     def newest(self, stamp: float):
         with self.lock:
@@ -208,7 +209,7 @@ class BodyStage:
     def reset(self) -> None:
         with self.lock:
             self.result = (None, [])
-            self.last_offer = None
+            self.schedule.reset()
             self.reset_wanted = True   # the tracker is the worker's: it resets it
 
     def read(self, item) -> None:
