@@ -56,7 +56,7 @@ search_max_face: 0.06         # for around them (faces under this of the image's
 search_side: 9.0              # square this many face sizes wide, centred search_below face
 search_below: 2.5             # sizes below the face), from a face's first frame (README)
 person_tiles_from: 1000       # >0 px: images this wide are also searched for people in squares
-person_tiles_always: false    # true: every search; false: only while the whole image finds nobody or leaves a face on nobody
+person_tiles_always: false    # false: only while the whole image leaves a face on nobody
 hand_check: true              # the hand landmark model looks at a landmark hand before
 hand_landmark_model: hand_landmark_lite  # a track is born on it: one it sees no hand in
 hand_presence: 0.25           # waits unborn (asked again next match) unless its arm points:

@@ -85,9 +85,10 @@ class BodyOptions:
     # found or a face (`faces` of update, born or not) on nobody's crop: a newcomer
     # the whole image finds then costs one person-detector run, not three (17.5 ms
     # each on this host; a newcomer's first run on 1280x720 72 ms median). Default
-    # since 2026-12-18 with `quick_birth` and the detector's `scan_looks`, which
-    # together took a raised hand reported within 6 frames through the nodes on
-    # 1280x720 from 50 and 43 % to 74 and 82 % (hagrid's tuning photos; README).
+    # since 2026-12-18 with `quick_birth`, `still_change`, RunSchedule and the
+    # detector's `scan_looks`, which together took a raised hand reported within 6
+    # frames through the nodes on 1280x720 from 50 and 43 % to 74 and 82 % (hagrid's
+    # tuning photos; held-out 38 -> 46 %, test/data/people's 35 -> 73 %: README).
     person_tiles_always: bool = False
     # Before a hand track is born on a landmark hand (`hand_check`), the hand landmark
     # model looks at it on mediapipe Holistic's crop from the pose (HandCheck); if it
