@@ -244,19 +244,18 @@ class MediapipeDetector(Detector):
               ) -> Tuple[List[Region], List[Region]]:
         """This frame's face and palm regions, within a fixed budget of model runs.
 
-        With nobody tracked: the whole frame and the tiles (`scan_looks` a frame),
-        for faces (hands only matter beside a face). With tracked faces:
-        `face_looks` face-model runs per frame, taken in turn from each face's crop
-        and the scan regions (newcomers), and `hand_looks` palm-model runs taken in
-        turn from the two hand crops of each born face, except that a crop holding a
-        hand the tracker has seen but not yet confirmed (`hands`, id 0) is looked at
-        again on the next frames, so a raised hand is confirmed in `min_hits` frames
-        rather than twice that (for at most `PENDING_LOOKS` frames in a row, so a
-        flickering false hand cannot starve the other crop). The palm model costs three times the face model, so this budget,
-        not the number of tracks, sets the frame time; the tracker carries boxes
-        between looks. With `interleave`, or `body_interleave` and `hands_known` (the
-        body stage sees every tracked person's wrists), the palm model runs only on
-        every other frame."""
+        With nobody tracked: the whole frame and the tiles (`scan_looks` a frame), for faces
+        (hands only matter beside a face). With tracked faces: `face_looks` face-model runs
+        per frame, taken in turn from each face's crop and the scan regions (newcomers), and
+        `hand_looks` palm-model runs taken in turn from the two hand crops of each born
+        face, except that a crop holding a hand the tracker has seen but not yet confirmed
+        (`hands`, id 0) is looked at again on the next frames, so a raised hand is confirmed
+        in `min_hits` frames rather than twice that (for at most `PENDING_LOOKS` frames in a
+        row, so a flickering false hand cannot starve the other crop). The palm model costs
+        three times the face model, so this budget, not the number of tracks, sets the frame
+        time; the tracker carries boxes between looks. With `interleave`, or
+        `body_interleave` and `hands_known` (the body stage sees every tracked person's
+        wrists), the palm model runs only on every other frame."""
         o = self.options
         scans = self.scan_regions(width, height)
         if not faces:
