@@ -206,17 +206,20 @@ class BodyTracker:
         the whole image, and its tiles where it is `person_tiles_from` or wider and,
         unless `person_tiles_always`, the whole image leaves nobody found or one of
         `faces` on no crop, found or `known`)."""
-        regions = [region] if region is not None else person_regions(
-            image.shape[1], image.shape[0], self.options.person_tiles_from)
-        crops: List[RotatedSquare] = []
-        for i, r in enumerate(regions):
-            if i == 1 and region is None and not self.options.person_tiles_always:
-                on_someone = list(known) + crops
-                if on_someone and all(any(on_crop(f, c) for c in on_someone)
-                                      for f in faces):
-                    break
-            crops = merge_crops(crops, [self.detector.crop_of(k)
-                                        for _, _, k in self.detector.detect(image, r)])
+        def found_in(r: Optional[Region]) -> List[RotatedSquare]:
+            return [self.detector.crop_of(k) for _, _, k in self.detector.detect(image, r)]
+
+        if region is not None:
+            return merge_crops([], found_in(region))
+        whole, *tiles = person_regions(image.shape[1], image.shape[0],
+                                       self.options.person_tiles_from)
+        crops = merge_crops([], found_in(whole))
+        on_someone = list(known) + crops
+        if tiles and not self.options.person_tiles_always and on_someone and all(
+                any(on_crop(f, c) for c in on_someone) for f in faces):
+            return crops   # everyone seen is on someone: the tiles are not needed
+        for tile in tiles:
+            crops = merge_crops(crops, found_in(tile))
         return crops
 
 
@@ -316,6 +319,11 @@ class HandCheck:
 
     def presence(self, image: np.ndarray, body: BodyLandmarks, arm: str) -> float:
         return self.model.landmarks(image, body.hand_crop(arm)).presence
+
+    def saw(self, body: BodyLandmarks, arm: str) -> bool:
+        """The body stage's run looked at this arm's wrist and saw a hand there."""
+        presence = body.hand_presence.get(arm)
+        return presence is not None and presence >= self.options.hand_presence
 
     def sees(self, image: np.ndarray, body: BodyLandmarks, arm: str) -> bool:
         """The model sees a hand at this arm's wrist (as the body stage's look found,

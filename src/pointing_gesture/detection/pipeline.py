@@ -90,7 +90,7 @@ class DetectionPipeline:
         if self.body_options.quick_birth and self.hand_check is not None:
             def quick(d: Detection) -> bool:
                 return d.label == HAND and not any(d is f for f in own) and any(
-                    (body.hand_presence.get(arm) or 0.0) >= self.body_options.hand_presence
+                    self.hand_check.saw(body, arm)
                     for body, arm in hands_under(d.box, bodies, self.body_options))
         if self.tracker is None:
             return [d for d in found if vet is None or vet(d)]
