@@ -32,8 +32,8 @@ import cv2  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, HAND_HEIGHTS, LOOKS, MISSES, NEAR, PEOPLE_DISTANCES, SEATED_DISTANCE, SPLITS,
-    PeopleRecall, evaluate, evaluate_people, load_people, shrink)
+    CANVASES, LOOKS, MISSES, NEAR, PEOPLE_DISTANCES, SEATED_DISTANCE, SPLITS, PeopleRecall,
+    evaluate, evaluate_people, height_table, load_people, shrink)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
 from pointing_gesture.threads import limit_library_threads  # noqa: E402
@@ -279,16 +279,7 @@ def people_table(detector, body, people_set: str, split: str) -> None:
     print("\nthe same %s %s photos as photographed, default stages, by where the hand "
           "is (evaluation.HAND_HEIGHTS, face heights below the nearest face's centre)\n"
           % (people_set, split))
-    print("| canvas | " + " | ".join("%s: hands, recall, within 6 frames" % name
-                                     for name, _, _ in HAND_HEIGHTS) + " |")
-    print("|---|" + "---|" * len(HAND_HEIGHTS))
-    for canvas, r in photographed:
-        cells = []
-        for name, _, _ in HAND_HEIGHTS:
-            row = r.height_row(name)
-            cells.append("%d, %.0f %%, %.0f %%" % (row["hands"], 100 * row["hand_recall"],
-                                                   100 * row["hand_within_6"]))
-        print("| %s | %s |" % (canvas, " | ".join(cells)))
+    print("\n".join(height_table(photographed)))
 
     print("\nthe same %s %s photos as photographed, default stages: why each hand not "
           "reported after 0.5 s was missed (evaluation.MISSES, on the last frame: a hand "

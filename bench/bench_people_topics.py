@@ -4,7 +4,10 @@ them: `roslaunch pointing_gesture pointing.launch` with its defaults (detector_n
 with the body stage in its own thread, pointing_node beside it) on a private ROS
 master, and a publisher streaming each labelled photo (test/data/<set>, one split),
 placed on a D435 canvas at the face size of 1.5-5.5 m, mirrored and not, for 0.5 s
-at 30 Hz, then 10 black frames (the person gone: every track dies) before the next.
+at 30 Hz, then 10 black frames (the person gone: every track dies) before the next,
+with a camera_info and a depth image of each frame (a flat wall at the stream's
+distance: the photos have none) and the camera's mount on tf, so the pointing node
+receives and works on every frame as on a robot and takes its share of the cores.
 Each stream is scored from the /detections of its own images, as
 bench/bench_detector.py scores the same streams in-process (evaluation.score_stream):
 a frame the node dropped (it keeps the newest image) counts as not found on that
@@ -29,15 +32,18 @@ except ImportError:
 
 import numpy as np  # noqa: E402
 
-from private_ros import LaunchFailed, launched  # noqa: E402
+from private_ros import LaunchFailed, cpu_seconds, launched  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, PEOPLE_DISTANCES, SPLITS, PeopleRecall, evaluate_people, load_people, place,
-    score_stream)
+    CANVASES, PEOPLE_DISTANCES, SPLITS, PeopleRecall, evaluate_people, height_table,
+    load_people, place, score_stream)
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 FRAMES = 15       # 0.5 s at 30 Hz, as in-process
 GAP = 10          # black frames between streams
-TOPIC = "/camera/color/image_raw"   # pointing.launch's default rgb_image
+# pointing.launch's default camera topics (realsense2_camera's)
+TOPICS = {"image": "/camera/color/image_raw", "info": "/camera/color/camera_info",
+          "depth": "/camera/aligned_depth_to_color/image_raw"}
+OPTICAL = "camera_color_optical_frame"
 
 
 class Collector:
@@ -47,14 +53,17 @@ class Collector:
     def __init__(self):
         import rospy
 
-        from pointing_gesture.msg import BodyLandmarksArray, DetectionArray
+        from pointing_gesture.msg import BodyLandmarksArray, DetectionArray, PointingGesture
 
         self.rospy = rospy
         self.lock = threading.Lock()
         self.by_stamp: Dict[int, list] = {}
         self.detection_lag: List[float] = []
         self.body_lag: List[float] = []
-        self.subs = [rospy.Subscriber("/detections", DetectionArray, self.on_detections,
+        self.gesture_stamps: set = set()   # frames the pointing node made gestures of
+        self.subs = [rospy.Subscriber("/pointing", PointingGesture, self.on_gesture,
+                                      queue_size=200),
+                     rospy.Subscriber("/detections", DetectionArray, self.on_detections,
                                       queue_size=200),
                      rospy.Subscriber("/body_landmarks", BodyLandmarksArray, self.on_bodies,
                                       queue_size=200)]
@@ -67,6 +76,10 @@ class Collector:
         with self.lock:
             self.by_stamp[msg.header.stamp.to_nsec()] = detections
             self.detection_lag.append(lag)
+
+    def on_gesture(self, msg):
+        with self.lock:
+            self.gesture_stamps.add(msg.header.stamp.to_nsec())
 
     def on_bodies(self, msg):
         lag = self.rospy.get_time() - msg.header.stamp.to_sec()
@@ -104,16 +117,52 @@ def launch_file(detector_params: List[str]) -> str:
     return path
 
 
-def publish(pub, image: np.ndarray, rate, bridge) -> int:
-    """One frame, stamped now; returns its stamp in ns."""
-    import rospy
+class Camera:
+    """A D435 as pointing.launch expects it: colour image, camera_info, depth registered
+    to the colour (a flat wall at the stream's distance) and the mount on tf."""
 
-    msg = bridge.cv2_to_imgmsg(image, "bgr8")
-    msg.header.stamp = rospy.Time.now()
-    msg.header.frame_id = "camera_color_optical_frame"
-    pub.publish(msg)
-    rate.sleep()
-    return msg.header.stamp.to_nsec()
+    def __init__(self):
+        import rospy
+        import tf2_ros
+        from cv_bridge import CvBridge
+        from sensor_msgs.msg import CameraInfo, Image
+
+        from pointing_gesture.geometry import level_camera_to_ground
+        from pointing_gesture.ros.conversions import transform_msg
+
+        self.rospy, self.bridge = rospy, CvBridge()
+        self.pubs = {key: rospy.Publisher(topic, CameraInfo if key == "info" else Image,
+                                          queue_size=1) for key, topic in TOPICS.items()}
+        self.static_tf = tf2_ros.StaticTransformBroadcaster()
+        self.static_tf.sendTransform(transform_msg(level_camera_to_ground(1.0, 0.0),
+                                                   "base_footprint", OPTICAL, rospy.Time.now()))
+        self.rate = rospy.Rate(30)
+        self.context: Dict[Tuple[str, float], tuple] = {}
+
+    def info_and_depth(self, canvas: str, distance: float):
+        from pointing_gesture.camera import PinholeCamera
+        from pointing_gesture.ros.conversions import camera_info_msg
+
+        if (canvas, distance) not in self.context:
+            width, height, focal = CANVASES[canvas]
+            camera = PinholeCamera(focal, focal, (width - 1) / 2.0, (height - 1) / 2.0,
+                                   width, height)
+            wall = np.full((height, width), int(round(distance * 1000)), np.uint16)
+            self.context[(canvas, distance)] = (
+                camera_info_msg(camera, self.rospy.Header(frame_id=OPTICAL)),
+                self.bridge.cv2_to_imgmsg(wall, "16UC1"))
+        return self.context[(canvas, distance)]
+
+    def publish(self, image: np.ndarray, canvas: str, distance: float) -> int:
+        """One frame, stamped now, at 30 Hz; returns its stamp in ns."""
+        info, depth = self.info_and_depth(canvas, distance)
+        msg = self.bridge.cv2_to_imgmsg(image, "bgr8")
+        header = self.rospy.Header(stamp=self.rospy.Time.now(), frame_id=OPTICAL)
+        for key, m in (("info", info), ("image", msg), ("depth", depth)):
+            m.header = header
+            self.pubs[key].publish(m)
+        self.rate.sleep()
+        return header.stamp.to_nsec()
 
 
 def in_process(people, canvases) -> Dict[Tuple[str, float], PeopleRecall]:
@@ -150,33 +199,36 @@ def main() -> int:
     try:
         with launched([launch_path], "pointing_gesture_bench_people_topics.log") as log_path:
             import rospy
-            from cv_bridge import CvBridge
-            from sensor_msgs.msg import Image
 
             rospy.init_node("bench_people_topics", disable_signals=True)
             collector = Collector()
-            pub = rospy.Publisher(TOPIC, Image, queue_size=1)
-            bridge, rate = CvBridge(), rospy.Rate(30)
+            camera = Camera()
             # Models loading: the first photo until detections come back, then 3 s more.
-            warm = played[0][2]
+            warm_canvas, warm_distance, warm, _ = played[0]
             deadline = time.monotonic() + 90
             while not collector.by_stamp:
                 if time.monotonic() > deadline:
                     print("no detections arrived: see %s" % log_path)
                     return 1
-                publish(pub, warm, rate, bridge)
+                camera.publish(warm, warm_canvas, warm_distance)
             for _ in range(90):
-                publish(pub, warm, rate, bridge)
-            for _, _, image, _ in played:
+                camera.publish(warm, warm_canvas, warm_distance)
+            cpu_before, wall_before, own_before = cpu_seconds(), time.monotonic(), os.times()
+            for canvas, distance, image, _ in played:
                 black = np.zeros_like(image)
                 for _ in range(GAP):
-                    publish(pub, black, rate, bridge)
-                stamps.append([publish(pub, image, rate, bridge) for _ in range(FRAMES)])
+                    camera.publish(black, canvas, distance)
+                stamps.append([camera.publish(image, canvas, distance) for _ in range(FRAMES)])
+            wall, own = time.monotonic() - wall_before, os.times()
+            cpu = {name: (used - cpu_before[name]) / wall for name, used in cpu_seconds().items()}
+            cpu["this bench (the camera)"] = (own.user + own.system - own_before.user
+                                             - own_before.system) / wall
             time.sleep(1.0)
             with collector.lock:
                 answers = dict(collector.by_stamp)
                 detection_lag = np.array(collector.detection_lag) * 1000.0
                 body_lag = np.array(collector.body_lag) * 1000.0
+                gesture_frames = len(collector.gesture_stamps)
     except LaunchFailed as why:
         print(why)
         return 1
@@ -234,6 +286,16 @@ def main() -> int:
           % (np.median(detection_lag), np.percentile(detection_lag, 95),
              np.median(body_lag) if body_lag.size else float("nan"),
              np.percentile(body_lag, 95) if body_lag.size else float("nan"), body_lag.size))
+
+    print("\nhands by where they are (evaluation.HAND_HEIGHTS, face heights below the "
+          "nearest face's centre), through the nodes\n")
+    by_canvas = {}
+    for (canvas, _), r in topics.items():
+        by_canvas.setdefault(canvas, PeopleRecall()).add(r)
+    print("\n".join(height_table([(c, by_canvas[c]) for c in canvases] + [("all", totals)])))
+    print("\npointing_node made gestures of %d frames (warm-up included); CPU while "
+          "streaming, cores (of %d): %s" % (gesture_frames, os.cpu_count(),
+                                            ", ".join("%s %.2f" % kv for kv in cpu.items())))
     return 0
 
 

@@ -46,3 +46,30 @@ def launched(launch_args: Sequence[str], log_name: str) -> Iterator[str]:
         except subprocess.TimeoutExpired:
             launch.kill()
         log.close()
+
+
+# The processes a launched chain runs, by a word of their command line.
+CHAIN_PROCESSES = ("frame_player_node", "detector_node", "pointing_node", "behaviour_node",
+                   "rosmaster", "rosout", "roslaunch")
+
+
+def cpu_seconds(names: Sequence[str] = CHAIN_PROCESSES) -> dict:
+    """CPU seconds (user + system, all threads) each named process has used so far,
+    read from /proc; a name matched by several processes gets their sum."""
+    tick = os.sysconf("SC_CLK_TCK")
+    used = dict.fromkeys(names, 0.0)
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            with open("/proc/%s/cmdline" % pid, "rb") as f:
+                words = f.read().split(b"\0")
+            with open("/proc/%s/stat" % pid) as f:
+                # Fields after the command's ")" : utime and stime are the 12th and 13th.
+                fields = f.read().rsplit(")", 1)[1].split()
+        except OSError:   # a process that ended while being read
+            continue
+        name = next((n for n in names
+                     if any(os.path.basename(w.decode(errors="replace")) == n
+                            for w in words[:3])), None)
+        if name is not None:
+            used[name] += (int(fields[11]) + int(fields[12])) / tick
+    return used

@@ -43,13 +43,13 @@ def scene(people=1):
 
 
 class FrameMessages:
-    """The four messages of one simulated frame, built once and restamped."""
+    """The three messages of one simulated frame pointing_node takes (camera_info,
+    depth, detections), built once and restamped."""
 
     def __init__(self, scenario):
         sim = SimulatedCamera(scenario)
         frame = sim.frame(0.0)
         bridge = CvBridge()
-        self.rgb = bridge.cv2_to_imgmsg(frame.rgb, "bgr8")
         self.depth = bridge.cv2_to_imgmsg(frame.depth_mm, "16UC1")
         self.info = camera_info_msg(sim.camera, rospy.Header(frame_id=OPTICAL))
         self.detections = DetectionArray(detections=[
@@ -58,16 +58,15 @@ class FrameMessages:
         self.mount = scenario.mount.optical_to_base
 
     def stamped(self, stamp):
-        for m in (self.rgb, self.depth, self.info, self.detections):
+        for m in (self.depth, self.info, self.detections):
             m.header = rospy.Header(stamp=stamp, frame_id=OPTICAL)
-        return self.rgb, self.info, self.depth, self.detections
+        return self.info, self.depth, self.detections
 
 
 class Rig:
     def __init__(self, people=1):
         self.lock = threading.Lock()
         self.frames = FrameMessages(scene(people))
-        self.rgb = rospy.Publisher("rgb/image_rect_color", Image, queue_size=5)
         self.info = rospy.Publisher("rgb/camera_info", CameraInfo, queue_size=5)
         self.depth = rospy.Publisher("depth_registered/image_rect", Image, queue_size=5)
         self.dets = rospy.Publisher("detections", DetectionArray, queue_size=5)
@@ -113,9 +112,8 @@ class Rig:
         while not rospy.is_shutdown() and not self.stopped:
             start = time.monotonic()
             if self.streaming.is_set():
-                rgb, info, depth, dets = self.frames.stamped(rospy.get_rostime())
+                info, depth, dets = self.frames.stamped(rospy.get_rostime())
                 self.info.publish(info)
-                self.rgb.publish(rgb)
                 self.depth.publish(depth)
                 self.dets.publish(dets)
                 self.published += 1
@@ -131,7 +129,7 @@ class Rig:
     def wait_for_subscribers(self, timeout=30.0):
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline and not rospy.is_shutdown():
-            if all(p.get_num_connections() for p in (self.rgb, self.info, self.depth, self.dets)):
+            if all(p.get_num_connections() for p in (self.info, self.depth, self.dets)):
                 return True
             time.sleep(0.1)
         return False

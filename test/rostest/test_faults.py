@@ -12,7 +12,7 @@ import numpy as np
 import rosnode
 import rospy
 import rostest
-from sensor_msgs.msg import Image
+from sensor_msgs.msg import CameraInfo, Image
 
 from rig import OPTICAL, FrameMessages, Rig, finite, node_pid, rss_mb, scene
 
@@ -140,21 +140,31 @@ class FaultTest(unittest.TestCase):
         rng = random.Random(7)
         now = rospy.get_rostime()
         encodings = ["bgr8", "16UC1", "32FC1", "rgb8", "mono16", "bogus", ""]
+
+        def garbage_depth():
+            m = Image()
+            m.width, m.height = rng.choice([(640, 480), (0, 0), (3, 7), (65535, 2)])
+            m.encoding = rng.choice(encodings)
+            m.step = rng.choice([0, m.width, m.width * 3, 12345])
+            m.data = os.urandom(rng.choice([0, 10, 5000, 921600]))
+            return m
+
+        def garbage_info():
+            m = CameraInfo()
+            m.width, m.height = rng.choice([(640, 480), (0, 0), (3, 7), (65535, 2)])
+            m.K = [rng.choice([0.0, 600.0, float("nan"), -1.0, 1e30]) for _ in range(9)]
+            m.P = [rng.choice([0.0, 600.0, float("inf")]) for _ in range(12)]
+            return m
+
         for i in range(200):
-            for pub in (rig.rgb, rig.depth):
-                m = Image()
-                m.width, m.height = rng.choice([(640, 480), (0, 0), (3, 7), (65535, 2)])
-                m.encoding = rng.choice(encodings)
-                m.step = rng.choice([0, m.width, m.width * 3, 12345])
-                m.data = os.urandom(rng.choice([0, 10, 5000, 921600]))
+            for pub, m in ((rig.depth, garbage_depth()), (rig.info, garbage_info())):
                 # Stamps: now, zero, the far past and the future.
                 offset = rng.choice([0.0, 0.0, -1e3, 5.0, 3e4])
                 m.header.stamp = rospy.Time(0) if offset == -1e3 and i % 2 else \
                     rospy.Time.from_sec(max(0.0, now.to_sec() + offset))
                 m.header.frame_id = rng.choice([OPTICAL, "", "nowhere"])
                 pub.publish(m)
-            rig.info.publish(rig.frames.stamped(now)[1])
-            rig.dets.publish(rig.frames.stamped(now)[3])
+            rig.dets.publish(rig.frames.stamped(now)[2])
             time.sleep(0.002)
         start = rospy.get_rostime()
         rig.stream(1.5)

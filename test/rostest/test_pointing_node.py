@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
-"""rostest: pointing_node under roscore, fed synthetic synced RGB-D frames and
-detections (and unsynced and malformed ones); asserts the published gestures."""
+"""rostest: pointing_node under roscore, fed synthetic synced RGB-D frames (camera_info,
+depth, detections) (and unsynced and malformed ones); asserts the published gestures."""
 import math
 import threading
 import unittest
 
 import numpy as np
+import rosgraph
 import rospy
 import rostest
 import tf2_ros
@@ -38,7 +39,6 @@ class PointingNodeTest(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node("test_pointing_node")
         cls.bridge = CvBridge()
-        cls.rgb = rospy.Publisher("rgb/image_rect_color", Image, queue_size=5)
         cls.info = rospy.Publisher("rgb/camera_info", CameraInfo, queue_size=5)
         cls.depth = rospy.Publisher("depth_registered/image_rect", Image, queue_size=5)
         cls.dets = rospy.Publisher("detections", DetectionArray, queue_size=5)
@@ -54,7 +54,7 @@ class PointingNodeTest(unittest.TestCase):
                                                   rospy.Time.now()))
         deadline = rospy.Time.now() + rospy.Duration(20)
         while rospy.Time.now() < deadline and not rospy.is_shutdown():
-            if all(p.get_num_connections() > 0 for p in (cls.rgb, cls.info, cls.depth, cls.dets)):
+            if all(p.get_num_connections() > 0 for p in (cls.info, cls.depth, cls.dets)):
                 break
             rospy.sleep(0.1)
         rospy.sleep(1.0)
@@ -71,11 +71,9 @@ class PointingNodeTest(unittest.TestCase):
                 cls.logs.append(msg.msg)
 
     def frame(self, stamp, depth_encoding="16UC1", depth_scale=1, depth_stamp_offset=0.0):
-        depth_mm, rgb, dets = FRAME.depth_mm, FRAME.rgb, FRAME.detections
+        depth_mm, dets = FRAME.depth_mm, FRAME.detections
         msgs = {}
         header = rospy.Header(stamp=stamp, frame_id=OPTICAL)
-        msgs["rgb"] = self.bridge.cv2_to_imgmsg(rgb, "bgr8")
-        msgs["rgb"].header = header
         msgs["info"] = camera_info_msg(CAMERA, header)
         depth = depth_mm[::depth_scale, ::depth_scale]
         if depth_encoding == "32FC1":
@@ -91,7 +89,6 @@ class PointingNodeTest(unittest.TestCase):
 
     def publish(self, msgs):
         self.info.publish(msgs["info"])
-        self.rgb.publish(msgs["rgb"])
         self.depth.publish(msgs["depth"])
         self.dets.publish(msgs["dets"])
 
@@ -123,6 +120,15 @@ class PointingNodeTest(unittest.TestCase):
             err = math.hypot(g.target.point.x - truth[0], g.target.point.y - truth[1])
             self.assertLess(err, 0.05, "target %.3f m from the truth" % err)
             self.assertEqual(g.target.point.z, 0.0)
+
+    def test_0_the_colour_image_is_not_received(self):
+        # Its size and frame are camera_info's, its stamp the detections': receiving
+        # each image would cost a third of a core at 1280x720 for nothing.
+        _, subscribed, _ = rosgraph.Master("/test_pointing_node").getSystemState()
+        topics = {topic for topic, nodes in subscribed if "/pointing_node" in nodes}
+        self.assertEqual(topics & {"/rgb/image_rect_color", "/rgb/image_raw"}, set())
+        self.assertLessEqual({"/rgb/camera_info", "/depth_registered/image_rect",
+                              "/detections"}, topics)
 
     def test_1_synced_frames_give_the_true_target(self):
         self.assert_correct(self.collect(self.frame))
@@ -166,7 +172,7 @@ class PointingNodeTest(unittest.TestCase):
             m = self.frame(s)
             depth = np.zeros((100, 640), np.uint16)
             m["depth"] = self.bridge.cv2_to_imgmsg(depth, "16UC1")
-            m["depth"].header = m["rgb"].header
+            m["depth"].header = m["dets"].header
             return m
 
         def unknown_label_only(s):
@@ -178,7 +184,7 @@ class PointingNodeTest(unittest.TestCase):
         def no_depth(s):
             m = self.frame(s)
             m["depth"] = self.bridge.cv2_to_imgmsg(np.zeros((480, 640), np.uint16), "16UC1")
-            m["depth"].header = m["rgb"].header
+            m["depth"].header = m["dets"].header
             return m
 
         for bad in (bad_encoding, zero_camera, nan_detections, short_buffer, wrong_aspect,

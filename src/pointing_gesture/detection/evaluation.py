@@ -301,6 +301,22 @@ class PeopleRecall:
                 "faces": self.faces, "hands": self.hands, "frames": self.frames}
 
 
+def height_table(rows: Sequence[Tuple[str, PeopleRecall]]) -> List[str]:
+    """A markdown table of hands, recall and recall within HAND_WITHIN frames by
+    HAND_HEIGHTS band, a row for each (name, counts) of `rows`."""
+    lines = ["| canvas | " + " | ".join("%s: hands, recall, within %d frames"
+                                       % (name, HAND_WITHIN) for name, _, _ in HAND_HEIGHTS)
+             + " |", "|---|" + "---|" * len(HAND_HEIGHTS)]
+    for name, counts in rows:
+        cells = []
+        for band, _, _ in HAND_HEIGHTS:
+            row = counts.height_row(band)
+            cells.append("%d, %.0f %%, %.0f %%" % (row["hands"], 100 * row["hand_recall"],
+                                                   100 * row["hand_within_6"]))
+        lines.append("| %s | %s |" % (name, " | ".join(cells)))
+    return lines
+
+
 def place(image: np.ndarray, boxes: Dict[str, List[Box]], canvas: str, distance: float,
           mirror: bool):
     """The image scaled so its faces are as large as at `distance` on `canvas`, the

@@ -18,6 +18,7 @@ import time
 from typing import Dict, List, Tuple
 
 import cv2
+import rosgraph
 import rospy
 import tf2_ros
 from cv_bridge import CvBridge
@@ -138,14 +139,33 @@ class FramePlayerNode:
             for name in self.sequence:
                 yield name, True
 
+    def subscribers(self) -> int:
+        """How many nodes subscribe to any of the camera topics; 0 while one the
+        master lists is not connected yet (its first frames would be lost)."""
+        topics = {pub.resolved_name: pub for pub in self.pubs.values()}
+        try:
+            _, subscribed, _ = rosgraph.Master(rospy.get_name()).getSystemState()
+        except (OSError, rosgraph.MasterException) as why:   # the master going down
+            rospy.logwarn_throttle(5.0, "frame_player_node: cannot ask the master: %s" % why)
+            return 0
+        nodes = set()
+        for topic, names in subscribed:
+            if topic in topics:
+                if topics[topic].get_num_connections() < len(names):
+                    return 0
+                nodes.update(names)
+        return len(nodes)
+
     def play(self):
-        # ~wait_for: start once that many nodes subscribe to the colour image (the
-        # detector subscribes only after loading its models), so no frame is lost to
-        # start-up.
+        # ~wait_for: start once that many nodes subscribe to the camera's topics (the
+        # detector to the colour image, once its models are loaded; the pointing node
+        # to camera_info and depth), so no frame is lost to start-up.
         wanted = self.wait_for
-        while self.pubs["rgb"].get_num_connections() < wanted and not rospy.is_shutdown():
-            rospy.loginfo_throttle(5.0, "frame_player_node: waiting for %d subscriber(s) to %s"
-                                   % (wanted, self.pubs["rgb"].resolved_name))
+        while (wanted and not rospy.is_shutdown()
+               and self.subscribers() < wanted):
+            rospy.loginfo_throttle(5.0, "frame_player_node: waiting for %d node(s) to "
+                                   "subscribe to %s" % (wanted, ", ".join(
+                                       pub.resolved_name for pub in self.pubs.values())))
             time.sleep(0.1)
         period = 1.0 / self.rate
         next_wall = time.monotonic()

@@ -1,4 +1,5 @@
-"""pointing_node: synced RGB-D frames and detections in, PointingGesture out."""
+"""pointing_node: synced RGB-D frames (the colour camera's camera_info, the depth
+registered to it, the detections made in its image) in, PointingGesture out."""
 from __future__ import annotations
 
 import math
@@ -26,7 +27,10 @@ from .conversions import (InputError, bodies_from_msg, camera_from_msg, depth_fr
                           transform_from_msg)
 from .visualization import cluster_cloud, gesture_markers
 
-INPUTS = ("rgb/image_rect_color", "rgb/camera_info", "depth_registered/image_rect", "detections")
+# Not the colour image itself: its detections, stamp, frame and size (camera_info's) are
+# all the node needs, and receiving a 1280x720 image 30 times a second took a third of
+# a core in rospy (bench/bench_system.py's CPU line).
+INPUTS = ("rgb/camera_info", "depth_registered/image_rect", "detections")
 MAX_FUTURE = 1.0   # seconds: a stamp this far ahead of the clock is not a camera's
 
 
@@ -103,12 +107,12 @@ class PointingNode:
         self.worker = LatestWorker(lambda frame: self.on_frame(*frame),
                                    self.health.replaced_frame, "pointing")
 
-        types = (Image, CameraInfo, Image, DetectionArray)
-        # Images get a buffer for a whole 640x480 frame (rospy's default is 64 KiB).
+        types = (CameraInfo, Image, DetectionArray)
+        # The depth image gets a buffer for a whole frame (rospy's default is 64 KiB).
         self.inputs = [StampGate(topic, kind, self.admit, queue,
                                  2 ** 24 if kind is Image else 65536)
                        for topic, kind in zip(INPUTS, types)]
-        # Each detections message with its own frame's images (see ros/sync.py).
+        # Each detections message with its own frame's depth and info (see ros/sync.py).
         self.sync = FrameSynchronizer(self.inputs, queue, self.slop,
                                       anchor=INPUTS.index("detections"))
         self.sync.registerCallback(self.on_synced)
@@ -206,14 +210,14 @@ class PointingNode:
         if age > self.max_age:
             raise StaleFrame("frame %.2f s old %s (max_age %.2f s)" % (age, when, self.max_age))
 
-    def on_frame(self, rgb, info, depth, detections):
+    def on_frame(self, info, depth, detections):
         # Nothing may escape: the worker thread serves every later frame.
         if self.reset_tracks:   # here, so the estimator is only ever used by the worker
             self.reset_tracks = False
             self.estimator.reset()
         start = time.perf_counter()
         try:
-            self.process(rgb, info, depth, detections)
+            self.process(info, depth, detections)
             self.health.processed_frame(time.perf_counter() - start)
         except StaleFrame as why:
             self.log.warn("dropped stale frames: %s" % why)
@@ -243,35 +247,33 @@ class PointingNode:
                              % (frame_id, self.ground_frame, stamp.to_sec(), why)) from why
         return transform_from_msg(t.transform)
 
-    def process(self, rgb, info, depth_msg, detections_msg):
-        self.check_fresh(rgb.header.stamp, "when its turn came")
-        camera = camera_from_msg(info)
-        if rgb.width == 0 or rgb.height == 0:
-            raise InputError("RGB image is empty")
-        if (camera.width, camera.height) != (rgb.width, rgb.height):
-            raise InputError("camera_info is for %dx%d but the RGB image is %dx%d"
-                             % (camera.width, camera.height, rgb.width, rgb.height))
+    def process(self, info, depth_msg, detections_msg):
+        # The detections carry their image's stamp and frame (the sync's anchor).
+        stamp_msg = detections_msg.header.stamp
+        self.check_fresh(stamp_msg, "when its turn came")
+        camera = camera_from_msg(info)   # the RGB image's size, as the boxes are in
+        width, height = camera.width, camera.height
         depth = depth_from_msg(depth_msg)
-        if abs(depth.width * rgb.height - depth.height * rgb.width) > 0.02 * rgb.width * rgb.height:
-            raise InputError("depth %dx%d and RGB %dx%d differ in aspect ratio: the depth is "
-                             "not registered to the RGB image"
-                             % (depth.width, depth.height, rgb.width, rgb.height))
-        if (depth.width, depth.height) != (rgb.width, rgb.height):
+        if abs(depth.width * height - depth.height * width) > 0.02 * width * height:
+            raise InputError("depth %dx%d and RGB %dx%d (camera_info) differ in aspect ratio: "
+                             "the depth is not registered to the RGB image"
+                             % (depth.width, depth.height, width, height))
+        if (depth.width, depth.height) != (width, height):
             rospy.loginfo_once("pointing_node: depth %dx%d and RGB %dx%d: boxes are scaled "
-                               "to the depth image" % (depth.width, depth.height,
-                                                       rgb.width, rgb.height))
+                               "to the depth image" % (depth.width, depth.height, width, height))
         detections, problems = detections_from_msg(detections_msg)
-        frame_id = rgb.header.frame_id or depth_msg.header.frame_id
-        to_ground = self.camera_to_ground(frame_id, rgb.header.stamp)
-        stamp = rgb.header.stamp.to_sec()
+        frame_id = (info.header.frame_id or detections_msg.header.frame_id
+                    or depth_msg.header.frame_id)
+        to_ground = self.camera_to_ground(frame_id, stamp_msg)
+        stamp = stamp_msg.to_sec()
         result = self.estimator.estimate(depth, camera, detections, to_ground, stamp,
                                          self.bodies_for(stamp))
         problems += result.problems
         if problems:
             self.log.warn("; ".join(problems))
-        self.check_fresh(rgb.header.stamp, "when its gestures were ready")
+        self.check_fresh(stamp_msg, "when its gestures were ready")
 
-        header = rgb.header
+        header = detections_msg.header
         header.frame_id = frame_id
         outputs = [(result.gestures, self.gesture_pub)]
         if self.raw_pub.get_num_connections():
