@@ -23,7 +23,7 @@ from ..tracking import TrackerOptions
 from .conversions import bodies_to_msg, detections_to_msg
 from .health import FrameHealth
 from .throttled_log import ThrottledLog
-from .node import run
+from .node import IMAGE_BUFF_SIZE, run
 from .params import ParamError, ParamReader
 
 ENCODINGS = {"bgr8": None, "rgb8": cv2.COLOR_RGB2BGR, "bgra8": cv2.COLOR_BGRA2BGR,
@@ -89,7 +89,7 @@ class DetectorNode:
         # Everything above exists before the first callback can run.
         self.worker = LatestWorker(self.process, self.health.replaced_frame, "detector")
         self.sub = rospy.Subscriber("rgb/image_rect_color", Image, self.on_image, queue_size=1,
-                                    buff_size=2 ** 24)
+                                    buff_size=IMAGE_BUFF_SIZE)
         rospy.on_shutdown(self.shutdown)
         rospy.loginfo("detector_node: %s backend, listening on %s", backend,
                       rospy.resolve_name("rgb/image_rect_color"))

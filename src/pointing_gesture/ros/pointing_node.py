@@ -20,7 +20,7 @@ from ..latest import LatestWorker
 from . import params
 from .health import FrameHealth
 from .throttled_log import ThrottledLog
-from .node import run
+from .node import IMAGE_BUFF_SIZE, run
 from .sync import FrameSynchronizer
 from .conversions import (InputError, bodies_from_msg, camera_from_msg, depth_from_msg,
                           detections_from_msg, gesture_to_msg, is_finite_msg,
@@ -108,9 +108,8 @@ class PointingNode:
                                    self.health.replaced_frame, "pointing")
 
         types = (CameraInfo, Image, DetectionArray)
-        # The depth image gets a buffer for a whole frame (rospy's default is 64 KiB).
         self.inputs = [StampGate(topic, kind, self.admit, queue,
-                                 2 ** 24 if kind is Image else 65536)
+                                 IMAGE_BUFF_SIZE if kind is Image else 65536)
                        for topic, kind in zip(INPUTS, types)]
         # Each detections message with its own frame's depth and info (see ros/sync.py).
         self.sync = FrameSynchronizer(self.inputs, queue, self.slop,
