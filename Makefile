@@ -117,6 +117,7 @@ bench: setup $(BENCH_VENV)/.installed
 	$(ROSENV) $(PY) bench/bench_is_pointing.py
 	$(ROSENV) $(PY) bench/bench_system.py
 	$(ROSENV) $(PY) bench/bench_people_topics.py
+	$(ROSENV) $(PY) bench/bench_receive.py
 
 clean:
 	rm -rf $(ROOT)/build $(dir $(SRC_SPACE)) $(VENV) $(TOOLS_VENV) $(MODELS) $(BENCH_VENV)
