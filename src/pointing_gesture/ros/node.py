@@ -8,11 +8,11 @@ import rospy
 from ..threads import limit_library_threads
 from .params import ParamError
 
-# rospy's recv size on an image subscription. Its default (64 KiB) is the usual advice
-# to raise past a whole image, so a slow callback's backlog is read and dropped in one
-# recv; but each recv allocates the whole size, and at 16 MiB receiving a 1280x720
-# image cost 3.6 ms of CPU against 1.1 ms at 1 MiB (a socketpair fed in 64 KiB pieces).
-# These nodes' callbacks only hand the message on, so no backlog builds.
+# rospy's recv size for an image subscription. The usual advice is more than a whole
+# image (rospy's default is 64 KiB), so that a backlog behind a slow callback is read,
+# and dropped, in one recv; but rospy allocates the whole size for every recv: at 16 MiB
+# a 1280x720 image took 5.6 ms of CPU to receive, at 1 MiB 3.7 (bench/bench_receive.py).
+# These nodes' callbacks only hand each message to a worker, so no backlog builds.
 IMAGE_BUFF_SIZE = 2 ** 20
 
 
