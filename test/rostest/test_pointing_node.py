@@ -175,6 +175,12 @@ class PointingNodeTest(unittest.TestCase):
             m["depth"].header = m["dets"].header
             return m
 
+        def detections_off_the_image(s):   # made in another, larger image
+            m = self.frame(s)
+            for d in m["dets"].detections:
+                d.x += CAMERA.width
+            return m
+
         def unknown_label_only(s):
             m = self.frame(s)
             for d in m["dets"].detections:
@@ -188,7 +194,7 @@ class PointingNodeTest(unittest.TestCase):
             return m
 
         for bad in (bad_encoding, zero_camera, nan_detections, short_buffer, wrong_aspect,
-                    unknown_label_only, no_depth):
+                    detections_off_the_image, unknown_label_only, no_depth):
             self.assertEqual(self.collect(bad, count=3, wait=0.5), [], bad.__name__)
         # The synchronizer is not wedged: good frames still get through.
         self.assert_correct(self.collect(self.frame))
@@ -196,6 +202,7 @@ class PointingNodeTest(unittest.TestCase):
             text = "\n".join(self.logs)
         self.assertIn("not supported", text)
         self.assertIn("camera_info unusable", text)
+        self.assertIn("centred outside camera_info's 640x480 image", text)
 
     def test_5_markers_and_clusters_for_rviz(self):
         self.collect(self.frame, count=5)

@@ -261,6 +261,15 @@ class PointingNode:
             rospy.loginfo_once("pointing_node: depth %dx%d and RGB %dx%d: boxes are scaled "
                                "to the depth image" % (depth.width, depth.height, width, height))
         detections, problems = detections_from_msg(detections_msg)
+        # Without the colour image, the one sign that detections and camera_info are not
+        # of the same image (another resolution, another camera) is a box off it.
+        inside = [d for d in detections
+                  if 0 <= d.box.cx <= width and 0 <= d.box.cy <= height]
+        if len(inside) < len(detections):
+            problems.append("%d detection(s) centred outside camera_info's %dx%d image "
+                            "dropped: are the detections and camera_info of the same image?"
+                            % (len(detections) - len(inside), width, height))
+            detections = inside
         frame_id = (info.header.frame_id or detections_msg.header.frame_id
                     or depth_msg.header.frame_id)
         to_ground = self.camera_to_ground(frame_id, stamp_msg)
