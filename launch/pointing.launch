@@ -40,7 +40,7 @@
     <param name="ground" value="$(arg ground)"/>
     <param name="ground_frame" value="$(arg ground_frame)"/>
     <param name="outlier_rejection" value="$(arg outlier_rejection)"/>
-    <remap from="rgb/image_rect_color" to="$(arg rgb_image)"/>
+    <!-- Not the colour image: the detections and camera_info carry what it needs. -->
     <remap from="rgb/camera_info" to="$(arg rgb_info)"/>
     <remap from="depth_registered/image_rect" to="$(arg depth_image)"/>
     <remap from="detections" to="$(arg detections)"/>
