@@ -253,9 +253,10 @@ def main() -> int:
              "defaults" if not args.detector else "defaults but " + ", ".join(args.detector),
              os.cpu_count(), len(played), answered, dropped,
              "" if args.no_in_process else "; in brackets: in-process, the same streams"))
-    print("| canvas | distance | face recall | hand recall | hands within 6 frames "
+    print("| canvas | distance | face recall | faces within 10 frames | hand recall "
+          "| hands within 6 frames "
           "| false hands / frame | false faces / frame |")
-    print("|---|---:|---:|---:|---:|---:|---:|")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
 
     def cells(r: PeopleRecall, ref) -> str:
         row, base = r.row(), ref.row() if ref is not None else None
@@ -266,7 +267,8 @@ def main() -> int:
                 return text
             return text + (" (%.0f %%)" if percent else " (%.2f)") % (
                 base[key] * (100 if percent else 1))
-        return " | ".join([cell("face_recall", True), cell("hand_recall", True),
+        return " | ".join([cell("face_recall", True), cell("face_within_10", True),
+                           cell("hand_recall", True),
                            cell("hand_within_6", True), cell("false_hands_per_frame", False),
                            cell("false_faces_per_frame", False)])
 
