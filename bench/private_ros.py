@@ -55,7 +55,8 @@ CHAIN_PROCESSES = ("frame_player_node", "detector_node", "pointing_node", "behav
 
 def cpu_seconds(names: Sequence[str] = CHAIN_PROCESSES) -> dict:
     """CPU seconds (user + system, all threads) each named process has used so far,
-    read from /proc; a name matched by several processes gets their sum."""
+    read from /proc; a name matched by several processes gets their sum (any on the
+    machine: the benches are meant to run alone)."""
     tick = os.sysconf("SC_CLK_TCK")
     used = dict.fromkeys(names, 0.0)
     for pid in filter(str.isdigit, os.listdir("/proc")):
