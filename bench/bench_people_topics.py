@@ -32,7 +32,7 @@ except ImportError:
 
 import numpy as np  # noqa: E402
 
-from private_ros import LaunchFailed, cpu_seconds, launched  # noqa: E402
+from private_ros import CpuMeter, LaunchFailed, launched  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
     CANVASES, PEOPLE_DISTANCES, SPLITS, PeopleRecall, evaluate_people, height_table,
     load_people, place, score_stream)
@@ -140,10 +140,11 @@ class Camera:
         self.context: Dict[Tuple[str, float], tuple] = {}
 
     def info_and_depth(self, canvas: str, distance: float):
-        from pointing_gesture.camera import PinholeCamera
-        from pointing_gesture.ros.conversions import camera_info_msg
-
+        """The stream's camera_info and wall depth, made once a stream."""
         if (canvas, distance) not in self.context:
+            from pointing_gesture.camera import PinholeCamera
+            from pointing_gesture.ros.conversions import camera_info_msg
+
             width, height, focal = CANVASES[canvas]
             camera = PinholeCamera(focal, focal, (width - 1) / 2.0, (height - 1) / 2.0,
                                    width, height)
@@ -213,16 +214,13 @@ def main() -> int:
                 camera.publish(warm, warm_canvas, warm_distance)
             for _ in range(90):
                 camera.publish(warm, warm_canvas, warm_distance)
-            cpu_before, wall_before, own_before = cpu_seconds(), time.monotonic(), os.times()
+            cpu = CpuMeter("this bench (the camera)")
             for canvas, distance, image, _ in played:
                 black = np.zeros_like(image)
                 for _ in range(GAP):
                     camera.publish(black, canvas, distance)
                 stamps.append([camera.publish(image, canvas, distance) for _ in range(FRAMES)])
-            wall, own = time.monotonic() - wall_before, os.times()
-            cpu = {name: (used - cpu_before[name]) / wall for name, used in cpu_seconds().items()}
-            cpu["this bench (the camera)"] = (own.user + own.system - own_before.user
-                                             - own_before.system) / wall
+            cores = cpu.cores()
             time.sleep(1.0)
             with collector.lock:
                 answers = dict(collector.by_stamp)
@@ -296,8 +294,7 @@ def main() -> int:
         by_canvas.setdefault(canvas, PeopleRecall()).add(r)
     print("\n".join(height_table([(c, by_canvas[c]) for c in canvases] + [("all", totals)])))
     print("\npointing_node made gestures of %d frames (warm-up included); CPU while "
-          "streaming, cores (of %d): %s" % (gesture_frames, os.cpu_count(),
-                                            ", ".join("%s %.2f" % kv for kv in cpu.items())))
+          "streaming, %s" % (gesture_frames, CpuMeter.line(cores)))
     return 0
 
 

@@ -19,7 +19,7 @@ import time
 
 import numpy as np
 
-from private_ros import CHAIN_PROCESSES, LaunchFailed, cpu_seconds, launched
+from private_ros import CpuMeter, LaunchFailed, launched
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 
@@ -103,12 +103,12 @@ def main() -> int:
             time.sleep(args.warmup)
             with meter.lock:
                 meter.detections, meter.gestures, meter.stats = [], [], {}
-            cpu_before, wall_before, own_before = cpu_seconds(), time.monotonic(), os.times()
+            cpu = CpuMeter("this bench (subscriber)")
             time.sleep(args.seconds)
             with meter.lock:
                 meter.recording = False
                 detections, gestures, stats = meter.detections, meter.gestures, meter.stats
-            cpu_after, wall, own = cpu_seconds(), time.monotonic() - wall_before, os.times()
+            cores = cpu.cores()
     except LaunchFailed as why:
         print(why)
         return 1
@@ -159,13 +159,7 @@ def main() -> int:
               "median %.1f ms" % (np.median(column(body, "frames processed per second")),
                                   np.median(column(body, "processing ms median")),
                                   np.median(column(body, "processing ms p95"))))
-    # Cores each process kept busy while recording: where the two cores went.
-    cores = {name: (cpu_after[name] - cpu_before[name]) / wall for name in CHAIN_PROCESSES}
-    cores["this bench (subscriber)"] = (own.user + own.system - own_before.user
-                                        - own_before.system) / wall
-    print("\nCPU while recording, cores (of %d): %s; all %.2f"
-          % (os.cpu_count(), ", ".join("%s %.2f" % kv for kv in cores.items()),
-             sum(cores.values())))
+    print("\nCPU while recording, %s; all %.2f" % (CpuMeter.line(cores), sum(cores.values())))
     return 0
 
 

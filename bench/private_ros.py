@@ -74,3 +74,23 @@ def cpu_seconds(names: Sequence[str] = CHAIN_PROCESSES) -> dict:
         if name is not None:
             used[name] += (int(fields[11]) + int(fields[12])) / tick
     return used
+
+
+class CpuMeter:
+    """Cores each chain process, and this one (as `me`), kept busy from its making to
+    `cores()`: where the two cores went while a bench measured."""
+
+    def __init__(self, me: str):
+        self.me = me
+        self.before, self.start, self.own = cpu_seconds(), time.monotonic(), os.times()
+
+    def cores(self) -> dict:
+        used, wall, own = cpu_seconds(), time.monotonic() - self.start, os.times()
+        cores = {name: (used[name] - self.before[name]) / wall for name in used}
+        cores[self.me] = (own.user + own.system - self.own.user - self.own.system) / wall
+        return cores
+
+    @staticmethod
+    def line(cores: dict) -> str:
+        return "cores (of %d): %s" % (os.cpu_count(),
+                                      ", ".join("%s %.2f" % kv for kv in cores.items()))
