@@ -482,16 +482,21 @@ def test_the_body_stage_looks_at_the_wrists_no_tracked_hand_is_on():
     assert body.hand_presence == {}
 
 
+HAND_MODELS = ("hand_landmark_lite", "hand_landmark_full")
+
+
 @real
-def test_hand_landmark_presence_tells_hands_from_background():
-    """The hand landmark model on the drawn hand boxes (any turn) and on crops of the
-    sofa and the floor: measured presence 0.59-1.0 on hands, < 0.01 elsewhere."""
+@pytest.mark.parametrize("hand_model", HAND_MODELS)
+def test_hand_landmark_presence_tells_hands_from_background(hand_model):
+    """Each hand landmark model on the drawn hand boxes (any turn) and on crops of the
+    sofa and the floor: measured presence 0.87-1.0 on hands (median 0.98 lite, 0.99
+    full), under 0.03 elsewhere."""
     import yaml
 
     from pointing_gesture.detection.landmarks import HandLandmarker
 
     pytest.importorskip("onnxruntime")
-    model = HandLandmarker(os.path.join(MODELS, "hand_landmark_lite.onnx"))
+    model = HandLandmarker(os.path.join(MODELS, hand_model + ".onnx"))
     drawn = yaml.safe_load(open(BOXES))["d435_pointing"]["frames"]
     hands, background = [], []
     for name in sorted(drawn)[::4]:
@@ -508,11 +513,43 @@ def test_hand_landmark_presence_tells_hands_from_background():
 
 
 @real
-def test_palm_crop_shows_the_hand_landmark_model_a_hand_on_real_palm_boxes():
+@pytest.mark.parametrize("hand_model", HAND_MODELS)
+def test_hand_landmarks_land_on_the_drawn_hands(hand_model):
+    """The 21 decoded points, taken back from the crop to the image, lie on the drawn
+    hand (measured: every point inside the box grown 1.5 times, their mean 0.09-0.11
+    of the box's side from its centre at the median, 0.21 at most)."""
+    import yaml
+
+    from pointing_gesture.detection.landmarks import HandLandmarker
+
+    pytest.importorskip("onnxruntime")
+    model = HandLandmarker(os.path.join(MODELS, hand_model + ".onnx"))
+    drawn = yaml.safe_load(open(BOXES))["d435_pointing"]["frames"]
+    offsets = []
+    for name in sorted(drawn)[::4]:
+        image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color", name + ".png"))
+        for corners in drawn[name]["hands"].values():
+            b = Box.from_corners(*corners)
+            side = 1.6 * max(b.width, b.height)
+            hand = max((model.landmarks(image, RotatedSquare(b.cx, b.cy, side, ux, uy))
+                        for ux, uy in ((0, -1), (1, 0), (-1, 0), (0, 1))),
+                       key=lambda h: h.presence)
+            assert hand.points.shape == (21, 2)
+            assert all(b.contains(x, y, 1.5) for x, y in hand.points), (name, hand.points)
+            centre = hand.points.mean(axis=0)
+            offsets.append(math.hypot(centre[0] - b.cx, centre[1] - b.cy)
+                           / max(b.width, b.height))
+    assert np.median(offsets) <= 0.15 and max(offsets) <= 0.3, offsets
+
+
+@real
+@pytest.mark.parametrize("hand_model", HAND_MODELS)
+def test_palm_crop_shows_the_hand_landmark_model_a_hand_on_real_palm_boxes(hand_model):
     """mediapipe Hands' crop from the palm model's own boxes and keypoints (palm_check)
-    on the 64 drawn hands of d435_pointing: the hand landmark model sees a hand in
-    nearly all (measured: the palm model finds 61, presence >= 0.25 in 60 of them,
-    median 0.99), nothing on the sofa beside them (< 0.002)."""
+    on the 64 drawn hands of d435_pointing: each hand landmark model sees a hand in
+    nearly all (measured: the palm model finds 61, presence >= 0.25 in 60 of them with
+    the lite model, 61 with the full one, median 0.99), nothing on the sofa beside
+    them (< 0.002)."""
     import yaml
 
     from pointing_gesture.detection.landmarks import HandLandmarker
@@ -523,7 +560,7 @@ def test_palm_crop_shows_the_hand_landmark_model_a_hand_on_real_palm_boxes():
     manifest = json.load(open(os.path.join(MODELS, "manifest.json")))["models"]
     palm = SsdModel(os.path.join(MODELS, "palm_detection_full.onnx"), PALM,
                     tuple(manifest["palm_detection_full"]["input_range"]), 1, PALM_KEYPOINTS)
-    model = HandLandmarker(os.path.join(MODELS, "hand_landmark_lite.onnx"))
+    model = HandLandmarker(os.path.join(MODELS, hand_model + ".onnx"))
     drawn = yaml.safe_load(open(BOXES))["d435_pointing"]["frames"]
     hands, sofa = [], []
     for name in sorted(drawn):
@@ -548,7 +585,8 @@ def test_manifest_lists_every_converted_model_verified():
         pytest.skip("no converted models: run `make models`")
     models = json.load(open(path))["models"]
     for name in ("pose_detection", "pose_landmark_full", "hand_landmark_lite",
-                 "palm_detection_full", "face_detection_full_range_sparse"):
+                 "hand_landmark_full", "palm_detection_full",
+                 "face_detection_full_range_sparse"):
         assert name in models
         assert models[name]["max_scaled_error"] <= 1e-3
 
