@@ -76,6 +76,9 @@ def main() -> int:
                              "the node's default; false: both off)")
     parser.add_argument("--palm-check", default="true", choices=("true", "false"),
                         help="the detector's palm check (default: on, as the node's default)")
+    parser.add_argument("--hand-model", default="hand_landmark_lite",
+                        choices=("hand_landmark_lite", "hand_landmark_full"),
+                        help="the hand check's model (default: lite, as the node's default)")
     parser.add_argument("--canvas", default="", choices=("", "1280x720", "640x480", "640x360"),
                         help="the D435 stream the frames are played as (frame_player_node's "
                              "~canvas; default: as recorded, 640x480)")
@@ -88,7 +91,8 @@ def main() -> int:
                    "folder:=" + folder, "body:=" + args.body,
                    "hand_check:=" + args.hand_check,
                    "person_tiles_from:=%d" % (1000 if args.hand_check == "true" else 0),
-                   "palm_check:=" + args.palm_check, "canvas:=" + args.canvas]
+                   "palm_check:=" + args.palm_check, "canvas:=" + args.canvas,
+                   "hand_landmark_model:=" + args.hand_model]
     try:
         with launched(launch_args, "pointing_gesture_bench_system.log") as log_path:
             import rospy
@@ -128,8 +132,8 @@ def main() -> int:
           "after %.0f s warm-up\n"
           % (os.cpu_count(), args.canvas or "as recorded",
              "on" if args.body == "true" else "off",
-             ", hand check and person tiles %s" % ("on" if args.hand_check == "true"
-                                                    else "off"),
+             ", hand check (%s) and person tiles %s"
+             % (args.hand_model, "on" if args.hand_check == "true" else "off"),
              "on" if args.palm_check == "true" else "off", args.seconds, args.warmup))
     print("| measure | median | p95 | target | met |")
     print("|---|---:|---:|---:|:---:|")

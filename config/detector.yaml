@@ -58,7 +58,7 @@ search_below: 2.5             # sizes below the face), from a face's first frame
 person_tiles_from: 1000       # >0 px: images this wide are also searched for people in squares
 person_tiles_always: false    # false: only while the whole image leaves a face on nobody
 hand_check: true              # the hand landmark model looks at a landmark hand before
-hand_landmark_model: hand_landmark_full  # a track is born on it: one it sees no hand in
+hand_landmark_model: hand_landmark_lite  # a track is born on it: one it sees no hand in
 hand_presence: 0.25           # waits unborn (asked again next match) unless its arm points:
 arm_out_angle: 30.0           # deg out of hanging, and straight (shoulder to wrist over the
 arm_straight: 0.8             # arm's length in the image), or the wrist this many shoulder

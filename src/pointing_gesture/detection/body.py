@@ -102,10 +102,11 @@ class BodyOptions:
     # people the palm model does not see, on gloves, inside jackets, beside hands,
     # are the most false hands (README).
     hand_check: bool = True
-    # The full hand model (10 ms a look, the lite one's 5): it sees more of the hands
-    # BlazePose's wrists are on, hanging ones above all (tuning halves: hands 884 ->
-    # 905 of 1200, false hands 83 -> 84 in 780 frames; README, "The full hand model").
-    hand_landmark_model: str = "hand_landmark_full"
+    # "hand_landmark_full" sees more of the hands BlazePose's wrists are on, hanging
+    # ones above all, but costs the body stage 10 ms a look against 5, which on two
+    # cores put the image-to-detections p95 over its target (README, "The full hand
+    # model for the hand check").
+    hand_landmark_model: str = "hand_landmark_lite"
     # A landmark hand the hand check saw a hand at (in the body stage's run) is born
     # on its first match, not its `min_hits`-th: a run's landmarks stand for the
     # frames until the next run, so their later matches are the same reading again,
