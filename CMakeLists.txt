@@ -73,6 +73,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/faults.test)
   add_rostest(test/rostest/time_jump.test)
   add_rostest(test/rostest/detector_restart.test)
+  add_rostest(test/rostest/frame_player.test)
   # Every launch file parses and names what exists, with its default arguments.
   roslaunch_add_file_check(launch/pointing.launch)
   roslaunch_add_file_check(launch/demo.launch)
