@@ -16,7 +16,7 @@ import time
 
 import numpy as np
 
-from private_ros import LaunchFailed, launched
+from private_ros import CpuMeter, LaunchFailed, launched
 
 TOPIC = "/bench_receive/image"
 SIZES = (2 ** 16, 2 ** 20, 2 ** 22, 2 ** 24)   # rospy's default, ours, two larger
@@ -57,12 +57,11 @@ def subscribe(buff_size: int, seconds: float) -> None:
     rospy.Subscriber(TOPIC, Image, on_image, queue_size=1, buff_size=buff_size)
     time.sleep(3.0)   # connected and steady
     del ages[:]
-    before, start = os.times(), time.monotonic()
+    meter, start = CpuMeter("subscriber", names=()), time.monotonic()
     time.sleep(seconds)
-    after, wall = os.times(), time.monotonic() - start
+    cores, wall = meter.cores()["subscriber"], time.monotonic() - start
     count = len(ages)
-    cpu = after.user + after.system - before.user - before.system
-    print(count / wall, cpu / wall, 1000.0 * cpu / max(count, 1),
+    print(count / wall, cores, 1000.0 * cores * wall / max(count, 1),
           1000.0 * np.median(ages), 1000.0 * np.percentile(ages, 95))
 
 

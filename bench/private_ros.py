@@ -80,12 +80,12 @@ class CpuMeter:
     """Cores each chain process, and this one (as `me`), kept busy from its making to
     `cores()`: where the two cores went while a bench measured."""
 
-    def __init__(self, me: str):
-        self.me = me
-        self.before, self.start, self.own = cpu_seconds(), time.monotonic(), os.times()
+    def __init__(self, me: str, names: Sequence[str] = CHAIN_PROCESSES):
+        self.me, self.names = me, names
+        self.before, self.start, self.own = cpu_seconds(names), time.monotonic(), os.times()
 
     def cores(self) -> dict:
-        used, wall, own = cpu_seconds(), time.monotonic() - self.start, os.times()
+        used, wall, own = cpu_seconds(self.names), time.monotonic() - self.start, os.times()
         cores = {name: (used[name] - self.before[name]) / wall for name in used}
         cores[self.me] = (own.user + own.system - self.own.user - self.own.system) / wall
         return cores
