@@ -13,8 +13,9 @@ cv2 = pytest.importorskip("cv2")
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.base import Region  # noqa: E402
 from pointing_gesture.detection.body import (  # noqa: E402
-    BodyOptions, HandCheck, arm_points, faces_of, hands_of, hands_under, merge_crops, on_crop,
-    person_regions, search_region, upright, with_body_faces, with_body_hands)
+    BodyOptions, HandCheck, arm_points, face_crop, faces_of, hands_of, hands_under,
+    merge_crops, on_crop, person_regions, search_region, upright, with_body_faces,
+    with_body_hands)
 from pointing_gesture.detection.landmarks import (  # noqa: E402
     AUX_CENTRE, AUX_SCALE, LANDMARK, POSE_DETECTOR, BodyLandmarks, PoseLandmarker,
     RotatedSquare, decode_poses)
@@ -398,6 +399,43 @@ def test_a_far_person_the_whole_image_search_misses_is_found_around_their_face()
     tiled = BodyTracker(BodyOptions(), MODELS)   # the default: tiles from 1000 px
     bodies = tiled.update(canvas, 0.0)
     assert len(bodies) == 1 and face.contains(*bodies[0].point("nose"), scale=1.5)
+
+
+def test_the_face_crop_hangs_below_the_face_upright():
+    face = Box(400.0, 200.0, 30.0, 40.0)
+    crop = face_crop(face, BodyOptions())
+    assert (crop.cx, crop.cy, crop.side) == (400.0, 200.0 + 3.3 * 40, 10.7 * 40)
+    assert (crop.up_x, crop.up_y) == (0.0, -1.0)
+    assert on_crop(face, crop)
+
+
+@real
+def test_a_far_person_the_person_detector_misses_is_read_from_his_face():
+    """d435_pointing frame 00006 on a 1280x720 stream as from 5.5 m, the person tiles
+    off: the person detector sees nobody, but with `face_crops` the landmark model
+    reads him on the crop hung from his face, once (the face on his body's crop
+    then asks for no second crop), and his wrists give both hands."""
+    import yaml
+
+    from pointing_gesture.detection.body import BodyTracker, visible_hands
+    from pointing_gesture.detection.evaluation import moved, shrink
+
+    pytest.importorskip("onnxruntime")
+    boxes = yaml.safe_load(open(BOXES))["d435_pointing"]["frames"]["00006"]
+    image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color", "00006.png"))
+    canvas, transform = shrink(image, 5.5 / 2.15, "1280x720")
+    face = moved(Box.from_corners(*boxes["face"]), transform)
+    off = BodyTracker(BodyOptions(face_crops=False, person_tiles_from=0), MODELS)
+    assert off.update(canvas, 0.0, [face]) == []
+    options = BodyOptions(face_crops=True, person_tiles_from=0)
+    tracker = BodyTracker(options, MODELS)
+    bodies = tracker.update(canvas, 0.0, [face])
+    assert len(bodies) == 1 and face.contains(*bodies[0].point("nose"), scale=1.5)
+    assert len(tracker.crops) == 1 and on_crop(face, tracker.crops[0])
+    bodies = tracker.update(canvas, 0.1, [face])
+    assert len(bodies) == 1 and len(tracker.crops) == 1
+    assert len(visible_hands(bodies, options)) == 2
+    assert tracker.update(canvas, 0.2) != []          # tracked on: no face needed
 
 
 @real
