@@ -57,7 +57,7 @@ search_side: 9.0              # square this many face sizes wide, centred search
 search_below: 2.5             # sizes below the face), from a face's first frame (README)
 face_crops: true              # a face no body is read on gets a landmark crop hung below it:
 face_crop_below: 3.3          # face sizes from the face's centre to the crop's
-face_crop_side: 10.7          # and the crop's side (the person detector's, measured)
+face_crop_side: 11.6          # and the crop's side (the person detector's: its IQR's top)
 person_tiles_from: 1000       # >0 px: images this wide are also searched for people in squares
 person_tiles_always: false    # false: only while the whole image leaves a face on nobody
 hand_check: true              # the hand landmark model looks at a landmark hand before

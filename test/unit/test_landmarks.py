@@ -389,12 +389,14 @@ def test_a_far_person_the_whole_image_search_misses_is_found_around_their_face()
     image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color", "00006.png"))
     canvas, transform = shrink(image, 5.5 / 2.15, "1280x720")
     face = moved(Box.from_corners(*boxes["face"]), transform)
-    tracker = BodyTracker(BodyOptions(search_regions=1, person_tiles_from=0), MODELS)
+    tracker = BodyTracker(BodyOptions(search_regions=1, person_tiles_from=0,
+                                      face_crops=False), MODELS)
     assert tracker.update(canvas, 0.0) == []
     tracker.reset()
     bodies = tracker.update(canvas, 0.0, [face])
     assert len(bodies) == 1 and face.contains(*bodies[0].point("nose"), scale=1.5)
-    off = BodyTracker(BodyOptions(search_regions=0, person_tiles_from=0), MODELS)  # neither
+    off = BodyTracker(BodyOptions(search_regions=0, person_tiles_from=0, face_crops=False),
+                      MODELS)   # none of the three
     assert off.update(canvas, 0.0, [face]) == []
     tiled = BodyTracker(BodyOptions(), MODELS)   # the default: tiles from 1000 px
     bodies = tiled.update(canvas, 0.0)
@@ -403,8 +405,8 @@ def test_a_far_person_the_whole_image_search_misses_is_found_around_their_face()
 
 def test_the_face_crop_hangs_below_the_face_upright():
     face = Box(400.0, 200.0, 30.0, 40.0)
-    crop = face_crop(face, BodyOptions())
-    assert (crop.cx, crop.cy, crop.side) == (400.0, 200.0 + 3.3 * 40, 10.7 * 40)
+    crop = face_crop(face, BodyOptions(face_crop_below=3.3, face_crop_side=11.6))
+    assert (crop.cx, crop.cy, crop.side) == (400.0, 200.0 + 3.3 * 40, 11.6 * 40)
     assert (crop.up_x, crop.up_y) == (0.0, -1.0)
     assert on_crop(face, crop)
 
@@ -459,10 +461,13 @@ def test_a_body_read_jumbled_does_not_drop_the_pointing_fist():
     assert canvas.shape == (720, 1280, 3)
     fist = moved(Box.from_corners(*boxes["hands"]["right"]), transform)   # the pointing arm
     detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS))
+    # The whole-image search's crop alone (no face crops, which read him upright).
     for upright_only, fist_found in ((True, True), (False, False)):
-        body = BodyTracker(BodyOptions(upright=upright_only), MODELS)
+        body = BodyTracker(BodyOptions(upright=upright_only, face_crops=False), MODELS)
         out = stream(detector, canvas, 15, body)
         assert found(fist, out, HAND) == fist_found, upright_only
+    body = BodyTracker(BodyOptions(upright=False), MODELS)   # with the face crops
+    assert found(fist, stream(detector, canvas, 15, body), HAND)
 
 
 @real

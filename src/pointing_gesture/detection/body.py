@@ -77,14 +77,15 @@ class BodyOptions:
     # With `face_crops`, a tracked face (born or not) no body is read on gets a
     # landmark crop of its own, upright, `face_crop_below` face sizes below the face
     # and `face_crop_side` face sizes wide: where the person detector would put it
-    # (the median of its refined crops on the tuning photos' read bodies, 3.3 and
-    # 10.7, IQR 2.9-3.6 and 9.7-11.6). BlazePose's person detector is itself a face
+    # (its refined crops on the tuning photos' read bodies: 3.3 and 10.7 median, IQR
+    # 2.9-3.6 and 9.7-11.6; the median side failed a held-out guard by a false hand,
+    # the IQR's top passed: README). BlazePose's person detector is itself a face
     # detector, at 224x224 over the whole image: this reads the people whose faces
     # the face model finds but it does not (tuning photos, truth faces: bodies on 429
     # of 435 faces against 316), for one landmark run instead of a search.
     face_crops: bool = True
     face_crop_below: float = 3.3
-    face_crop_side: float = 10.7
+    face_crop_side: float = 11.6
     # With `person_tiles_from` > 0, images whose longer side is at least that many
     # pixels are also searched for people in squares as tall as the image, side by
     # side (1280x720: two), which the person detector sees at twice the whole image's
