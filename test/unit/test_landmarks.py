@@ -13,7 +13,7 @@ cv2 = pytest.importorskip("cv2")
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.base import Region  # noqa: E402
 from pointing_gesture.detection.body import (  # noqa: E402
-    BodyOptions, HandCheck, arm_points, face_crop, faces_of, hands_of, hands_under,
+    BodyOptions, HandCheck, arm_points, body_crop_of, faces_of, hands_of, hands_under,
     merge_crops, on_crop, person_regions, search_region, upright, with_body_faces,
     with_body_hands)
 from pointing_gesture.detection.landmarks import (  # noqa: E402
@@ -390,23 +390,23 @@ def test_a_far_person_the_whole_image_search_misses_is_found_around_their_face()
     canvas, transform = shrink(image, 5.5 / 2.15, "1280x720")
     face = moved(Box.from_corners(*boxes["face"]), transform)
     tracker = BodyTracker(BodyOptions(search_regions=1, person_tiles_from=0,
-                                      face_crops=False), MODELS)
+                                      body_from_faces=False), MODELS)
     assert tracker.update(canvas, 0.0) == []
     tracker.reset()
     bodies = tracker.update(canvas, 0.0, [face])
     assert len(bodies) == 1 and face.contains(*bodies[0].point("nose"), scale=1.5)
-    off = BodyTracker(BodyOptions(search_regions=0, person_tiles_from=0, face_crops=False),
-                      MODELS)   # none of the three
+    off = BodyTracker(BodyOptions(search_regions=0, person_tiles_from=0,
+                                  body_from_faces=False), MODELS)   # none of the three
     assert off.update(canvas, 0.0, [face]) == []
     tiled = BodyTracker(BodyOptions(), MODELS)   # the default: tiles from 1000 px
     bodies = tiled.update(canvas, 0.0)
     assert len(bodies) == 1 and face.contains(*bodies[0].point("nose"), scale=1.5)
 
 
-def test_the_face_crop_hangs_below_the_face_upright():
+def test_the_body_crop_of_a_face_hangs_below_it_upright():
     face = Box(400.0, 200.0, 30.0, 40.0)
-    crop = face_crop(face, BodyOptions(face_crop_below=3.3, face_crop_side=11.6))
-    assert (crop.cx, crop.cy, crop.side) == (400.0, 200.0 + 3.3 * 40, 11.6 * 40)
+    crop = body_crop_of(face, BodyOptions(body_crop_below=3.3, body_crop_side=10.7))
+    assert (crop.cx, crop.cy, crop.side) == (400.0, 200.0 + 3.3 * 40, 10.7 * 40)
     assert (crop.up_x, crop.up_y) == (0.0, -1.0)
     assert on_crop(face, crop)
 
@@ -414,7 +414,7 @@ def test_the_face_crop_hangs_below_the_face_upright():
 @real
 def test_a_far_person_the_person_detector_misses_is_read_from_his_face():
     """d435_pointing frame 00006 on a 1280x720 stream as from 5.5 m, the person tiles
-    off: the person detector sees nobody, but with `face_crops` the landmark model
+    off: the person detector sees nobody, but with `body_from_faces` the landmark model
     reads him on the crop hung from his face, once (the face on his body's crop
     then asks for no second crop), and his wrists give both hands."""
     import yaml
@@ -427,9 +427,9 @@ def test_a_far_person_the_person_detector_misses_is_read_from_his_face():
     image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color", "00006.png"))
     canvas, transform = shrink(image, 5.5 / 2.15, "1280x720")
     face = moved(Box.from_corners(*boxes["face"]), transform)
-    off = BodyTracker(BodyOptions(face_crops=False, person_tiles_from=0), MODELS)
+    off = BodyTracker(BodyOptions(body_from_faces=False, person_tiles_from=0), MODELS)
     assert off.update(canvas, 0.0, [face]) == []
-    options = BodyOptions(face_crops=True, person_tiles_from=0)
+    options = BodyOptions(body_from_faces=True, person_tiles_from=0)
     tracker = BodyTracker(options, MODELS)
     bodies = tracker.update(canvas, 0.0, [face])
     assert len(bodies) == 1 and face.contains(*bodies[0].point("nose"), scale=1.5)
@@ -463,11 +463,11 @@ def test_a_body_read_jumbled_does_not_drop_the_pointing_fist():
     detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS))
     # The whole-image search's crop alone (no face crops, which read him upright).
     for upright_only, fist_found in ((True, True), (False, False)):
-        body = BodyTracker(BodyOptions(upright=upright_only, face_crops=False), MODELS)
+        body = BodyTracker(BodyOptions(upright=upright_only, body_from_faces=False), MODELS)
         out = stream(detector, canvas, 15, body)
         assert found(fist, out, HAND) == fist_found, upright_only
-    body = BodyTracker(BodyOptions(upright=False), MODELS)   # with the face crops
-    assert found(fist, stream(detector, canvas, 15, body), HAND)
+    body = BodyTracker(BodyOptions(upright=False, body_from_faces=True), MODELS)
+    assert found(fist, stream(detector, canvas, 15, body), HAND)   # read from his face
 
 
 @real

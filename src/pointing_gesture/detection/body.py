@@ -74,18 +74,18 @@ class BodyOptions:
     search_max_face: float = 0.06
     search_side: float = 9.0
     search_below: float = 2.5
-    # With `face_crops`, a tracked face (born or not) no body is read on gets a
-    # landmark crop of its own, upright, `face_crop_below` face sizes below the face
-    # and `face_crop_side` face sizes wide: where the person detector would put it
+    # With `body_from_faces`, a tracked face (born or not) no body is read on gets a
+    # landmark crop of its own, upright, `body_crop_below` face sizes below the face
+    # and `body_crop_side` face sizes wide: where the person detector would put it
     # (its refined crops on the tuning photos' read bodies: 3.3 and 10.7 median, IQR
-    # 2.9-3.6 and 9.7-11.6; the median side failed a held-out guard by a false hand,
-    # the IQR's top passed: README). BlazePose's person detector is itself a face
+    # 2.9-3.6 and 9.7-11.6). Off by default: both sides failed a held-out guard
+    # (README, "Body crops from faces"). BlazePose's person detector is itself a face
     # detector, at 224x224 over the whole image: this reads the people whose faces
     # the face model finds but it does not (tuning photos, truth faces: bodies on 429
     # of 435 faces against 316), for one landmark run instead of a search.
-    face_crops: bool = True
-    face_crop_below: float = 3.3
-    face_crop_side: float = 11.6
+    body_from_faces: bool = False
+    body_crop_below: float = 3.3
+    body_crop_side: float = 10.7
     # With `person_tiles_from` > 0, images whose longer side is at least that many
     # pixels are also searched for people in squares as tall as the image, side by
     # side (1280x720: two), which the person detector sees at twice the whole image's
@@ -187,8 +187,8 @@ class BodyTracker:
                 not o.search_regions or not faces) and still(view, self.empty_view,
                                                              o.still_change):
             return []
-        if o.face_crops:
-            crops = merge_crops(crops, [face_crop(f, o) for f in faces
+        if o.body_from_faces:
+            crops = merge_crops(crops, [body_crop_of(f, o) for f in faces
                                         if not any(on_crop(f, c) for c in crops)])
         if not crops or (due and len(crops) < o.body_people):
             self.last_detect = stamp
@@ -311,11 +311,11 @@ def search_region(face: Box, options: BodyOptions) -> Region:
     return Region(face.cx, face.cy + options.search_below * size, options.search_side * size)
 
 
-def face_crop(face: Box, options: BodyOptions) -> RotatedSquare:
+def body_crop_of(face: Box, options: BodyOptions) -> RotatedSquare:
     """The landmark crop of an upright person whose face this is."""
     size = max(face.width, face.height)
-    return RotatedSquare(face.cx, face.cy + options.face_crop_below * size,
-                         options.face_crop_side * size)
+    return RotatedSquare(face.cx, face.cy + options.body_crop_below * size,
+                         options.body_crop_side * size)
 
 
 def on_crop(face: Box, crop: RotatedSquare) -> bool:
