@@ -188,6 +188,8 @@ class BodyTracker:
                                                              o.still_change):
             return []
         if o.body_from_faces:
+            # Before the search's crops: after them, hands found fell back to where
+            # they were without (README, "Body crops from faces").
             crops = merge_crops(crops, [body_crop_of(f, o) for f in faces
                                         if not any(on_crop(f, c) for c in crops)])
         if not crops or (due and len(crops) < o.body_people):
