@@ -409,6 +409,9 @@ def test_the_body_crop_of_a_face_hangs_below_it_upright():
     assert (crop.cx, crop.cy, crop.side) == (400.0, 200.0 + 3.3 * 40, 10.7 * 40)
     assert (crop.up_x, crop.up_y) == (0.0, -1.0)
     assert on_crop(face, crop)
+    for bad in ({"body_crop_side": 0.0}, {"body_crop_below": float("nan")}):
+        with pytest.raises(ValueError):
+            BodyOptions(**bad)
 
 
 @real

@@ -136,6 +136,8 @@ class BodyOptions:
             raise ValueError("hand_size and face_size must be in (0, 1)")
         if self.search_regions < 0 or not self.search_side > 0:
             raise ValueError("search_regions must be >= 0 and search_side positive")
+        if not self.body_crop_side > 0 or not math.isfinite(self.body_crop_below):
+            raise ValueError("body_crop_side must be positive and body_crop_below a number")
         if self.still_change < 0:
             raise ValueError("still_change must be 0 (off) or a number of grey levels")
         if self.person_tiles_from < 0:
