@@ -27,6 +27,20 @@ def free_display() -> int:
     raise RuntimeError("no free X display number")
 
 
+# What rviz/pointing.rviz displays: the picture waits until rviz takes all of them.
+RVIZ_TOPICS = ("/camera/rgb/image_rect_color", "/pointing_node/clusters",
+               "/pointing_node/markers", "/behaviour_node/goal")
+
+
+def rviz_subscribed(topics=RVIZ_TOPICS, node: str = "/rviz") -> bool:
+    """rviz has loaded its displays: it subscribes to each of `topics`."""
+    import rosgraph
+
+    _, subscribers, _ = rosgraph.Master("/rviz_screenshot").getSystemState()
+    taken = {topic for topic, nodes in subscribers if node in nodes}
+    return all(t in taken for t in topics)
+
+
 def grab(display: str, path: str) -> None:
     """The whole virtual screen to a PNG (xwd, then ImageMagick's convert)."""
     xwd = subprocess.run(["xwd", "-root", "-silent", "-display", display],
@@ -57,9 +71,18 @@ def main(argv=None) -> int:
                        "scenario:=" + os.path.join(package_path(), "config", "scenarios",
                                                    "point_and_hold.yaml")]
         with DemoRun(launch_args, extra_env=env) as demo:
+            deadline = time.monotonic() + args.timeout
             if not demo.narrator.seen["goal"].wait(args.timeout):
                 print("no goal was sent within %.0f s" % args.timeout, file=sys.stderr)
                 return 1
+            # On software GL under load rviz can come up after the goal (a picture of
+            # an empty view otherwise); the goal marker is latched, the rest streams.
+            while not rviz_subscribed():
+                if time.monotonic() > deadline:
+                    print("rviz did not subscribe to %s within %.0f s"
+                          % (", ".join(RVIZ_TOPICS), args.timeout), file=sys.stderr)
+                    return 1
+                time.sleep(0.5)
             time.sleep(args.delay)
             grab(display, args.output)
         print("saved %s" % args.output)
