@@ -309,17 +309,21 @@ def upright(body: BodyLandmarks) -> bool:
     return bool(body.point("nose")[1] < shoulders < hips)
 
 
+def below_face(face: Box, below: float, side: float) -> Tuple[float, float, float]:
+    """Centre and side of the upright square `below` face sizes under the face's
+    centre and `side` face sizes wide, where an upright person's body is."""
+    size = max(face.width, face.height)
+    return face.cx, face.cy + below * size, side * size
+
+
 def search_region(face: Box, options: BodyOptions) -> Region:
     """The square around a face where its person's body is looked for."""
-    size = max(face.width, face.height)
-    return Region(face.cx, face.cy + options.search_below * size, options.search_side * size)
+    return Region(*below_face(face, options.search_below, options.search_side))
 
 
 def body_crop_of(face: Box, options: BodyOptions) -> RotatedSquare:
     """The landmark crop of an upright person whose face this is."""
-    size = max(face.width, face.height)
-    return RotatedSquare(face.cx, face.cy + options.body_crop_below * size,
-                         options.body_crop_side * size)
+    return RotatedSquare(*below_face(face, options.body_crop_below, options.body_crop_side))
 
 
 def on_crop(face: Box, crop: RotatedSquare) -> bool:

@@ -27,12 +27,26 @@ def free_display() -> int:
     raise RuntimeError("no free X display number")
 
 
-# What rviz/pointing.rviz displays: the picture waits until rviz takes all of them.
-RVIZ_TOPICS = ("/camera/rgb/image_rect_color", "/pointing_node/clusters",
-               "/pointing_node/markers", "/behaviour_node/goal")
+def displayed_topics(config_path: str) -> list:
+    """The topics an rviz config's displays show (every "... Topic" value)."""
+    import yaml
+
+    def walk(node):
+        if isinstance(node, dict):
+            for key, value in node.items():
+                if str(key).endswith("Topic") and isinstance(value, str):
+                    yield value
+                else:
+                    yield from walk(value)
+        elif isinstance(node, list):
+            for item in node:
+                yield from walk(item)
+
+    with open(config_path) as f:
+        return sorted(set(walk(yaml.safe_load(f))))
 
 
-def rviz_subscribed(topics=RVIZ_TOPICS, node: str = "/rviz") -> bool:
+def rviz_subscribed(topics, node: str = "/rviz") -> bool:
     """rviz has loaded its displays: it subscribes to each of `topics`."""
     import rosgraph
 
@@ -77,10 +91,11 @@ def main(argv=None) -> int:
                 return 1
             # On software GL under load rviz can come up after the goal (a picture of
             # an empty view otherwise); the goal marker is latched, the rest streams.
-            while not rviz_subscribed():
+            topics = displayed_topics(os.path.join(package_path(), "rviz", "pointing.rviz"))
+            while not rviz_subscribed(topics):
                 if time.monotonic() > deadline:
                     print("rviz did not subscribe to %s within %.0f s"
-                          % (", ".join(RVIZ_TOPICS), args.timeout), file=sys.stderr)
+                          % (", ".join(topics), args.timeout), file=sys.stderr)
                     return 1
                 time.sleep(0.5)
             time.sleep(args.delay)
