@@ -58,8 +58,6 @@ search_below: 2.5             # sizes below the face), from a face's first frame
 body_from_faces: false        # a face no body is read on gets a landmark crop hung below it
 body_crop_below: 3.3          # (off: it failed held-out guards, README); face sizes from
 body_crop_side: 10.7          # the face to the crop's centre, and its side (measured)
-body_crop_born: false         # true: only faces whose track is born give crops
-body_crop_presence: 0.5       # the person flag a body read on a face's crop must reach
 person_tiles_from: 1000       # >0 px: images this wide are also searched for people in squares
 person_tiles_always: false    # false: only while the whole image leaves a face on nobody
 hand_check: true              # the hand landmark model looks at a landmark hand before
