@@ -3,7 +3,6 @@ models), then the shipped models on real D435 frames against the hand-drawn boxe
 import json
 import math
 import os
-from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -442,19 +441,6 @@ def test_a_far_person_the_person_detector_misses_is_read_from_his_face():
     assert len(bodies) == 1 and len(tracker.crops) == 1
     assert len(visible_hands(bodies, options)) == 2
     assert tracker.update(canvas, 0.2) != []          # tracked on: no face needed
-    # A face whose track is not born gives no crop with `body_crop_born`; a born one does.
-    born_only = BodyTracker(replace(options, body_crop_born=True), MODELS)
-    assert born_only.update(canvas, 0.0, [face], born_faces=[]) == []
-    born_only.reset()
-    assert len(born_only.update(canvas, 0.0, [face], born_faces=[face])) == 1
-    # A body read on a face's crop must reach `body_crop_presence`.
-    score = bodies[0].score
-    assert score >= options.body_crop_presence
-    assert score < 1.0, score
-    strict = BodyTracker(replace(options, body_crop_presence=min(1.0, score + 1e-4)), MODELS)
-    assert strict.update(canvas, 0.0, [face]) == []
-    with pytest.raises(ValueError):
-        BodyOptions(body_crop_presence=1.5)
 
 
 @real

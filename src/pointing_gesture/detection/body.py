@@ -86,11 +86,6 @@ class BodyOptions:
     body_from_faces: bool = False
     body_crop_below: float = 3.3
     body_crop_side: float = 10.7
-    # Only faces whose track is born give crops (a face the face model finds for a
-    # frame or two gives none), and a body read on such a crop must reach
-    # `body_crop_presence` (the landmark model's person flag) to count.
-    body_crop_born: bool = False
-    body_crop_presence: float = 0.5
     # With `person_tiles_from` > 0, images whose longer side is at least that many
     # pixels are also searched for people in squares as tall as the image, side by
     # side (1280x720: two), which the person detector sees at twice the whole image's
@@ -143,8 +138,6 @@ class BodyOptions:
             raise ValueError("search_regions must be >= 0 and search_side positive")
         if not self.body_crop_side > 0 or not math.isfinite(self.body_crop_below):
             raise ValueError("body_crop_side must be positive and body_crop_below a number")
-        if not 0.0 <= self.body_crop_presence <= 1.0:
-            raise ValueError("body_crop_presence must be in [0, 1]")
         if self.still_change < 0:
             raise ValueError("still_change must be 0 (off) or a number of grey levels")
         if self.person_tiles_from < 0:
@@ -182,12 +175,10 @@ class BodyTracker:
         self.empty_view = None
 
     def update(self, image: np.ndarray, stamp: float, faces: Sequence[Box] = (),
-               hands: Sequence[Box] = (), born_faces: Optional[Sequence[Box]] = None
-               ) -> List[BodyLandmarks]:
+               hands: Sequence[Box] = ()) -> List[BodyLandmarks]:
         """Landmarks of each person in this image; `faces`: the detector's tracked
         faces, where a person too small for the whole-image search may be; `hands`:
-        its tracked hands, whose wrists the hand check need not look at;
-        `born_faces`: those of `faces` whose track is born (None: all of them)."""
+        its tracked hands, whose wrists the hand check need not look at."""
         o = self.options
         crops = list(self.crops)
         due = (self.last_detect is None or stamp - self.last_detect >= o.redetect_period
@@ -201,12 +192,8 @@ class BodyTracker:
         if o.body_from_faces:
             # Before the search's crops: after them, hands found fell back to where
             # they were without (README, "Body crops from faces").
-            givers = born_faces if o.body_crop_born and born_faces is not None else faces
-            from_faces = [body_crop_of(f, o) for f in givers
-                          if not any(on_crop(f, c) for c in crops)]
-            crops = merge_crops(crops, from_faces)
-        else:
-            from_faces = []
+            crops = merge_crops(crops, [body_crop_of(f, o) for f in faces
+                                        if not any(on_crop(f, c) for c in crops)])
         if not crops or (due and len(crops) < o.body_people):
             self.last_detect = stamp
             crops = merge_crops(crops, self.people_in(image, faces=faces, known=crops))
@@ -221,9 +208,7 @@ class BodyTracker:
         people = []
         for crop in crops[:o.body_people]:
             body = self.landmarker.landmarks(image, crop)
-            least = o.body_crop_presence if any(crop is c for c in from_faces) \
-                else o.pose_presence
-            if body.score >= least and (not o.upright or upright(body)):
+            if body.score >= o.pose_presence and (not o.upright or upright(body)):
                 people.append(body)
         self.crops = merge_crops([], [b.crop for b in people])
         self.empty_view = view if not people else None

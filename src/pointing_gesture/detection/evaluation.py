@@ -84,8 +84,7 @@ def play_sequence(detector: Detector, images: Iterable[np.ndarray],
         yield detections, bodies
         if body is not None and i % every == 0:
             bodies = body.update(image, i / 30.0, pipeline.faces_seen(),
-                                 [d.box for d in detections if d.label == HAND],
-                                 pipeline.faces_born())
+                                 [d.box for d in detections if d.label == HAND])
 
 
 def stream(detector: Detector, image: np.ndarray, frames: int,

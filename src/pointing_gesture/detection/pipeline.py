@@ -105,10 +105,6 @@ class DetectionPipeline:
         track is born on its third)."""
         return [h.box for h in self.hints if h.label == FACE]
 
-    def faces_born(self) -> List[Box]:
-        """The tracked faces whose track is born."""
-        return [h.box for h in self.hints if h.label == FACE and h.track_id]
-
     def wrists_seen(self, bodies: Sequence[BodyLandmarks]) -> bool:
         """The body stage gives every tracked person's hands: some body has both wrists
         visible, and each tracked face is that body's (its nose on the face) or lies

@@ -141,8 +141,7 @@ class DetectorNode:
                 # After the frame, not beside it: the body stage then runs in the gap
                 # before the next frame instead of taking a core from the palm model.
                 self.body.offer(image, msg.header, self.pipeline.faces_seen(),
-                                [d.box for d in detections if d.label == HAND],
-                                self.pipeline.faces_born())
+                                [d.box for d in detections if d.label == HAND])
         except (ValueError, CvBridgeError, TypeError) as why:
             self.log.error("frame skipped: %s" % why)
             self.health.dropped_frame(str(why))
@@ -187,19 +186,18 @@ class BodyStage:
         self.pub = rospy.Publisher("body_landmarks", BodyLandmarksArray, queue_size=2)
         self.worker = LatestWorker(self.read, lambda: None, "body")
 
-    def offer(self, image: np.ndarray, header, faces=(), hands=(), born_faces=None) -> None:
+    def offer(self, image: np.ndarray, header, faces=(), hands=()) -> None:
         """Hands the image to the stage if a run is due (image not copied: the
         detector does not write to it), with the faces tracked, born or not (where
         people too small for the whole-image person search may be), and the hands
-        reported (whose wrists the hand check need not look at), and the faces whose
-        track is born, when RunSchedule says a run is due."""
+        reported (whose wrists the hand check need not look at), when RunSchedule
+        says a run is due."""
         faces = list(faces)
         with self.lock:
             bodies = self.result[1]
         if not self.schedule.due(header.stamp.to_sec(), faces, bodies):
             return
-        self.worker.offer((image, header, faces, list(hands),
-                           None if born_faces is None else list(born_faces)))
+        self.worker.offer((image, header, faces, list(hands)))
 
     def newest(self, stamp: float):
         with self.lock:
@@ -215,14 +213,14 @@ class BodyStage:
             self.reset_wanted = True   # the tracker is the worker's: it resets it
 
     def read(self, item) -> None:
-        image, header, faces, hands, born_faces = item
+        image, header, faces, hands = item
         stamp = header.stamp.to_sec()
         start = time.perf_counter()
         try:
             if self.reset_wanted:
                 self.reset_wanted = False
                 self.tracker.reset()
-            bodies = self.tracker.update(image, stamp, faces, hands, born_faces)
+            bodies = self.tracker.update(image, stamp, faces, hands)
         except Exception as why:  # noqa: BLE001 - the detector goes on without it
             self.log.error("body stage skipped a frame:\n%s" % traceback.format_exc())
             self.health.dropped_frame("error: %s" % why)
