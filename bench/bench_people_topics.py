@@ -34,8 +34,8 @@ import numpy as np  # noqa: E402
 
 from private_ros import CpuMeter, LaunchFailed, launched  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, PEOPLE_DISTANCES, SPLITS, PeopleRecall, evaluate_people, height_table,
-    load_people, place, score_stream)
+    CANVASES, PEOPLE_DISTANCES, SPLITS, PeopleRecall, acquisition_table, evaluate_people,
+    height_table, load_people, place, score_stream)
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 FRAMES = 15       # 0.5 s at 30 Hz, as in-process
@@ -60,6 +60,7 @@ class Collector:
         self.by_stamp: Dict[int, list] = {}
         self.detection_lag: List[float] = []
         self.body_lag: List[float] = []
+        self.body_runs: List[Tuple[int, int]] = []   # (image stamp, arrival) ns, someone read
         self.gesture_stamps: set = set()   # frames the pointing node made gestures of
         self.subs = [rospy.Subscriber("/pointing", PointingGesture, self.on_gesture,
                                       queue_size=200),
@@ -82,9 +83,24 @@ class Collector:
             self.gesture_stamps.add(msg.header.stamp.to_nsec())
 
     def on_bodies(self, msg):
-        lag = self.rospy.get_time() - msg.header.stamp.to_sec()
+        now = self.rospy.get_rostime()
+        lag = now.to_sec() - msg.header.stamp.to_sec()
         with self.lock:
             self.body_lag.append(lag)
+            if msg.bodies:
+                self.body_runs.append((msg.header.stamp.to_nsec(), now.to_nsec()))
+
+
+def first_body(body_runs: List[Tuple[int, int]], frame_stamps: List[int]):
+    """(the frame, 1 = the stream's first, of the first image a body stage run read
+    someone on, the first frame that could use its landmarks: the one after they
+    came) in one stream, or None."""
+    first, last = frame_stamps[0], frame_stamps[-1]
+    run = next(((image, out) for image, out in body_runs if first <= image <= last), None)
+    if run is None:
+        return None
+    image, out = run
+    return frame_stamps.index(image) + 1, sum(stamp <= out for stamp in frame_stamps) + 1
 
 
 def streams(people, canvases) -> List[Tuple[str, float, np.ndarray, dict]]:
@@ -226,6 +242,7 @@ def main() -> int:
                 answers = dict(collector.by_stamp)
                 detection_lag = np.array(collector.detection_lag) * 1000.0
                 body_lag = np.array(collector.body_lag) * 1000.0
+                body_runs = sorted(collector.body_runs)
                 gesture_frames = len(collector.gesture_stamps)
     except LaunchFailed as why:
         print(why)
@@ -235,6 +252,7 @@ def main() -> int:
 
     topics: Dict[Tuple[str, float], PeopleRecall] = {}
     answered = dropped = 0
+    first_bodies = [first_body(body_runs, s) for s in stamps]
     for (canvas, distance, _, truth), frame_stamps in zip(played, stamps):
         outputs = [answers.get(s) for s in frame_stamps]
         answered += sum(o is not None for o in outputs)
@@ -287,6 +305,19 @@ def main() -> int:
              np.median(body_lag) if body_lag.size else float("nan"),
              np.percentile(body_lag, 95) if body_lag.size else float("nan"), body_lag.size))
 
+    print("\nhands first reported by each frame of a stream (its first at 0 ms), through "
+          "the nodes%s\n" % ("" if not reference else " and in-process"))
+    rows = [("through the nodes", totals)] + ([("in-process", ref_totals)] if reference else [])
+    print("\n".join(acquisition_table(rows)))
+    read = [b for b in first_bodies if b is not None]
+    if read:
+        image_frames, out_frames = np.array(read).T
+        print("\nthe first body stage run that read someone, in %d of %d streams: from "
+              "frame %.0f (median; p95 %.0f), of use from frame %.0f (median; p95 %.0f; "
+              "16: after the stream); in-process a run is used from the frame after its own"
+              % (len(read), len(first_bodies), np.median(image_frames),
+                 np.percentile(image_frames, 95), np.median(out_frames),
+                 np.percentile(out_frames, 95)))
     print("\nhands by where they are (evaluation.HAND_HEIGHTS, face heights below the "
           "nearest face's centre), through the nodes\n")
     by_canvas = {}

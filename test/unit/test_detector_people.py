@@ -18,7 +18,8 @@ from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E4
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
     CANVASES, MISSES, PEOPLE_DISTANCES, PeopleRecall, degrade, evaluate_people, false_boxes,
-    first_found, hand_height, load_people, place, resting_before, why_missed, within)
+    acquisition_table, first_found, hand_height, load_people, place, resting_before,
+    score_stream, why_missed, within)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 
 MODELS = os.path.join(REPO, ".models")
@@ -180,6 +181,22 @@ def test_acquisition_counts_the_first_frame_a_box_is_found_on():
     assert within(4, 6) and within(6, 6) and not within(7, 6) and not within(None, 6)
     # Found on frame 4 and lost on frame 5 still counts as found within 6 frames.
     assert within(first_found(hand, outputs[:5], HAND), 6)
+
+
+def test_the_acquisition_curve_counts_each_hand_at_its_first_frame_and_adds_up():
+    hand, other = Box.from_corners(100, 100, 140, 140), Box.from_corners(300, 100, 340, 140)
+    on, off = [Detection(HAND, Box(120, 120, 30, 30))], [Detection(HAND, Box(500, 120, 30, 30))]
+    truth = {"faces": [], "hands": [hand, other], "ignore": []}
+    r = score_stream(truth, [off, on, [], on])          # `other` never found
+    assert r.hand_first == {2: 1} and r.hands == 2
+    assert (r.found_by(1), r.found_by(2), r.found_by(15)) == (0.0, 0.5, 0.5)
+    total = PeopleRecall()
+    total.add(r)
+    total.add(score_stream({"faces": [], "hands": [hand], "ignore": []}, [on]))
+    assert total.hand_first == {1: 1, 2: 1} and total.found_by(2) == pytest.approx(2 / 3)
+    table = acquisition_table([("all", total)], frames=(1, 2))
+    assert table[0] == "| | by frame 1 (0 ms) | by frame 2 (33 ms) |"
+    assert table[2] == "| all | 33 % | 67 % |"
 
 
 def test_the_resting_frame_before_a_pointing_frame_is_the_last_one_before_it():

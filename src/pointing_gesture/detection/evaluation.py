@@ -271,6 +271,8 @@ class PeopleRecall:
     by_height: Dict[str, List[int]] = field(default_factory=dict)
     # MISSES cause: hands not found at the end (with a body stage only)
     missed: Dict[str, int] = field(default_factory=dict)
+    # frame (1 = a stream's first) each hand was first found on: hands found by then
+    hand_first: Dict[int, int] = field(default_factory=dict)
 
     def add(self, other: "PeopleRecall") -> None:
         """Add `other`'s counts to these (the dicts' counts key by key)."""
@@ -285,6 +287,10 @@ class PeopleRecall:
                     total[:] = [a + b for a, b in zip(total, counts)]
                 else:
                     mine[key] = mine.get(key, 0) + counts
+
+    def found_by(self, frame: int) -> float:
+        """The share of the hands first found on or before `frame`."""
+        return sum(n for k, n in self.hand_first.items() if k <= frame) / max(self.hands, 1)
 
     def height_row(self, band: str) -> Dict[str, float]:
         hands, hands_found, hands_quick = self.by_height.get(band, (0, 0, 0))
@@ -314,6 +320,22 @@ def height_table(rows: Sequence[Tuple[str, PeopleRecall]]) -> List[str]:
             cells.append("%d, %.0f %%, %.0f %%" % (row["hands"], 100 * row["hand_recall"],
                                                    100 * row["hand_within_6"]))
         lines.append("| %s | %s |" % (name, " | ".join(cells)))
+    return lines
+
+
+ACQUISITION_FRAMES = (1, 2, 3, 4, 5, 6, 8, 10, 15)
+
+
+def acquisition_table(rows: Sequence[Tuple[str, PeopleRecall]],
+                      frames: Sequence[int] = ACQUISITION_FRAMES) -> List[str]:
+    """A markdown table of the share of hands first found by each of `frames` (30 Hz
+    frames from a stream's first), a row for each (name, counts) of `rows`."""
+    lines = ["| | " + " | ".join("by frame %d (%.0f ms)" % (f, 1000.0 * (f - 1) / 30.0)
+                                 for f in frames) + " |",
+             "|---|" + "---:|" * len(frames)]
+    for name, counts in rows:
+        lines.append("| %s | %s |" % (name, " | ".join("%.0f %%" % (100 * counts.found_by(f))
+                                                      for f in frames)))
     return lines
 
 
@@ -455,7 +477,10 @@ def score_stream(truth: Dict[str, List[Box]], outputs: Sequence[List[Detection]]
                         for b in truth["faces"])
     for b in truth["hands"]:
         hit = found(b, out, HAND)
-        quick = within(first_found(b, outputs, HAND), HAND_WITHIN)
+        first = first_found(b, outputs, HAND)
+        quick = within(first, HAND_WITHIN)
+        if first is not None:
+            r.hand_first[first] = r.hand_first.get(first, 0) + 1
         r.hands_found += hit
         r.hands_quick += quick
         if body_options is not None and not hit:
