@@ -6,7 +6,7 @@ import os
 import signal
 import subprocess
 import time
-from typing import Iterator, Sequence
+from typing import Iterator, Optional, Sequence
 
 
 class LaunchFailed(RuntimeError):
@@ -53,26 +53,44 @@ CHAIN_PROCESSES = ("frame_player_node", "detector_node", "pointing_node", "behav
                    "rosmaster", "rosout", "roslaunch")
 
 
-def cpu_seconds(names: Sequence[str] = CHAIN_PROCESSES) -> dict:
+def cpu_seconds(names: Sequence[str] = CHAIN_PROCESSES, root: Optional[int] = None) -> dict:
     """CPU seconds (user + system, all threads) each named process has used so far,
-    read from /proc; a name matched by several processes gets their sum (any on the
-    machine: the benches are meant to run alone)."""
+    read from /proc, of the processes descended from `root` (default: this one, whose
+    roslaunch started the chain), so that another chain on the machine is not
+    counted; a name matched by several of them gets their sum."""
     tick = os.sysconf("SC_CLK_TCK")
-    used = dict.fromkeys(names, 0.0)
+    root = os.getpid() if root is None else root
+    parent, used_by, words_of = {}, {}, {}
     for pid in filter(str.isdigit, os.listdir("/proc")):
         try:
             with open("/proc/%s/cmdline" % pid, "rb") as f:
                 words = f.read().split(b"\0")
             with open("/proc/%s/stat" % pid) as f:
-                # Fields after the command's ")" : utime and stime are the 12th and 13th.
+                # Fields after the command's ")": ppid is the 2nd, utime and stime
+                # the 12th and 13th.
                 fields = f.read().rsplit(")", 1)[1].split()
         except OSError:   # a process that ended while being read
             continue
+        parent[int(pid)] = int(fields[1])
+        used_by[int(pid)] = (int(fields[11]) + int(fields[12])) / tick
+        words_of[int(pid)] = words
+
+    def descends(pid: int) -> bool:
+        seen = set()
+        while pid in parent and pid not in seen:
+            if parent[pid] == root:
+                return True
+            seen.add(pid)
+            pid = parent[pid]
+        return False
+
+    used = dict.fromkeys(names, 0.0)
+    for pid, words in words_of.items():
         name = next((n for n in names
                      if any(os.path.basename(w.decode(errors="replace")) == n
                             for w in words[:3])), None)
-        if name is not None:
-            used[name] += (int(fields[11]) + int(fields[12])) / tick
+        if name is not None and descends(pid):
+            used[name] += used_by[pid]
     return used
 
 
