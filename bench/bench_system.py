@@ -79,9 +79,6 @@ def main() -> int:
     parser.add_argument("--hand-model", default="hand_landmark_lite",
                         choices=("hand_landmark_lite", "hand_landmark_full"),
                         help="the hand check's model (default: lite, as the node's default)")
-    parser.add_argument("--body-early", default="true", choices=("true", "false"),
-                        help="the body stage's search beside the frame's scan while nobody "
-                             "is read (default: on, as the node's default)")
     parser.add_argument("--canvas", default="", choices=("", "1280x720", "640x480", "640x360"),
                         help="the D435 stream the frames are played as (frame_player_node's "
                              "~canvas; default: as recorded, 640x480)")
@@ -95,8 +92,7 @@ def main() -> int:
                    "hand_check:=" + args.hand_check,
                    "person_tiles_from:=%d" % (1000 if args.hand_check == "true" else 0),
                    "palm_check:=" + args.palm_check, "canvas:=" + args.canvas,
-                   "hand_landmark_model:=" + args.hand_model,
-                   "body_early:=" + args.body_early]
+                   "hand_landmark_model:=" + args.hand_model]
     try:
         with launched(launch_args, "pointing_gesture_bench_system.log") as log_path:
             import rospy
@@ -132,11 +128,10 @@ def main() -> int:
     processing_median = column(det, "processing ms median")
     dropped = column(det, "frames dropped per second")
     print("whole chain on %d CPU(s): roscore, 30 Hz real frames (varied, %s), detector "
-          "(body stage %s%s%s, palm check %s), pointing and behaviour nodes, defaults; "
-          "%.0f s after %.0f s warm-up\n"
+          "(body stage %s%s, palm check %s), pointing and behaviour nodes, defaults; %.0f s "
+          "after %.0f s warm-up\n"
           % (os.cpu_count(), args.canvas or "as recorded",
              "on" if args.body == "true" else "off",
-             "" if args.body_early == "true" else ", body_early off",
              ", hand check (%s) and person tiles %s"
              % (args.hand_model, "on" if args.hand_check == "true" else "off"),
              "on" if args.palm_check == "true" else "off", args.seconds, args.warmup))

@@ -10,7 +10,6 @@
   <arg name="person_tiles_from" default="1000"/>
   <arg name="palm_check" default="true"/>
   <arg name="hand_landmark_model" default="hand_landmark_lite"/>
-  <arg name="body_early" default="true"/>
   <!-- A D435 stream the recorded frames are put on ("" as recorded, "1280x720"). -->
   <arg name="canvas" default=""/>
   <node pkg="pointing_gesture" type="frame_player_node" name="frame_player" ns="camera">
@@ -28,7 +27,6 @@
   <param name="detector_node/person_tiles_from" value="$(arg person_tiles_from)"/>
   <param name="detector_node/palm_check" value="$(arg palm_check)"/>
   <param name="detector_node/hand_landmark_model" value="$(arg hand_landmark_model)"/>
-  <param name="detector_node/body_early" value="$(arg body_early)"/>
   <node pkg="pointing_gesture" type="behaviour_node" name="behaviour_node">
     <rosparam command="load" file="$(find pointing_gesture)/config/behaviour.yaml"/>
     <param name="server_timeout" value="0.5"/>
