@@ -35,7 +35,6 @@ palm_presence: 0.25           # palm_presence), no birth yet (knees, pouches, po
 body: true
 body_rate: 10.0               # Hz at most; each run costs ~10 ms of one core
 body_max_age: 0.25            # s: older landmarks give no hands
-body_early: true              # nobody read: the body stage's search beside the frame's scan
 body_threads: 1
 pose_detector_model: pose_detection
 pose_landmark_model: pose_landmark_full

@@ -31,12 +31,6 @@ class BodyOptions:
     body: bool = True                  # run the body stage at all
     body_rate: float = 10.0            # Hz, at most: each run costs ~10 ms of one core
     body_max_age: float = 0.25         # s: older landmarks give no hands
-    # While nobody is read, the detector node hands the stage each due image before its
-    # own work on it, not after: the search for a newcomer then runs beside the
-    # detector's face scan, and the landmarks come a frame sooner (README). With
-    # someone read it runs after, in the gap before the next frame, leaving the palm
-    # model its core.
-    body_early: bool = True
     body_threads: int = 1
     pose_detector_model: str = "pose_detection"
     pose_landmark_model: str = "pose_landmark_full"

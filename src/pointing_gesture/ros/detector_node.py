@@ -136,12 +136,8 @@ class DetectorNode:
             self.restart_on_time_jump(stamp)
             image = np.ascontiguousarray(image)
             bodies = self.body.newest(stamp) if self.body is not None else ()
-            # Nobody read (`body_early`): the search beside this frame's face scan.
-            early = self.body is not None and self.body.options.body_early and not bodies
-            if early:
-                self.body.offer(image, msg.header, self.pipeline.faces_seen())
             detections = self.pipeline.process(image, stamp, bodies)
-            if self.body is not None and not early:
+            if self.body is not None:
                 # After the frame, not beside it: the body stage then runs in the gap
                 # before the next frame instead of taking a core from the palm model.
                 self.body.offer(image, msg.header, self.pipeline.faces_seen(),
