@@ -12,7 +12,9 @@ Each stream is scored from the /detections of its own images, as
 bench/bench_detector.py scores the same streams in-process (evaluation.score_stream):
 a frame the node dropped (it keeps the newest image) counts as not found on that
 frame, and the newest answer of the stream gives recall and false boxes. Prints the
-in-process figures of the same streams beside these (unless --no-in-process).
+in-process figures of the same streams beside these (unless --no-in-process), the
+share of hands first reported by each frame of a stream both ways, and the frame the
+first body stage run that read someone came of use on.
 
 Run: make models, then bench/bench_people_topics.py [--people-set hagrid] [--split
 tuning]; ~1 s a stream (test/data/people held-out: 270 streams; hagrid: 600)."""
