@@ -21,6 +21,7 @@ tuning]; ~1 s a stream (test/data/people held-out: 270 streams; hagrid: 600)."""
 from __future__ import annotations
 
 import argparse
+import bisect
 import os
 import sys
 import threading
@@ -96,13 +97,12 @@ class Collector:
 def first_body(body_runs: List[Tuple[int, int]], frame_stamps: List[int]):
     """(the frame, 1 = the stream's first, of the first image a body stage run read
     someone on, the first frame that could use its landmarks: the one after they
-    came) in one stream, or None."""
-    first, last = frame_stamps[0], frame_stamps[-1]
-    run = next(((image, out) for image, out in body_runs if first <= image <= last), None)
-    if run is None:
+    came) in one stream (`frame_stamps`, rising), or None; `body_runs` sorted."""
+    at = bisect.bisect_left(body_runs, (frame_stamps[0],))   # body_runs is sorted
+    if at == len(body_runs) or body_runs[at][0] > frame_stamps[-1]:
         return None
-    image, out = run
-    return frame_stamps.index(image) + 1, sum(stamp <= out for stamp in frame_stamps) + 1
+    image, out = body_runs[at]
+    return frame_stamps.index(image) + 1, bisect.bisect_right(frame_stamps, out) + 1
 
 
 def streams(people, canvases) -> List[Tuple[str, float, np.ndarray, dict]]:
