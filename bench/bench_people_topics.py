@@ -35,7 +35,7 @@ except ImportError:
 
 import numpy as np  # noqa: E402
 
-from private_ros import CpuMeter, LaunchFailed, launched  # noqa: E402
+from private_ros import CpuMeter, LaunchFailed, launch_file, launched  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
     CANVASES, PEOPLE_DISTANCES, SPLITS, PeopleRecall, acquisition_table, evaluate_people,
     height_table, load_people, place, score_stream)
@@ -116,25 +116,6 @@ def streams(people, canvases) -> List[Tuple[str, float, np.ndarray, dict]]:
     return out
 
 
-def launch_file(detector_params: List[str]) -> str:
-    """pointing.launch with its defaults, and each NAME=VALUE set on detector_node
-    after config/detector.yaml is loaded (as bench/system.launch sets its A/B checks)."""
-    import tempfile
-    from xml.sax.saxutils import quoteattr
-
-    lines = ['<launch>', '  <include file="$(find pointing_gesture)/launch/pointing.launch"/>']
-    for pair in detector_params:
-        name, sep, value = pair.partition("=")
-        if not sep or not name:
-            raise SystemExit("--detector takes NAME=VALUE, got %r" % pair)
-        lines.append('  <param name=%s value=%s/>' % (quoteattr("detector_node/" + name),
-                                                      quoteattr(value)))
-    handle, path = tempfile.mkstemp(suffix=".launch", prefix="bench_people_topics_")
-    with os.fdopen(handle, "w") as f:
-        f.write("\n".join(lines + ["</launch>", ""]))
-    return path
-
-
 class Camera:
     """A D435 as pointing.launch expects it: colour image, camera_info, depth registered
     to the colour (a flat wall at the stream's distance) and the mount on tf."""
@@ -213,7 +194,8 @@ def main() -> int:
     people = load_people(os.path.join(REPO, "test", "data", args.people_set), args.split)
     played = streams(people, canvases)
 
-    launch_path = launch_file(args.detector)
+    launch_path = launch_file("$(find pointing_gesture)/launch/pointing.launch",
+                              args.detector, prefix="bench_people_topics_")
     stamps: List[List[int]] = []
     try:
         with launched([launch_path], "pointing_gesture_bench_people_topics.log") as log_path:

@@ -19,7 +19,7 @@ import time
 
 import numpy as np
 
-from private_ros import CpuMeter, LaunchFailed, launched
+from private_ros import CpuMeter, LaunchFailed, launch_file, launched
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 
@@ -82,19 +82,22 @@ def main() -> int:
     parser.add_argument("--canvas", default="", choices=("", "1280x720", "640x480", "640x360"),
                         help="the D435 stream the frames are played as (frame_player_node's "
                              "~canvas; default: as recorded, 640x480)")
+    parser.add_argument("--detector", action="append", default=[], metavar="NAME=VALUE",
+                        help="a detector_node parameter set over config/detector.yaml's "
+                             "(an A/B run; e.g. body_from_faces=false)")
     args = parser.parse_args()
     folder = os.path.abspath(os.path.join(args.testdata, "d435_pointing"))
     if not os.path.isdir(folder):
         print("no test frames at %s" % folder)
         return 1
-    launch_args = [os.path.join(REPO, "bench", "system.launch"),
-                   "folder:=" + folder, "body:=" + args.body,
-                   "hand_check:=" + args.hand_check,
-                   "person_tiles_from:=%d" % (1000 if args.hand_check == "true" else 0),
-                   "palm_check:=" + args.palm_check, "canvas:=" + args.canvas,
-                   "hand_landmark_model:=" + args.hand_model]
+    launch_path = launch_file(
+        os.path.join(REPO, "bench", "system.launch"), args.detector,
+        {"folder": folder, "body": args.body, "hand_check": args.hand_check,
+         "person_tiles_from": "%d" % (1000 if args.hand_check == "true" else 0),
+         "palm_check": args.palm_check, "canvas": args.canvas,
+         "hand_landmark_model": args.hand_model}, prefix="bench_system_")
     try:
-        with launched(launch_args, "pointing_gesture_bench_system.log") as log_path:
+        with launched([launch_path], "pointing_gesture_bench_system.log") as log_path:
             import rospy
 
             rospy.init_node("bench_system", disable_signals=True)
@@ -128,13 +131,15 @@ def main() -> int:
     processing_median = column(det, "processing ms median")
     dropped = column(det, "frames dropped per second")
     print("whole chain on %d CPU(s): roscore, 30 Hz real frames (varied, %s), detector "
-          "(body stage %s%s, palm check %s), pointing and behaviour nodes, defaults; %.0f s "
+          "(body stage %s%s, palm check %s), pointing and behaviour nodes, %s; %.0f s "
           "after %.0f s warm-up\n"
           % (os.cpu_count(), args.canvas or "as recorded",
              "on" if args.body == "true" else "off",
              ", hand check (%s) and person tiles %s"
              % (args.hand_model, "on" if args.hand_check == "true" else "off"),
-             "on" if args.palm_check == "true" else "off", args.seconds, args.warmup))
+             "on" if args.palm_check == "true" else "off",
+             "defaults" if not args.detector else "defaults but " + ", ".join(args.detector),
+             args.seconds, args.warmup))
     print("| measure | median | p95 | target | met |")
     print("|---|---:|---:|---:|:---:|")
 

@@ -6,7 +6,7 @@ import os
 import signal
 import subprocess
 import time
-from typing import Iterator, Optional, Sequence
+from typing import Dict, Iterator, Optional, Sequence
 
 
 class LaunchFailed(RuntimeError):
@@ -46,6 +46,30 @@ def launched(launch_args: Sequence[str], log_name: str) -> Iterator[str]:
         except subprocess.TimeoutExpired:
             launch.kill()
         log.close()
+
+
+def launch_file(include: str, detector_params: Sequence[str],
+                include_args: Optional[Dict[str, str]] = None, prefix: str = "bench_") -> str:
+    """A launch file that includes `include` (with `include_args`) and then sets each
+    NAME=VALUE of `detector_params` on detector_node, over what `include` loaded from
+    config/detector.yaml (an A/B run of one parameter); its path, in a temporary file."""
+    import tempfile
+    from xml.sax.saxutils import quoteattr
+
+    lines = ['<launch>', '  <include file=%s>' % quoteattr(include)]
+    for name, value in sorted((include_args or {}).items()):
+        lines.append('    <arg name=%s value=%s/>' % (quoteattr(name), quoteattr(value)))
+    lines.append('  </include>')
+    for pair in detector_params:
+        name, sep, value = pair.partition("=")
+        if not sep or not name:
+            raise SystemExit("--detector takes NAME=VALUE, got %r" % pair)
+        lines.append('  <param name=%s value=%s/>' % (quoteattr("detector_node/" + name),
+                                                      quoteattr(value)))
+    handle, path = tempfile.mkstemp(suffix=".launch", prefix=prefix)
+    with os.fdopen(handle, "w") as f:
+        f.write("\n".join(lines + ["</launch>", ""]))
+    return path
 
 
 # The processes a launched chain runs, by a word of their command line.
