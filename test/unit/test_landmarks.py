@@ -2,6 +2,7 @@
 models), then the shipped models on real D435 frames against the hand-drawn boxes."""
 import json
 import math
+from dataclasses import replace
 import os
 
 import numpy as np
@@ -188,6 +189,11 @@ def test_the_hand_check_sees_a_hand_the_model_sees_or_whose_arm_points():
     hanging.hand_presence["right"] = 0.9
     looked = hand_check(0.0)
     assert looked.sees(image, hanging, "right") and looked.model.crops == []
+    # A body read only on a face's crop: its arm pointing is not enough.
+    pointing.from_face_crop = True
+    assert not hand_check(0.1).sees(image, pointing, "right")
+    assert hand_check(0.3).sees(image, pointing, "right")
+    assert hand_check(0.1, BodyOptions(face_crop_checks=False)).sees(image, pointing, "right")
 
 
 def test_a_box_is_over_the_landmark_hands_whose_centres_it_shares():
@@ -419,7 +425,9 @@ def test_a_far_person_the_person_detector_misses_is_read_from_his_face():
     """d435_pointing frame 00006 on a 1280x720 stream as from 5.5 m, the person tiles
     off: the person detector sees nobody, but with `body_from_faces` the landmark model
     reads him on the crop hung from his face, once (the face on his body's crop
-    then asks for no second crop), and his wrists give both hands."""
+    then asks for no second crop), and his wrists give both hands. Such a body is
+    marked as the face crop's guess (`face_crop_checks`) while the person detector
+    has not found him; at his recorded size it finds him at once."""
     import yaml
 
     from pointing_gesture.detection.body import BodyTracker, visible_hands
@@ -440,7 +448,13 @@ def test_a_far_person_the_person_detector_misses_is_read_from_his_face():
     bodies = tracker.update(canvas, 0.1, [face])
     assert len(bodies) == 1 and len(tracker.crops) == 1
     assert len(visible_hands(bodies, options)) == 2
-    assert tracker.update(canvas, 0.2) != []          # tracked on: no face needed
+    assert bodies[0].from_face_crop                   # only the face crop read him
+    later = tracker.update(canvas, 0.2)
+    assert later != [] and later[0].from_face_crop    # tracked on: no face needed
+    # Found by the person detector too (at his recorded size): not a guess.
+    near = BodyTracker(options, MODELS)
+    face = Box.from_corners(*boxes["face"])
+    assert [b.from_face_crop for b in near.update(image, 0.0, [face])] == [False]
 
 
 @real
@@ -733,6 +747,19 @@ def test_pipeline_asks_the_palm_check_only_with_the_body_stage_and_off_the_wrist
 
     hands, asked = born(BodyOptions(), [body])
     assert hands == [53] and asked == 3          # the off-body box asked at each frame
+    # A wrist of a body read only on a face's crop does not vouch for the box.
+    guess = replace(body, from_face_crop=True)
+
+    def born_checked(options):
+        palms = Palms([on_wrist])
+        pipeline = DetectionPipeline(palms, TrackerBank(THIRD_FRAME), options,
+                                     hand_check(0.9, options))
+        for i in range(5):
+            out = pipeline.process(image, i / 30.0, [guess])
+        return [round(d.box.cx) for d in out if d.label == HAND], palms.asked
+
+    assert born_checked(BodyOptions()) == ([], 3)
+    assert born_checked(BodyOptions(face_crop_checks=False)) == ([53], 0)
     hands, asked = born(BodyOptions(), [])       # the stage on, nobody seen: asked
     assert hands == [] and asked == 6
     hands, asked = born(BodyOptions(body=False), [])

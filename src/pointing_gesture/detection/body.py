@@ -83,9 +83,16 @@ class BodyOptions:
     # detector, at 224x224 over the whole image: this reads the people whose faces
     # the face model finds but it does not (tuning photos, truth faces: bodies on 429
     # of 435 faces against 316), for one landmark run instead of a search.
-    body_from_faces: bool = False
+    body_from_faces: bool = True
     body_crop_below: float = 3.3
     body_crop_side: float = 10.7
+    # A body read on a face's crop that the person detector has not found too is one
+    # model's guess at a person (a second person's hidden wrists, a jacket's): with
+    # `face_crop_checks`, its wrists give a hand only where the hand model sees one
+    # (an arm that points is not enough), and a palm box on its wrist still needs
+    # the palm check (tuning photos: false hands 73 -> 62 of 780 frames, hands 943 ->
+    # 934 of 1200; README, "Body crops from faces").
+    face_crop_checks: bool = True
     # With `person_tiles_from` > 0, images whose longer side is at least that many
     # pixels are also searched for people in squares as tall as the image, side by
     # side (1280x720: two), which the person detector sees at twice the whole image's
@@ -167,8 +174,10 @@ class BodyTracker:
         self.last_detect: Optional[float] = None
         self.searches = 0    # face searches so far: whose turn it is
         self.empty_view: Optional[np.ndarray] = None   # thumbnail of a vain search
+        self.face_crops: List[RotatedSquare] = []   # of self.crops: read from a face's
 
     def reset(self) -> None:
+        self.face_crops = []
         self.crops = []
         self.last_detect = None
         self.searches = 0
@@ -185,18 +194,25 @@ class BodyTracker:
                or stamp < self.last_detect)
         # Nobody read: a fresh search, unless the image is as the last vain one was.
         view = thumbnail(image) if not crops and o.still_change > 0 else None
+        # A face's crop or search is not the vain search again: a face found after it,
+        # on a still image, is still read.
+        by_faces = o.search_regions or o.body_from_faces
         if view is not None and not due and self.empty_view is not None and (
-                not o.search_regions or not faces) and still(view, self.empty_view,
-                                                             o.still_change):
+                not by_faces or not faces) and still(view, self.empty_view, o.still_change):
             return []
+        face_crops = list(self.face_crops)
         if o.body_from_faces:
             # Before the search's crops: after them, hands found fell back to where
             # they were without (README, "Body crops from faces").
-            crops = merge_crops(crops, [body_crop_of(f, o) for f in faces
-                                        if not any(on_crop(f, c) for c in crops)])
+            made = [body_crop_of(f, o) for f in faces if not any(on_crop(f, c) for c in crops)]
+            face_crops += made
+            crops = merge_crops(crops, made)
         if not crops or (due and len(crops) < o.body_people):
             self.last_detect = stamp
-            crops = merge_crops(crops, self.people_in(image, faces=faces, known=crops))
+            found = self.people_in(image, faces=faces, known=crops)
+            # A person the detector finds too is no longer only the face crop's guess.
+            face_crops = [c for c in face_crops if len(merge_crops([c], found)) > len(found)]
+            crops = merge_crops(crops, found)
         if o.search_regions and len(crops) < o.body_people:
             small = o.search_max_face * max(image.shape[:2])
             alone = [f for f in faces if max(f.width, f.height) < small
@@ -209,8 +225,11 @@ class BodyTracker:
         for crop in crops[:o.body_people]:
             body = self.landmarker.landmarks(image, crop)
             if body.score >= o.pose_presence and (not o.upright or upright(body)):
+                body.from_face_crop = any(c is crop for c in face_crops)
                 people.append(body)
         self.crops = merge_crops([], [b.crop for b in people])
+        self.face_crops = [b.crop for b in people if b.from_face_crop
+                           and any(c is b.crop for c in self.crops)]
         self.empty_view = view if not people else None
         if self.hand_check is not None:
             # Here, in the body stage's thread, rather than at the birth in the
@@ -366,7 +385,14 @@ class HandCheck:
         presence = body.hand_presence.get(arm)
         if presence is None:
             presence = self.presence(image, body, arm)
-        return presence >= self.options.hand_presence or arm_points(body, arm, self.options)
+        if presence >= self.options.hand_presence:
+            return True
+        return not self.strict(body) and arm_points(body, arm, self.options)
+
+    def strict(self, body: BodyLandmarks) -> bool:
+        """The body is only a face crop's guess, whose hands the hand model must see
+        (`face_crop_checks`)."""
+        return self.options.face_crop_checks and body.from_face_crop
 
 
 def hands_of(bodies: Sequence[BodyLandmarks], options: BodyOptions) -> List[Detection]:

@@ -83,7 +83,10 @@ class DetectionPipeline:
                     return True
                 arms = hands_under(d.box, bodies, self.body_options)
                 if any(d is f for f in own):
-                    return bool(arms) or self.detector.is_hand(d)
+                    # A wrist of a face crop's guess does not vouch for the box.
+                    vouched = [a for a in arms if self.hand_check is None
+                               or not self.hand_check.strict(a[0])]
+                    return bool(vouched) or self.detector.is_hand(d)
                 return not arms or self.hand_check is None or any(
                     self.hand_check.sees(image, *arm) for arm in arms)
         quick = None
