@@ -55,9 +55,9 @@ search_regions: 0             # >0: tracked faces a run, no body on them, whose 
 search_max_face: 0.06         # for around them (faces under this of the image's longer side: a
 search_side: 9.0              # square this many face sizes wide, centred search_below face
 search_below: 2.5             # sizes below the face), from a face's first frame (README)
-body_from_faces: true         # a face no body is read on gets a landmark crop hung below it
-body_crop_below: 3.3          # (README, "Body crops from faces"); face sizes from the face
-body_crop_side: 10.7          # to the crop's centre, and its side (measured)
+body_from_faces: false        # a face no body is read on gets a landmark crop hung below it
+body_crop_below: 3.3          # (off: it failed held-out guards, README); face sizes from
+body_crop_side: 10.7          # the face to the crop's centre, and its side (measured)
 face_crop_checks: true        # such a body's wrists need the hand model to see a hand
 person_tiles_from: 1000       # >0 px: images this wide are also searched for people in squares
 person_tiles_always: false    # false: only while the whole image leaves a face on nobody

@@ -78,20 +78,21 @@ class BodyOptions:
     # landmark crop of its own, upright, `body_crop_below` face sizes below the face
     # and `body_crop_side` face sizes wide: where the person detector would put it
     # (its refined crops on the tuning photos' read bodies: 3.3 and 10.7 median, IQR
-    # 2.9-3.6 and 9.7-11.6). Off by default: both sides failed a held-out guard
-    # (README, "Body crops from faces"). BlazePose's person detector is itself a face
-    # detector, at 224x224 over the whole image: this reads the people whose faces
-    # the face model finds but it does not (tuning photos, truth faces: bodies on 429
-    # of 435 faces against 316), for one landmark run instead of a search.
-    body_from_faces: bool = True
+    # 2.9-3.6 and 9.7-11.6). Off by default: it failed held-out guards with both
+    # sides, and again with face_crop_checks (README, "Body crops from faces").
+    # BlazePose's person detector is itself a face detector, at 224x224 over the
+    # whole image: this reads the people whose faces the face model finds but it does
+    # not (tuning photos, truth faces: bodies on 429 of 435 faces against 316), for
+    # one landmark run instead of a search.
+    body_from_faces: bool = False
     body_crop_below: float = 3.3
     body_crop_side: float = 10.7
     # A body read on a face's crop that the person detector has not found too is one
     # model's guess at a person (a second person's hidden wrists, a jacket's): with
     # `face_crop_checks`, its wrists give a hand only where the hand model sees one
     # (an arm that points is not enough), and a palm box on its wrist still needs
-    # the palm check (tuning photos: false hands 73 -> 62 of 780 frames, hands 943 ->
-    # 934 of 1200; README, "Body crops from faces").
+    # the palm check (tuning photos, with body_from_faces: false hands 73 -> 62 in 780
+    # frames, hands 943 -> 934 of 1200; README, "Body crops from faces").
     face_crop_checks: bool = True
     # With `person_tiles_from` > 0, images whose longer side is at least that many
     # pixels are also searched for people in squares as tall as the image, side by
