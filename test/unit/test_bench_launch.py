@@ -1,0 +1,49 @@
+"""The benches' A/B launch file (bench/private_ros.launch_file): the chain's launch file
+included with its arguments, then each detector_node parameter set over it."""
+import os
+import sys
+import xml.etree.ElementTree as ElementTree
+
+import pytest
+
+from conftest import REPO
+
+sys.path.insert(0, os.path.join(REPO, "bench"))
+from private_ros import launch_file  # noqa: E402
+
+
+def test_the_launch_file_includes_the_chain_then_sets_each_detector_parameter():
+    path = launch_file("$(find pointing_gesture)/launch/pointing.launch",
+                       ["body_from_faces=true", "class_labels=[hand, face]", 'note=a "b" & c'],
+                       {"folder": "/data/d435 pointing", "body": "true"}, prefix="test_")
+    try:
+        assert os.path.basename(path).startswith("test_") and path.endswith(".launch")
+        root = ElementTree.parse(path).getroot()
+    finally:
+        os.remove(path)
+    assert root.tag == "launch"
+    include, *params = list(root)
+    assert include.tag == "include"
+    assert include.get("file") == "$(find pointing_gesture)/launch/pointing.launch"
+    assert [(a.get("name"), a.get("value")) for a in include] == [
+        ("body", "true"), ("folder", "/data/d435 pointing")]
+    # After the include, so that they override what it loaded from config/*.yaml.
+    assert [(p.tag, p.get("name"), p.get("value")) for p in params] == [
+        ("param", "detector_node/body_from_faces", "true"),
+        ("param", "detector_node/class_labels", "[hand, face]"),
+        ("param", "detector_node/note", 'a "b" & c')]
+
+
+def test_the_launch_file_without_parameters_is_the_include_alone():
+    path = launch_file("/somewhere/system.launch", [])
+    try:
+        root = ElementTree.parse(path).getroot()
+    finally:
+        os.remove(path)
+    assert [child.tag for child in root] == ["include"] and list(root[0]) == []
+
+
+@pytest.mark.parametrize("pair", ["body_from_faces", "=true", ""])
+def test_a_parameter_that_is_not_name_equals_value_stops_the_bench(pair):
+    with pytest.raises(SystemExit, match="NAME=VALUE"):
+        launch_file("/somewhere/system.launch", [pair])
