@@ -12,6 +12,7 @@ Run: make bench (needs `make models` and ../shared/testdata)."""
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import sys
 import threading
@@ -64,6 +65,18 @@ def column(rows, key):
     return np.array([float(r[key]) for r in rows if key in r])
 
 
+def hand_models():
+    """The hand landmark models `make models` converted (its manifest's), or the default
+    alone where there is no manifest yet (`make models` has not run)."""
+    try:
+        with open(os.path.join(REPO, ".models", "manifest.json")) as f:
+            models = json.load(f)["models"]
+    except (OSError, ValueError, KeyError):
+        return ["hand_landmark_lite"]
+    return sorted(name for name in models if name.startswith("hand_landmark")) or [
+        "hand_landmark_lite"]
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--seconds", type=float, default=40.0)
@@ -76,8 +89,7 @@ def main() -> int:
                              "the node's default; false: both off)")
     parser.add_argument("--palm-check", default="true", choices=("true", "false"),
                         help="the detector's palm check (default: on, as the node's default)")
-    parser.add_argument("--hand-model", default="hand_landmark_lite",
-                        choices=("hand_landmark_lite", "hand_landmark_full"),
+    parser.add_argument("--hand-model", default="hand_landmark_lite", choices=hand_models(),
                         help="the hand check's model (default: lite, as the node's default)")
     parser.add_argument("--canvas", default="", choices=("", "1280x720", "640x480", "640x360"),
                         help="the D435 stream the frames are played as (frame_player_node's "
