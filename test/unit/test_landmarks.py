@@ -346,6 +346,15 @@ def test_merge_crops_keeps_tracked_and_adds_newcomers():
     assert merge_crops(tracked, [same, other]) == tracked + [other]
 
 
+def test_a_face_crop_stays_a_guess_until_the_person_detector_finds_someone_on_it():
+    from pointing_gesture.detection.body import unconfirmed
+
+    guess, other = RotatedSquare(100, 100, 200), RotatedSquare(400, 100, 200)
+    assert unconfirmed([guess, other], []) == [guess, other]
+    assert unconfirmed([guess, other], [RotatedSquare(110, 100, 190)]) == [other]
+    assert unconfirmed([guess], [RotatedSquare(160, 100, 200)]) == [guess]   # 0.3 side off
+
+
 real = pytest.mark.skipif(
     not os.path.isdir(os.path.join(TESTDATA, "d435_pointing"))
     or not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),

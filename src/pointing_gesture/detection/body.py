@@ -175,7 +175,8 @@ class BodyTracker:
         self.last_detect: Optional[float] = None
         self.searches = 0    # face searches so far: whose turn it is
         self.empty_view: Optional[np.ndarray] = None   # thumbnail of a vain search
-        self.face_crops: List[RotatedSquare] = []   # of self.crops: read from a face's
+        # Of self.crops, those of people only a face's crop has read (face_crop_checks).
+        self.face_crops: List[RotatedSquare] = []
 
     def reset(self) -> None:
         self.face_crops = []
@@ -211,8 +212,7 @@ class BodyTracker:
         if not crops or (due and len(crops) < o.body_people):
             self.last_detect = stamp
             found = self.people_in(image, faces=faces, known=crops)
-            # A person the detector finds too is no longer only the face crop's guess.
-            face_crops = [c for c in face_crops if len(merge_crops([c], found)) > len(found)]
+            face_crops = unconfirmed(face_crops, found)
             crops = merge_crops(crops, found)
         if o.search_regions and len(crops) < o.body_people:
             small = o.search_max_face * max(image.shape[:2])
@@ -220,7 +220,9 @@ class BodyTracker:
                      and not any(on_crop(f, c) for c in crops)]
             for i in range(min(o.search_regions, len(alone))):
                 face = alone[(self.searches + i) % len(alone)]
-                crops = merge_crops(crops, self.people_in(image, search_region(face, o)))
+                found = self.people_in(image, search_region(face, o))
+                face_crops = unconfirmed(face_crops, found)
+                crops = merge_crops(crops, found)
             self.searches += bool(alone)
         people = []
         for crop in crops[:o.body_people]:
@@ -352,6 +354,13 @@ def on_crop(face: Box, crop: RotatedSquare) -> bool:
     return math.hypot(face.cx - crop.cx, face.cy - crop.cy) <= 0.5 * crop.side
 
 
+def unconfirmed(face_crops: Sequence[RotatedSquare], found: Sequence[RotatedSquare]
+                ) -> List[RotatedSquare]:
+    """The crops from faces on which the person detector has `found` nobody (a person
+    it finds too is no longer only the face crop's guess)."""
+    return [c for c in face_crops if len(merge_crops([c], found)) > len(found)]
+
+
 def merge_crops(tracked: Sequence[RotatedSquare], found: Sequence[RotatedSquare]
                 ) -> List[RotatedSquare]:
     """Tracked crops first, then each found one whose centre is in none of them (the
@@ -382,7 +391,7 @@ class HandCheck:
     def sees(self, image: np.ndarray, body: BodyLandmarks, arm: str) -> bool:
         """The model sees a hand at this arm's wrist (as the body stage's look found,
         else looking now), or the arm points, which a fist the hand model does not know
-        may do."""
+        may do (not enough for a body only a face's crop read: `strict`)."""
         presence = body.hand_presence.get(arm)
         if presence is None:
             presence = self.presence(image, body, arm)

@@ -84,8 +84,8 @@ class DetectionPipeline:
                 arms = hands_under(d.box, bodies, self.body_options)
                 if any(d is f for f in own):
                     # A wrist of a face crop's guess does not vouch for the box.
-                    vouched = [a for a in arms if self.hand_check is None
-                               or not self.hand_check.strict(a[0])]
+                    vouched = [(body, arm) for body, arm in arms if self.hand_check is None
+                               or not self.hand_check.strict(body)]
                     return bool(vouched) or self.detector.is_hand(d)
                 return not arms or self.hand_check is None or any(
                     self.hand_check.sees(image, *arm) for arm in arms)
