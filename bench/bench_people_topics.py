@@ -102,7 +102,8 @@ def first_body(body_runs: List[Tuple[int, int]], frame_stamps: List[int]):
     if at == len(body_runs) or body_runs[at][0] > frame_stamps[-1]:
         return None
     image, out = body_runs[at]
-    return frame_stamps.index(image) + 1, bisect.bisect_right(frame_stamps, out) + 1
+    return (bisect.bisect_left(frame_stamps, image) + 1,
+            bisect.bisect_right(frame_stamps, out) + 1)
 
 
 def streams(people, canvases) -> List[Tuple[str, float, np.ndarray, dict]]:

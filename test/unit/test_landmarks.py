@@ -2,8 +2,8 @@
 models), then the shipped models on real D435 frames against the hand-drawn boxes."""
 import json
 import math
-from dataclasses import replace
 import os
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -747,9 +747,9 @@ def test_pipeline_asks_the_palm_check_only_with_the_body_stage_and_off_the_wrist
     body.visibility[LANDMARK["left_wrist"]] = 0.0    # one hand in view
     on_wrist, off_body = Box(53, 102, 30, 30), Box(500, 400, 30, 30)
 
-    def born(options, bodies):
-        palms = Palms([on_wrist, off_body])
-        pipeline = DetectionPipeline(palms, TrackerBank(THIRD_FRAME), options)
+    def born(options, bodies, boxes=(on_wrist, off_body), check=None):
+        palms = Palms(list(boxes))
+        pipeline = DetectionPipeline(palms, TrackerBank(THIRD_FRAME), options, check)
         for i in range(5):
             out = pipeline.process(image, i / 30.0, bodies)
         return sorted(round(d.box.cx) for d in out if d.label == HAND), palms.asked
@@ -760,12 +760,7 @@ def test_pipeline_asks_the_palm_check_only_with_the_body_stage_and_off_the_wrist
     guess = replace(body, from_face_crop=True)
 
     def born_checked(options):
-        palms = Palms([on_wrist])
-        pipeline = DetectionPipeline(palms, TrackerBank(THIRD_FRAME), options,
-                                     hand_check(0.9, options))
-        for i in range(5):
-            out = pipeline.process(image, i / 30.0, [guess])
-        return [round(d.box.cx) for d in out if d.label == HAND], palms.asked
+        return born(options, [guess], [on_wrist], hand_check(0.9, options))
 
     assert born_checked(BodyOptions()) == ([], 3)
     assert born_checked(BodyOptions(face_crop_checks=False)) == ([53], 0)

@@ -231,8 +231,7 @@ class BodyTracker:
                 body.from_face_crop = any(c is crop for c in face_crops)
                 people.append(body)
         self.crops = merge_crops([], [b.crop for b in people])
-        self.face_crops = [b.crop for b in people if b.from_face_crop
-                           and any(c is b.crop for c in self.crops)]
+        self.face_crops = [b.crop for b in people if b.from_face_crop]
         self.empty_view = view if not people else None
         if self.hand_check is not None:
             # Here, in the body stage's thread, rather than at the birth in the
