@@ -134,6 +134,8 @@ def main() -> int:
     except LaunchFailed as why:
         print(why)
         return 1
+    finally:
+        os.remove(launch_path)
     if len(detections) < 2:
         print("no detections arrived: see %s" % log_path)
         return 1
