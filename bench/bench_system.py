@@ -20,7 +20,7 @@ import time
 
 import numpy as np
 
-from private_ros import CpuMeter, LaunchFailed, launch_file, launched
+from private_ros import CpuMeter, LaunchFailed, host_reference_ms, launch_file, launched
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 
@@ -106,6 +106,7 @@ def main() -> int:
     # Off for --hand-check false, set over config/detector.yaml as --detector pairs are.
     squares_off = ([] if args.hand_check == "true"
                    else ["person_tiles_from=0", "person_tiles_aspect=0"])
+    reference_before = host_reference_ms(os.path.join(REPO, ".models"))
     launch_path = launch_file(
         os.path.join(REPO, "bench", "system.launch"), args.detector + squares_off,
         {"folder": folder, "body": args.body, "hand_check": args.hand_check,
@@ -136,6 +137,7 @@ def main() -> int:
         return 1
     finally:
         os.remove(launch_path)
+    reference_after = host_reference_ms(os.path.join(REPO, ".models"))
     if len(detections) < 2:
         print("no detections arrived: see %s" % log_path)
         return 1
@@ -186,6 +188,9 @@ def main() -> int:
                                   np.median(column(body, "processing ms median")),
                                   np.median(column(body, "processing ms p95"))))
     print("\nCPU while recording, %s; all %.2f" % (CpuMeter.line(cores), sum(cores.values())))
+    print("host reference (palm model, one thread, nothing else of ours running): %.1f ms "
+          "before, %.1f ms after (README, \"Benchmark\": 9-11 in quiet minutes)"
+          % (reference_before, reference_after))
     return 0
 
 

@@ -8,6 +8,8 @@ import subprocess
 import time
 from typing import Dict, Iterator, Optional, Sequence
 
+import numpy as np
+
 
 class LaunchFailed(RuntimeError):
     pass
@@ -136,3 +138,23 @@ class CpuMeter:
     def line(cores: dict) -> str:
         return "cores (of %d): %s" % (os.cpu_count(),
                                       ", ".join("%s %.2f" % kv for kv in cores.items()))
+
+
+def host_reference_ms(models_dir: str, runs: int = 100) -> float:
+    """The palm model's median time a run on one thread, on a fixed input, with
+    nothing of ours running: how fast the host is now. Its cores are shared, and the
+    same chain's figures moved 2.5x within an hour (README, "Benchmark"), so a table
+    is only comparable with one measured beside the same reference."""
+    from pointing_gesture.detection.base import onnx_session
+
+    session = onnx_session(os.path.join(models_dir, "palm_detection_full.onnx"), 1)
+    model_input = session.get_inputs()[0]
+    size = int(model_input.shape[2])
+    x = np.random.default_rng(0).random((1, size, size, 3), dtype=np.float32)
+    x = x if model_input.shape[3] == 3 else x.transpose(0, 3, 1, 2)
+    times = []
+    for _ in range(runs + 5):   # the first runs warm onnxruntime up
+        start = time.perf_counter()
+        session.run(None, {model_input.name: x})
+        times.append((time.perf_counter() - start) * 1000.0)
+    return float(np.median(times[5:]))

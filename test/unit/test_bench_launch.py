@@ -47,3 +47,20 @@ def test_the_launch_file_without_parameters_is_the_include_alone():
 def test_a_parameter_that_is_not_name_equals_value_stops_the_bench(pair):
     with pytest.raises(SystemExit, match="NAME=VALUE"):
         launch_file("/somewhere/system.launch", [pair])
+
+
+def test_the_host_reference_times_the_shipped_palm_model():
+    """bench_system's host reference: the palm model's median ms a run on one thread,
+    a positive, finite time; a missing model is the detector's own error."""
+    import math
+
+    from pointing_gesture.detection.base import ModelError
+    from private_ros import host_reference_ms
+
+    models = os.path.join(REPO, ".models")
+    if not os.path.isfile(os.path.join(models, "palm_detection_full.onnx")):
+        pytest.skip("no .models (make models)")
+    ms = host_reference_ms(models, runs=3)
+    assert math.isfinite(ms) and 0.1 < ms < 1000.0
+    with pytest.raises(ModelError, match="does not exist"):
+        host_reference_ms(os.path.join(REPO, "no such folder"), runs=1)
