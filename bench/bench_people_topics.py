@@ -35,7 +35,8 @@ except ImportError:
 
 import numpy as np  # noqa: E402
 
-from private_ros import CpuMeter, LaunchFailed, launch_file, launched  # noqa: E402
+from private_ros import (CpuMeter, LaunchFailed, host_reference_line,  # noqa: E402
+                         host_reference_ms, launch_file, launched)
 from pointing_gesture.detection.evaluation import (  # noqa: E402
     CANVASES, PEOPLE_DISTANCES, SPLITS, PeopleRecall, acquisition_table, evaluate_people,
     height_table, load_people, place, score_stream)
@@ -195,6 +196,7 @@ def main() -> int:
     people = load_people(os.path.join(REPO, "test", "data", args.people_set), args.split)
     played = streams(people, canvases)
 
+    host_before = host_reference_ms(os.path.join(REPO, ".models"))
     launch_path = launch_file("$(find pointing_gesture)/launch/pointing.launch",
                               args.detector, prefix="bench_people_topics_")
     stamps: List[List[int]] = []
@@ -234,6 +236,7 @@ def main() -> int:
         return 1
     finally:
         os.remove(launch_path)
+    host_after = host_reference_ms(os.path.join(REPO, ".models"))
 
     topics: Dict[Tuple[str, float], PeopleRecall] = {}
     answered = dropped = 0
@@ -311,6 +314,7 @@ def main() -> int:
     print("\n".join(height_table([(c, by_canvas[c]) for c in canvases] + [("all", totals)])))
     print("\npointing_node made gestures of %d frames (warm-up included); CPU while "
           "streaming, %s" % (gesture_frames, CpuMeter.line(cores)))
+    print(host_reference_line(host_before, host_after))
     return 0
 
 

@@ -20,7 +20,8 @@ import time
 
 import numpy as np
 
-from private_ros import CpuMeter, LaunchFailed, host_reference_ms, launch_file, launched
+from private_ros import (CpuMeter, LaunchFailed, host_reference_line, host_reference_ms,
+                         launch_file, launched)
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 
@@ -188,9 +189,7 @@ def main() -> int:
                                   np.median(column(body, "processing ms median")),
                                   np.median(column(body, "processing ms p95"))))
     print("\nCPU while recording, %s; all %.2f" % (CpuMeter.line(cores), sum(cores.values())))
-    print("host reference (palm model, one thread, nothing else of ours running): %.1f ms "
-          "before, %.1f ms after (README, \"Benchmark\": 9-11 in quiet minutes)"
-          % (reference_before, reference_after))
+    print(host_reference_line(reference_before, reference_after))
     return 0
 
 

@@ -158,3 +158,8 @@ def host_reference_ms(models_dir: str, runs: int = 100) -> float:
         session.run(None, {model_input.name: x})
         times.append((time.perf_counter() - start) * 1000.0)
     return float(np.median(times[5:]))
+
+
+def host_reference_line(before: float, after: float) -> str:
+    return ("host reference (palm model, one thread, the nodes stopped): %.1f ms before, "
+            "%.1f ms after (README, \"Benchmark\": 9-11 in quiet minutes)" % (before, after))
