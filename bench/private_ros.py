@@ -142,9 +142,9 @@ class CpuMeter:
 
 def host_reference_ms(models_dir: str, runs: int = 100) -> float:
     """The palm model's median time a run on one thread, on a fixed input, with
-    nothing of ours running: how fast the host is now. Its cores are shared, and the
-    same chain's figures moved 2.5x within an hour (README, "Benchmark"), so a table
-    is only comparable with one measured beside the same reference."""
+    nothing of ours running: how fast the host is now. Its cores are shared with
+    neighbours, and the same chain's times moved 2.5x within minutes (README,
+    "Benchmark"), so a table compares with one measured beside the same reference."""
     from pointing_gesture.detection.base import onnx_session
 
     session = onnx_session(os.path.join(models_dir, "palm_detection_full.onnx"), 1)
