@@ -149,9 +149,7 @@ def host_reference_ms(models_dir: str, runs: int = 100) -> float:
 
     session = onnx_session(os.path.join(models_dir, "palm_detection_full.onnx"), 1)
     model_input = session.get_inputs()[0]
-    size = int(model_input.shape[2])
-    x = np.random.default_rng(0).random((1, size, size, 3), dtype=np.float32)
-    x = x if model_input.shape[3] == 3 else x.transpose(0, 3, 1, 2)
+    x = np.random.default_rng(0).random(tuple(model_input.shape), dtype=np.float32)
     times = []
     for _ in range(runs + 5):   # the first runs warm onnxruntime up
         start = time.perf_counter()
