@@ -283,7 +283,8 @@ def people_table(detector, body, people_set: str, split: str) -> None:
 
     print("\nthe same %s %s photos as photographed, default stages: why each hand not "
           "reported after 0.5 s was missed (evaluation.MISSES, on the last frame: a hand "
-          "box within %.2f hand sizes, a visible wrist's hand there, a body read at all)\n"
+          "box within %.2f hand sizes, a visible wrist's hand there, the body of the person "
+          "whose drawn face is nearest read, others' bodies read, none)\n"
           % (people_set, split, NEAR))
     print("| canvas | hands missed | " + " | ".join(MISSES) + " |")
     print("|---|---:|" + "---:|" * len(MISSES))

@@ -104,12 +104,19 @@ def test_a_missed_hand_is_put_down_to_its_first_cause_and_causes_add_up():
     assert why_missed(hand, [face], [body], options) == MISSES[1]
     hidden = BodyLandmarks(points, np.zeros(33), np.zeros(33), np.ones(33), 1.0, body.crop)
     assert why_missed(hand, [face], [hidden], options) == MISSES[2]   # wrist not visible
+    # The nose is the person's: on the nearest drawn face, the body is its own.
+    points[LANDMARK["nose"]] = (205.0, 95.0)
+    own_face, other_face = Box(200.0, 100.0, 40.0, 40.0), Box(420.0, 100.0, 40.0, 40.0)
+    assert why_missed(hand, [face], [hidden], options, [own_face, other_face]) == MISSES[2]
+    points[LANDMARK["nose"]] = (415.0, 105.0)                        # the other person's
+    assert why_missed(hand, [face], [hidden], options, [own_face, other_face]) == MISSES[3]
+    assert why_missed(hand, [face], [hidden], options) == MISSES[2]   # no faces drawn
     far = Detection(HAND, Box(260.0, 200.0, 40.0, 40.0), 0.9, 1)     # 1.5 hand sizes off
-    assert why_missed(hand, [far], [], options) == MISSES[3]
+    assert why_missed(hand, [far], [], options, [own_face]) == MISSES[4]
     total = PeopleRecall()
     total.add(PeopleRecall(missed={MISSES[0]: 2}))
-    total.add(PeopleRecall(missed={MISSES[0]: 1, MISSES[3]: 4}))
-    assert total.missed == {MISSES[0]: 3, MISSES[3]: 4}
+    total.add(PeopleRecall(missed={MISSES[0]: 1, MISSES[4]: 4}))
+    assert total.missed == {MISSES[0]: 3, MISSES[4]: 4}
 
 
 def test_the_looks_dim_and_blur_as_their_constants_say_and_leave_the_photo_alone():

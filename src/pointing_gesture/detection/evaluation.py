@@ -228,16 +228,21 @@ HAND_HEIGHTS = (("by the face", -np.inf, 1.0), ("chest to waist", 1.0, 3.0),
 # Why a labelled hand was not reported at the end of its stream, first cause first:
 # a hand box was near it but its centre off the drawn box (placing); the body stage
 # put a visible wrist's hand on it and nothing was reported (the hand check or the
-# tracker held it back); a body was read but no visible wrist of it is near (BlazePose
-# put the wrist elsewhere or thought it hidden); no body was read on that frame.
+# tracker held it back); the body of its person (whose face is nearest the hand) was
+# read but no visible wrist of it is near (BlazePose put the wrist elsewhere or
+# thought it hidden); bodies were read, none of them its person's (a second person
+# merged into the first or never found); no body was read on that frame.
 MISSES = ("hand box near, off the drawn box", "wrist on it, not reported",
-          "body read, no wrist near", "no body read")
+          "its body read, no wrist near", "others' bodies read, not its own",
+          "no body read")
 NEAR = 1.25   # hand sizes, centre to centre, each way
 
 
 def why_missed(hand: Box, out: Sequence[Detection], bodies: Sequence[BodyLandmarks],
-               options: BodyOptions) -> str:
-    """The MISSES cause of a hand `out` (the frame's detections) did not find."""
+               options: BodyOptions, faces: Sequence[Box] = ()) -> str:
+    """The MISSES cause of a hand `out` (the frame's detections) did not find;
+    `faces`: the drawn faces, of which the nearest is the hand's person's (none: any
+    body read counts as its own)."""
     def near(box: Box) -> bool:
         return (abs(box.cx - hand.cx) <= NEAR * hand.width
                 and abs(box.cy - hand.cy) <= NEAR * hand.height)
@@ -246,12 +251,31 @@ def why_missed(hand: Box, out: Sequence[Detection], bodies: Sequence[BodyLandmar
         return MISSES[0]
     if any(near(d.box) for d in hands_of(bodies, options)):
         return MISSES[1]
-    return MISSES[2] if bodies else MISSES[3]
+    if not bodies:
+        return MISSES[4]
+    if faces:
+        face = nearest(hand, faces)
+        if not any(nose_on(body, face) for body in bodies):
+            return MISSES[3]
+    return MISSES[2]
+
+
+def nearest(hand: Box, faces: Sequence[Box]) -> Box:
+    """The face whose centre is nearest the hand's: its person's, as far as the
+    labels tell (they do not pair hands with faces)."""
+    return min(faces, key=lambda f: (f.cx - hand.cx) ** 2 + (f.cy - hand.cy) ** 2)
+
+
+def nose_on(body: BodyLandmarks, face: Box) -> bool:
+    """The body's nose lies within the face box widened to twice its size: this body
+    is that face's person."""
+    x, y = body.point("nose")
+    return abs(x - face.cx) <= face.width and abs(y - face.cy) <= face.height
 
 
 def hand_height(hand: Box, faces: Sequence[Box]) -> str:
     """The HAND_HEIGHTS band `hand` is in, measured from the face nearest it."""
-    face = min(faces, key=lambda f: (f.cx - hand.cx) ** 2 + (f.cy - hand.cy) ** 2)
+    face = nearest(hand, faces)
     below = (hand.cy - face.cy) / face.height
     return next(name for name, low, high in HAND_HEIGHTS if low <= below < high)
 
@@ -484,7 +508,7 @@ def score_stream(truth: Dict[str, List[Box]], outputs: Sequence[List[Detection]]
         r.hands_found += hit
         r.hands_quick += quick
         if body_options is not None and not hit:
-            cause = why_missed(b, out, bodies, body_options)
+            cause = why_missed(b, out, bodies, body_options, truth["faces"])
             r.missed[cause] = r.missed.get(cause, 0) + 1
         if not truth["faces"]:
             continue   # no face on the canvas to measure from
