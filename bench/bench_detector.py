@@ -18,6 +18,7 @@ import shutil
 import sys
 import tempfile
 import time
+from typing import Optional, Sequence
 
 import numpy as np
 import yaml
@@ -92,6 +93,9 @@ def main() -> int:
                         help="of the other people, only this set (default: both)")
     parser.add_argument("--split", choices=SPLITS, action="append",
                         help="of the other people, only this split (default: both)")
+    parser.add_argument("--people-canvas", choices=sorted(CANVASES), action="append",
+                        help="of the other people, only this canvas (default: all three; "
+                             "the 'all' rows then sum these)")
     parser.add_argument("--body", action="append", default=[], metavar="NAME=VALUE",
                         help="a body stage option other than its default, as in "
                              "config/detector.yaml (e.g. hand_check=true)")
@@ -109,7 +113,7 @@ def main() -> int:
         for people_set in people_sets:
             for split in splits:
                 people_table(detector, BodyTracker(body_options, args.models),
-                             people_set, split)
+                             people_set, split, args.people_canvas)
         return 0
     paths = varied_stream(args.testdata)
     images = [cv2.imread(p) for p in paths]
@@ -210,7 +214,7 @@ def main() -> int:
                       "yes" if met else "NO"))
     for people_set in people_sets:
         for split in splits:
-            people_table(detector, body, people_set, split)
+            people_table(detector, body, people_set, split, args.people_canvas)
     return 0
 
 
@@ -219,10 +223,13 @@ PEOPLE_SETS = {"people": "other people, places and poses, none pointing",
                "hagrid": "forty people in their rooms, each a hand raised by the face"}
 
 
-def people_table(detector, body, people_set: str, split: str) -> None:
+def people_table(detector, body, people_set: str, split: str,
+                 canvases: Optional[Sequence[str]] = None) -> None:
     """Issue 9's other people (test/data/<people_set>): the photos of one split, each
-    mirrored and not, on three canvases at the face sizes of 1.5-5.5 m. `tuning`
-    photos chose parameters; `held-out` ones were not looked at to choose anything."""
+    mirrored and not, on three canvases (or `canvases`) at the face sizes of 1.5-5.5 m.
+    `tuning` photos chose parameters; `held-out` ones were not looked at to choose
+    anything."""
+    canvases = [c for c in CANVASES if not canvases or c in canvases]
     people = load_people(os.path.join(REPO, "test", "data", people_set), split)
     print("\n%s, %s (test/data/%s: %d photos, %d faces), each placed mirrored and not, "
           "a 0.5 s stream; hands = every visible hand\n"
@@ -241,7 +248,7 @@ def people_table(detector, body, people_set: str, split: str) -> None:
             row["false_hands_per_frame"], row["false_faces_per_frame"]))
 
     by_canvas = {}   # the default stages' totals on each canvas, as photographed
-    for canvas in CANVASES:
+    for canvas in canvases:
         for distance in PEOPLE_DISTANCES:
             for stages, tracker in (("face + palm + body (default)", body),
                                     ("face + palm", None)):
@@ -263,7 +270,7 @@ def people_table(detector, body, people_set: str, split: str) -> None:
     look_totals = {}
     for look in LOOKS:
         total = look_totals[look] = PeopleRecall()
-        for canvas in CANVASES:
+        for canvas in canvases:
             if look == LOOKS[0]:
                 r = by_canvas[canvas]
             else:

@@ -17,9 +17,9 @@ pytest.importorskip("filterpy")
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, MISSES, PEOPLE_DISTANCES, PeopleRecall, degrade, evaluate_people, false_boxes,
-    acquisition_table, first_found, hand_height, load_people, place, resting_before,
-    score_stream, why_missed, within)
+    CANVASES, LOOKS, MISSES, PEOPLE_DISTANCES, PeopleRecall, acquisition_table, degrade,
+    evaluate_people, false_boxes, first_found, hand_height, load_people, place,
+    resting_before, score_stream, why_missed, within)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 
 MODELS = os.path.join(REPO, ".models")
@@ -165,6 +165,34 @@ def test_evaluate_people_shows_the_detector_the_photos_in_the_look_asked():
     assert np.array_equal(shown["as photographed"], placed)
     assert np.array_equal(shown["dim"], degrade(placed, "dim", 615.0, seed=0))
     assert np.array_equal(shown["motion blur"], degrade(placed, "motion blur", 615.0))
+
+
+def test_the_bench_people_table_plays_only_the_canvases_asked(monkeypatch, capsys):
+    """bench_detector.py --people-canvas: the people table's cells, looks and 'all'
+    rows are of the canvases asked only (a judge of a choice that changes one canvas
+    runs that one)."""
+    import sys
+    sys.path.insert(0, os.path.join(REPO, "bench"))
+    import bench_detector
+
+    played = []
+
+    def fake_evaluate(detector, body, people, canvas, distance, frames=15,
+                      look="as photographed"):
+        played.append((canvas, look, body is None))
+        return PeopleRecall(faces=1, faces_found=1, hands=2, hands_found=1, frames=1)
+
+    monkeypatch.setattr(bench_detector, "evaluate_people", fake_evaluate)
+    monkeypatch.setattr(bench_detector, "load_people", lambda folder, split: {})
+    bench_detector.people_table(None, object(), "people", "tuning", ["640x480"])
+    assert {canvas for canvas, _, _ in played} == {"640x480"}
+    assert len(played) == len(PEOPLE_DISTANCES) * (2 + len(LOOKS) - 1), played
+    rows = [line for line in capsys.readouterr().out.splitlines() if line.startswith("| ")]
+    assert not any(line.startswith(("| 1280x720", "| 640x360")) for line in rows)
+    assert any(line.startswith("| 640x480") for line in rows)
+    played.clear()
+    bench_detector.people_table(None, object(), "people", "tuning")
+    assert {canvas for canvas, _, _ in played} == set(CANVASES)
 
 
 def test_false_boxes_are_of_their_label_on_no_truth_and_off_the_ignored():
