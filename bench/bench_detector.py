@@ -96,6 +96,9 @@ def main() -> int:
     parser.add_argument("--people-canvas", choices=sorted(CANVASES), action="append",
                         help="of the other people, only this canvas (default: all three; "
                              "the 'all' rows then sum these)")
+    parser.add_argument("--default-only", action="store_true",
+                        help="of the other people, the default stages as photographed only "
+                             "(no face + palm rows, no other looks: a judge's quick run)")
     parser.add_argument("--body", action="append", default=[], metavar="NAME=VALUE",
                         help="a body stage option other than its default, as in "
                              "config/detector.yaml (e.g. hand_check=true)")
@@ -113,7 +116,7 @@ def main() -> int:
         for people_set in people_sets:
             for split in splits:
                 people_table(detector, BodyTracker(body_options, args.models),
-                             people_set, split, args.people_canvas)
+                             people_set, split, args.people_canvas, args.default_only)
         return 0
     paths = varied_stream(args.testdata)
     images = [cv2.imread(p) for p in paths]
@@ -214,7 +217,8 @@ def main() -> int:
                       "yes" if met else "NO"))
     for people_set in people_sets:
         for split in splits:
-            people_table(detector, body, people_set, split, args.people_canvas)
+            people_table(detector, body, people_set, split, args.people_canvas,
+                         args.default_only)
     return 0
 
 
@@ -224,7 +228,7 @@ PEOPLE_SETS = {"people": "other people, places and poses, none pointing",
 
 
 def people_table(detector, body, people_set: str, split: str,
-                 canvases: Optional[Sequence[str]] = None) -> None:
+                 canvases: Optional[Sequence[str]] = None, default_only: bool = False) -> None:
     """Issue 9's other people (test/data/<people_set>): the photos of one split, each
     mirrored and not, on three canvases (or `canvases`) at the face sizes of 1.5-5.5 m.
     `tuning` photos chose parameters; `held-out` ones were not looked at to choose
@@ -251,7 +255,7 @@ def people_table(detector, body, people_set: str, split: str,
     for canvas in canvases:
         for distance in PEOPLE_DISTANCES:
             for stages, tracker in (("face + palm + body (default)", body),
-                                    ("face + palm", None)):
+                                    ("face + palm", None))[:1 if default_only else 2]:
                 r = evaluate_people(detector, tracker, people, canvas, distance)
                 totals.setdefault(stages, PeopleRecall()).add(r)
                 if tracker is body:
@@ -268,7 +272,7 @@ def people_table(detector, body, people_set: str, split: str,
           "| hands within 6 frames | false hands / frame | false faces / frame |")
     print("|---|---|---|---:|---:|---:|---:|---:|---:|")
     look_totals = {}
-    for look in LOOKS:
+    for look in LOOKS[:1] if default_only else LOOKS:
         total = look_totals[look] = PeopleRecall()
         for canvas in canvases:
             if look == LOOKS[0]:

@@ -167,10 +167,11 @@ def test_evaluate_people_shows_the_detector_the_photos_in_the_look_asked():
     assert np.array_equal(shown["motion blur"], degrade(placed, "motion blur", 615.0))
 
 
-def test_the_bench_people_table_plays_only_the_canvases_asked(monkeypatch, capsys):
+def test_the_bench_people_table_plays_only_the_canvases_and_stages_asked(monkeypatch,
+                                                                          capsys):
     """bench_detector.py --people-canvas: the people table's cells, looks and 'all'
     rows are of the canvases asked only (a judge of a choice that changes one canvas
-    runs that one)."""
+    runs that one); --default-only: the default stages as photographed only."""
     import sys
     sys.path.insert(0, os.path.join(REPO, "bench"))
     import bench_detector
@@ -193,6 +194,10 @@ def test_the_bench_people_table_plays_only_the_canvases_asked(monkeypatch, capsy
     played.clear()
     bench_detector.people_table(None, object(), "people", "tuning")
     assert {canvas for canvas, _, _ in played} == set(CANVASES)
+    played.clear()   # --default-only: the body stage as photographed, nothing else
+    bench_detector.people_table(None, object(), "people", "tuning", default_only=True)
+    assert len(played) == len(CANVASES) * len(PEOPLE_DISTANCES), played
+    assert {(look, no_body) for _, look, no_body in played} == {(LOOKS[0], False)}
 
 
 def test_false_boxes_are_of_their_label_on_no_truth_and_off_the_ignored():
