@@ -46,6 +46,7 @@ redetect_period: 1.0          # s: look for newcomers this often while tracking
 still_change: 5.0             # grey levels: nobody read and the image as still, no new search
 wrist_visibility: 0.5         # least wrist visibility that gives a hand
 hand_size: 0.076              # landmark hand box side, fraction of the body crop
+hand_centre: 0.8              # its centre: this much of the way from wrist to knuckles
 hand_score: 0.6               # score of a landmark hand (and face, times its nose visibility)
 hand_reach: 2.0               # palm boxes farther than this (hand sizes) from a hand: dropped
 body_faces: true              # a face from the landmarks where the face model found none
@@ -61,7 +62,7 @@ body_crop_below: 3.3          # (off: it failed held-out guards, README); face s
 body_crop_side: 10.7          # the face to the crop's centre, and its side (measured)
 face_crop_checks: true        # such a body's wrists need the hand model to see a hand
 person_tiles_from: 1000       # >0 px: images this wide are also searched for people in squares
-person_tiles_aspect: 1.5      # >0: and images this many times as wide as tall (640x360)
+person_tiles_aspect: 1.3      # >0: and images this many times as wide as tall (640x360, 640x480)
 person_tiles_always: false    # false: only while the whole image leaves a face on nobody
 hand_check: true              # the hand landmark model looks at a landmark hand before
 hand_landmark_model: hand_landmark_lite  # a track is born on it: one it sees no hand in

@@ -14,9 +14,9 @@ cv2 = pytest.importorskip("cv2")
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.base import Region  # noqa: E402
 from pointing_gesture.detection.body import (  # noqa: E402
-    BodyOptions, HandCheck, arm_points, body_crop_of, faces_of, hands_of, hands_under,
-    merge_crops, on_crop, person_regions, search_region, upright, with_body_faces,
-    with_body_hands)
+    BodyOptions, HandCheck, arm_points, body_crop_of, faces_of, hand_box, hands_of,
+    hands_under, merge_crops, on_crop, person_regions, search_region, upright,
+    with_body_faces, with_body_hands)
 from pointing_gesture.detection.landmarks import (  # noqa: E402
     AUX_CENTRE, AUX_SCALE, LANDMARK, POSE_DETECTOR, BodyLandmarks, PoseLandmarker,
     RotatedSquare, decode_poses)
@@ -110,6 +110,21 @@ def body_at(points, visibility=1.0, crop=BODY_CROP):
         all_points[LANDMARK[name]] = p
     return BodyLandmarks(all_points, np.zeros(33), np.full(33, visibility), np.ones(33), 1.0,
                          crop)
+
+
+def test_a_landmark_hand_is_centred_hand_centre_of_the_way_from_wrist_to_knuckles():
+    body = body_at({"left_wrist": (100, 100), "left_index": (120, 90), "left_pinky": (120, 110)},
+                   visibility=0.9)
+    box = hand_box(body, "left", BodyOptions()).box       # default 0.8: (116, 100)
+    assert (box.cx, box.cy) == pytest.approx((116.0, 100.0))
+    mean = hand_box(body, "left", BodyOptions(hand_centre=2.0 / 3.0)).box
+    assert (mean.cx, mean.cy) == pytest.approx((340.0 / 3.0, 100.0))   # the three's mean
+    at_wrist = hand_box(body, "left", BodyOptions(hand_centre=0.0))
+    assert (at_wrist.box.cx, at_wrist.box.cy) == (100.0, 100.0)
+    assert at_wrist.box.width == pytest.approx(0.076 * 400)
+    assert at_wrist.score == pytest.approx(0.6 * 0.9)
+    with pytest.raises(ValueError):
+        BodyOptions(hand_centre=-0.1)
 
 
 def test_body_hands_fill_in_and_false_palm_boxes_go():
@@ -237,11 +252,16 @@ def test_wide_images_are_searched_for_people_in_squares_too():
 
 
 def test_images_much_wider_than_tall_get_the_squares_at_any_size():
-    """person_tiles_aspect: 640x360 (1280x720 halved) as 1280x720, 640x480 not."""
+    """person_tiles_aspect: 640x360 (1280x720 halved) as 1280x720, 640x480 at 1.3 (the
+    default) and not at 1.5."""
     whole, left, right = person_regions(640, 360, 1000, 1.5)
     assert whole is None and (left.side, right.side) == (360.0, 360.0)
     assert (left.cx, right.cx) == pytest.approx((179.5, 459.5))
     assert person_regions(640, 480, 1000, 1.5) == [None]          # 4:3 is 1.33
+    whole, left_43, right_43 = person_regions(640, 480, 1000,
+                                              BodyOptions().person_tiles_aspect)
+    assert whole is None and (left_43.side, right_43.side) == (480.0, 480.0)
+    assert (left_43.cx, right_43.cx, left_43.cy) == pytest.approx((239.5, 399.5, 239.5))
     assert person_regions(640, 360, 1000, 0.0) == [None]          # 0: by size only
     assert person_regions(640, 360, 0, 1.5)[1:] == [left, right]  # size off, aspect on
     assert len(person_regions(1280, 720, 1000, 1.5)) == 3         # by size as before

@@ -49,6 +49,13 @@ class BodyOptions:
     # Hand box side as a fraction of the body crop (0.076 on the d435_pointing man:
     # the hand-drawn boxes, IQR 0.073-0.079).
     hand_size: float = 0.076
+    # Its centre, as a fraction of the way from the wrist to the midpoint of index and
+    # little finger (2/3: the three landmarks' mean). BlazePose's index and little
+    # finger lie at the knuckles, and a hand raised by the face reaches past them: the
+    # drawn hands' centres on the tuning photos' read wrists lie at 0.71 (median, IQR
+    # 0.51-1.05) on test/data/people and 1.14 (0.95-1.32) on hagrid (README, "Where
+    # the landmark hand's box is centred").
+    hand_centre: float = 0.8
     hand_score: float = 0.6            # the score given to a landmark hand (and face)
     # A detected hand farther than this many hand sizes from both wrists and index
     # fingers of the person it lies on is not a hand.
@@ -105,8 +112,9 @@ class BodyOptions:
     # (0: by size only), whatever their size: the squares enlarge the whole image's
     # view by that ratio, and 640x360 is 1280x720 halved, its people as small to the
     # person detector's 224x224 view as on 1280x720 without the squares (16:9: 1.78;
-    # 640x480, 1.33, is left to the whole image).
-    person_tiles_aspect: float = 1.5
+    # 640x480, 1.33, two overlapping squares, since 2026-12-21: README, "Person
+    # squares on 640x480").
+    person_tiles_aspect: float = 1.3
     # False: the tiles are searched only while the whole-image search leaves nobody
     # found or a face (`faces` of update, born or not) on nobody's crop: a newcomer
     # the whole image finds then costs one person-detector run, not three (17.5 ms
@@ -148,6 +156,8 @@ class BodyOptions:
             raise ValueError("body_rate and body_max_age must be positive, body_people >= 1")
         if not (0.0 < self.hand_size < 1.0 and 0.0 < self.face_size < 1.0):
             raise ValueError("hand_size and face_size must be in (0, 1)")
+        if not 0.0 <= self.hand_centre <= 2.0:
+            raise ValueError("hand_centre must be in [0, 2] (0: at the wrist)")
         if self.search_regions < 0 or not self.search_side > 0:
             raise ValueError("search_regions must be >= 0 and search_side positive")
         if not self.body_crop_side > 0 or not math.isfinite(self.body_crop_below):
@@ -430,8 +440,15 @@ def visible_hands(bodies: Sequence[BodyLandmarks], options: BodyOptions
 
 
 def hand_box(body: BodyLandmarks, arm: str, options: BodyOptions) -> Detection:
-    return landmark_box(body, HAND, (arm + "_wrist", arm + "_index", arm + "_pinky"),
-                        options.hand_size, options.hand_score)
+    """A square box `hand_centre` of the way from the wrist to the index and little
+    finger's midpoint, side `hand_size` x the body crop, scored `hand_score` x the
+    wrist's visibility."""
+    wrist = body.point(arm + "_wrist")
+    fingers = (body.point(arm + "_index") + body.point(arm + "_pinky")) / 2.0
+    centre = wrist + options.hand_centre * (fingers - wrist)
+    side = options.hand_size * body.crop.side
+    return Detection(HAND, Box(float(centre[0]), float(centre[1]), side, side),
+                     options.hand_score * float(body.visibility[LANDMARK[arm + "_wrist"]]))
 
 
 def hands_under(box: Box, bodies: Sequence[BodyLandmarks], options: BodyOptions
