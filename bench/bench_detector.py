@@ -222,6 +222,13 @@ def main() -> int:
     return 0
 
 
+def counts_line(r: PeopleRecall) -> str:
+    return ("faces %d of %d (%d within 10 frames), hands %d of %d (%d within 6 frames), "
+            "false hands %d and false faces %d in %d frames" % (
+                r.faces_found, r.faces, r.faces_quick, r.hands_found, r.hands, r.hands_quick,
+                r.false_hands, r.false_faces, r.frames))
+
+
 # Issue 9's sets of other people, test/data/<name> (their READMEs say whence).
 PEOPLE_SETS = {"people": "other people, places and poses, none pointing",
                "hagrid": "forty people in their rooms, each a hand raised by the face"}
@@ -263,6 +270,9 @@ def people_table(detector, body, people_set: str, split: str,
                 print_row(canvas, "%.1f m" % distance, stages, r)
     for stages, r in totals.items():
         print_row("all", "", stages, r)
+    print("\ncounts, all cells (for judges: percentages of hundreds of hands hide a few):")
+    for stages, r in totals.items():
+        print("- %s: %s" % (stages, counts_line(r)))
 
     print("\nthe same %s %s photos made to look otherwise (evaluation.LOOKS: dim, the "
           "camera's gain up 3x; motion blur, the camera turning 19 deg/s in a 33 ms "

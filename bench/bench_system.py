@@ -87,7 +87,7 @@ def main() -> int:
                         help="the detector's body stage (default: on, as the node's default)")
     parser.add_argument("--hand-check", default="true", choices=("true", "false"),
                         help="the hand check and the person squares (person_tiles_from "
-                             "1000, person_tiles_aspect 1.5; default: on, as the node's "
+                             "1000, person_tiles_aspect 1.3; default: on, as the node's "
                              "defaults; false: all off)")
     parser.add_argument("--palm-check", default="true", choices=("true", "false"),
                         help="the detector's palm check (default: on, as the node's default)")

@@ -188,9 +188,13 @@ def test_the_bench_people_table_plays_only_the_canvases_and_stages_asked(monkeyp
     bench_detector.people_table(None, object(), "people", "tuning", ["640x480"])
     assert {canvas for canvas, _, _ in played} == {"640x480"}
     assert len(played) == len(PEOPLE_DISTANCES) * (2 + len(LOOKS) - 1), played
-    rows = [line for line in capsys.readouterr().out.splitlines() if line.startswith("| ")]
+    out = capsys.readouterr().out
+    rows = [line for line in out.splitlines() if line.startswith("| ")]
     assert not any(line.startswith(("| 1280x720", "| 640x360")) for line in rows)
     assert any(line.startswith("| 640x480") for line in rows)
+    # The counts of all cells, for judges: 5 cells of 1 face, 2 hands, 1 found, 1 frame.
+    assert ("- face + palm + body (default): faces 5 of 5 (0 within 10 frames), hands 5 of "
+            "10 (0 within 6 frames), false hands 0 and false faces 0 in 5 frames") in out
     played.clear()
     bench_detector.people_table(None, object(), "people", "tuning")
     assert {canvas for canvas, _, _ in played} == set(CANVASES)
