@@ -718,11 +718,13 @@ def test_a_landmark_hand_on_a_tracked_hand_keeps_the_track_in_place():
                     "right_pinky": (56, 106), "left_wrist": (150, 100),
                     "left_index": (156, 100), "left_pinky": (156, 106)})
     tracked = Box(58.0, 104.0, 30.0, 30.0)
-    out = with_body_hands([], [body], BodyOptions(), tracked=[tracked])
+    # The landmark hands at the three landmarks' mean (hand_centre as before 2026-12-21).
+    options = BodyOptions(hand_centre=2.0 / 3.0)
+    out = with_body_hands([], [body], options, tracked=[tracked])
     assert len(out) == 2 and tracked in [d.box for d in out]   # the left hand: its own
     assert any(d.box.cx == pytest.approx((150 + 156 + 156) / 3) for d in out)
     elsewhere = Box(500.0, 500.0, 30.0, 30.0)
-    out = with_body_hands([], [body], BodyOptions(), tracked=[elsewhere])
+    out = with_body_hands([], [body], options, tracked=[elsewhere])
     assert sorted(d.box.cx for d in out) == pytest.approx([(50 + 56 + 56) / 3,
                                                            (150 + 156 + 156) / 3])
 
