@@ -53,8 +53,8 @@ class BodyOptions:
     # little finger (2/3: the three landmarks' mean). BlazePose's index and little
     # finger lie at the knuckles, and a hand raised by the face reaches past them: the
     # drawn hands' centres on the tuning photos' read wrists lie at 0.71 (median, IQR
-    # 0.51-1.05) on test/data/people and 1.14 (0.95-1.32) on hagrid (README, "Where
-    # the landmark hand's box is centred").
+    # 0.51-1.05) on test/data/people and 1.14 (0.95-1.32) on hagrid (README, "Person
+    # squares on 640x480, and where the landmark hand's box is centred").
     hand_centre: float = 0.8
     hand_score: float = 0.6            # the score given to a landmark hand (and face)
     # A detected hand farther than this many hand sizes from both wrists and index
