@@ -445,10 +445,8 @@ def hand_box(body: BodyLandmarks, arm: str, options: BodyOptions) -> Detection:
     wrist's visibility."""
     wrist = body.point(arm + "_wrist")
     fingers = (body.point(arm + "_index") + body.point(arm + "_pinky")) / 2.0
-    centre = wrist + options.hand_centre * (fingers - wrist)
-    side = options.hand_size * body.crop.side
-    return Detection(HAND, Box(float(centre[0]), float(centre[1]), side, side),
-                     options.hand_score * float(body.visibility[LANDMARK[arm + "_wrist"]]))
+    return square_at(body, HAND, wrist + options.hand_centre * (fingers - wrist),
+                     options.hand_size, options.hand_score, arm + "_wrist")
 
 
 def hands_under(box: Box, bodies: Sequence[BodyLandmarks], options: BodyOptions
@@ -477,14 +475,21 @@ def arm_points(body: BodyLandmarks, arm: str, options: BodyOptions) -> bool:
             and float(np.hypot(*reach)) >= options.arm_straight * length)
 
 
-def landmark_box(body: BodyLandmarks, label: str, points: Sequence[str], size: float,
+def landmark_box(body: BodyLandmarks, label: int, points: Sequence[str], size: float,
                  score: float) -> Detection:
     """A square box at the mean of the named landmarks, side `size` x the body crop,
     scored `score` x the first landmark's visibility."""
-    centre = np.mean([body.point(n) for n in points], axis=0)
+    return square_at(body, label, np.mean([body.point(n) for n in points], axis=0), size,
+                     score, points[0])
+
+
+def square_at(body: BodyLandmarks, label: int, centre: np.ndarray, size: float,
+              score: float, scored_by: str) -> Detection:
+    """A square box at `centre`, side `size` x the body crop, scored `score` x the
+    visibility of landmark `scored_by`."""
     side = size * body.crop.side
     return Detection(label, Box(float(centre[0]), float(centre[1]), side, side),
-                     score * float(body.visibility[LANDMARK[points[0]]]))
+                     score * float(body.visibility[LANDMARK[scored_by]]))
 
 
 def with_body_hands(found: Sequence[Detection], bodies: Sequence[BodyLandmarks],
