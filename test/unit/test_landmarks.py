@@ -201,7 +201,9 @@ def test_the_hand_check_sees_a_hand_the_model_sees_or_whose_arm_points():
     assert hand_check(0.1).sees(image, pointing, "right")     # its arm points
     seen = hand_check(0.9)
     seen.sees(image, hanging, "right")
-    assert seen.model.crops == [hanging.hand_crop("right")]   # Holistic's crop
+    options = BodyOptions()
+    assert seen.model.crops == [hanging.hand_crop("right", options.hand_crop_side,
+                                                  options.hand_crop_centre)]
     # What the body stage's look found is used, without a look of its own.
     hanging.hand_presence["right"] = 0.9
     looked = hand_check(0.0)
@@ -229,13 +231,26 @@ def test_a_box_is_over_the_landmark_hands_whose_centres_it_shares():
         "left", "right"]                    # both wrists on one spot
 
 
-def test_the_hand_crop_reaches_from_the_wrist_past_the_fingers():
+def test_the_hand_crop_is_sized_and_centred_in_palm_lengths_toward_the_fingers():
     body = body_at({"right_wrist": (100, 100), "right_index": (100, 80),
                     "right_pinky": (100, 80)})
-    crop = body.hand_crop("right")
-    # Fingers 20 px above the wrist: side 2.7 x 40, centre 4 px past them, top up.
+    # Knuckles 20 px above the wrist (a palm length of 20 px), top toward them.
+    crop = body.hand_crop("right", 5.4, 1.2)     # Holistic's crop for its re-crop model
     assert (crop.cx, crop.cy, crop.side) == pytest.approx((100.0, 76.0, 108.0))
     assert (crop.up_x, crop.up_y) == pytest.approx((0.0, -1.0))
+    crop = body.hand_crop("right", 3.5, 0.7)
+    assert (crop.cx, crop.cy, crop.side) == pytest.approx((100.0, 86.0, 70.0))
+    sideways = body_at({"left_wrist": (100, 100), "left_index": (130, 100),
+                        "left_pinky": (130, 106)})
+    crop = sideways.hand_crop("left", 2.0, 1.0)
+    palm = float(np.hypot(30.0, 2.0))             # to (2 index + pinky) / 3 = (130, 102)
+    assert (crop.cx, crop.cy, crop.side) == pytest.approx(
+        (100.0 + 30.0, 100.0 + 2.0, 2.0 * palm))
+    assert (crop.up_x, crop.up_y) == pytest.approx((30.0 / palm, 2.0 / palm))
+    with pytest.raises(ValueError):
+        BodyOptions(hand_crop_side=0.0)
+    with pytest.raises(ValueError):
+        BodyOptions(hand_crop_centre=-0.5)
 
 
 def test_wide_images_are_searched_for_people_in_squares_too():

@@ -147,6 +147,10 @@ class BodyOptions:
     # and two models have seen a hand there.
     quick_birth: bool = True
     hand_presence: float = 0.25        # as the palm check's (README)
+    # The check's crop, in palm lengths (wrist to BlazePose's knuckles): its side and
+    # its centre's distance from the wrist toward the fingers (BodyLandmarks.hand_crop).
+    hand_crop_side: float = 5.4
+    hand_crop_centre: float = 1.2
     arm_out_angle: float = 30.0
     arm_straight: float = 0.8
     arm_toward_camera: float = 5.0
@@ -168,6 +172,9 @@ class BodyOptions:
             raise ValueError("person_tiles_from must be 0 (off) or a number of pixels")
         if not self.person_tiles_aspect >= 0:
             raise ValueError("person_tiles_aspect must be 0 (off) or a ratio")
+        if not (self.hand_crop_side > 0 and 0.0 <= self.hand_crop_centre <= 3.0):
+            raise ValueError("hand_crop_side must be positive, hand_crop_centre in [0, 3] "
+                             "palm lengths")
         if not (0.0 <= self.hand_presence <= 1.0 and 0.0 <= self.arm_straight <= 1.0
                 and 0.0 <= self.arm_out_angle <= 180.0):
             raise ValueError("hand_presence and arm_straight must be in [0, 1], "
@@ -404,7 +411,9 @@ class HandCheck:
                                                  + ".onnx"), options.body_threads)
 
     def presence(self, image: np.ndarray, body: BodyLandmarks, arm: str) -> float:
-        return self.model.landmarks(image, body.hand_crop(arm)).presence
+        o = self.options
+        return self.model.landmarks(
+            image, body.hand_crop(arm, o.hand_crop_side, o.hand_crop_centre)).presence
 
     def saw(self, body: BodyLandmarks, arm: str) -> bool:
         """The body stage's run looked at this arm's wrist and saw a hand there."""

@@ -123,16 +123,17 @@ class BodyLandmarks:
         width = float(np.hypot(*(self.point("left_shoulder") - self.point("right_shoulder"))))
         return float(dz) / max(width, 1e-6)
 
-    def hand_crop(self, arm: str) -> RotatedSquare:
-        """The hand landmark model's crop for one arm's hand (mediapipe Holistic's,
-        from the pose): from the wrist toward the index and little fingers' mean
-        (index twice), 2.7 times twice that distance, shifted 0.1 of it fingerward."""
+    def hand_crop(self, arm: str, side: float, centre: float) -> RotatedSquare:
+        """The hand landmark model's crop for one arm's hand, top toward the fingers:
+        `side` palm lengths wide, centred `centre` palm lengths from the wrist toward
+        the index and little fingers' mean (index twice), whose distance from the
+        wrist is the palm length (BlazePose puts them on the knuckles). Holistic's
+        crop from the pose is side 5.4, centre 1.2, made for its re-crop model."""
         wrist = self.point(arm + "_wrist")
         middle = (2.0 * self.point(arm + "_index") + self.point(arm + "_pinky")) / 3.0
-        up, distance = unit(middle - wrist)
-        side = 2.0 * distance
-        centre = middle + 0.1 * side * up
-        return RotatedSquare(float(centre[0]), float(centre[1]), max(2.7 * side, 4.0),
+        up, palm = unit(middle - wrist)
+        at = wrist + centre * palm * up
+        return RotatedSquare(float(at[0]), float(at[1]), max(side * palm, 4.0),
                              float(up[0]), float(up[1]))
 
 
