@@ -125,7 +125,7 @@ class BodyOptions:
     # tuning photos; held-out 38 -> 46 %, test/data/people's 35 -> 73 %: README).
     person_tiles_always: bool = False
     # Before a hand track is born on a landmark hand (`hand_check`), the hand landmark
-    # model looks at it on mediapipe Holistic's crop from the pose (HandCheck); if it
+    # model looks at it on a crop from the pose (HandCheck, `hand_crop_side`); if it
     # sees no hand there (presence under `hand_presence`) and the arm does not point,
     # the track waits, unborn, and is looked at again at its next match. The arm
     # points: stretched out of hanging by `arm_out_angle` degrees and straight
@@ -149,8 +149,13 @@ class BodyOptions:
     hand_presence: float = 0.25        # as the palm check's (README)
     # The check's crop, in palm lengths (wrist to BlazePose's knuckles): its side and
     # its centre's distance from the wrist toward the fingers (BodyLandmarks.hand_crop).
-    hand_crop_side: float = 5.4
-    hand_crop_centre: float = 1.2
+    # Holistic's crop from the pose (5.4, 1.2; the defaults before 2026-12-21) is made
+    # for its re-crop model: the hand fills a third of it, and the check held back
+    # (presence under 0.25, arm not pointing) 202 of the 670 true landmark hands of
+    # hagrid's tuning photos (58 of 219 of test/data/people's) against 36 (28) on
+    # 3.5 / 0.7, which let 21 of 204 false ones pass, not 19 (9 of 65, not 8; README).
+    hand_crop_side: float = 3.5
+    hand_crop_centre: float = 0.7
     arm_out_angle: float = 30.0
     arm_straight: float = 0.8
     arm_toward_camera: float = 5.0
