@@ -88,9 +88,9 @@ def main() -> int:
                              "run), both pipelines; default: the frames as recorded")
     parser.add_argument("--people-only", action="store_true",
                         help="only the tables of other people (test/data/people, "
-                             "test/data/hagrid)")
+                             "test/data/hagrid, test/data/hagrid_samples)")
     parser.add_argument("--people-set", choices=sorted(PEOPLE_SETS), action="append",
-                        help="of the other people, only this set (default: both)")
+                        help="of the other people, only this set (default: all)")
     parser.add_argument("--split", choices=SPLITS, action="append",
                         help="of the other people, only this split (default: both)")
     parser.add_argument("--people-canvas", choices=sorted(CANVASES), action="append",
@@ -231,7 +231,9 @@ def counts_line(r: PeopleRecall) -> str:
 
 # Issue 9's sets of other people, test/data/<name> (their READMEs say whence).
 PEOPLE_SETS = {"people": "other people, places and poses, none pointing",
-               "hagrid": "forty people in their rooms, each a hand raised by the face"}
+               "hagrid": "forty people in their rooms, each a hand raised by the face",
+               "hagrid_samples": "twenty-eight more people in their rooms, tuning only, "
+                                 "for hands hanging at the side"}
 
 
 def people_table(detector, body, people_set: str, split: str,
@@ -242,6 +244,9 @@ def people_table(detector, body, people_set: str, split: str,
     anything."""
     canvases = [c for c in CANVASES if not canvases or c in canvases]
     people = load_people(os.path.join(REPO, "test", "data", people_set), split)
+    if not people:
+        print("\ntest/data/%s has no %s photos" % (people_set, split))
+        return
     print("\n%s, %s (test/data/%s: %d photos, %d faces), each placed mirrored and not, "
           "a 0.5 s stream; hands = every visible hand\n"
           % (PEOPLE_SETS[people_set], split, people_set, len(people),

@@ -7,6 +7,7 @@ The floors are what it reaches (bench/bench_detector.py prints the whole table a
 issue 9's targets, which are not all met)."""
 import os
 
+import cv2
 import numpy as np
 import pytest
 
@@ -25,6 +26,7 @@ from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOpt
 MODELS = os.path.join(REPO, ".models")
 PEOPLE = os.path.join(REPO, "test", "data", "people")
 HAGRID = os.path.join(REPO, "test", "data", "hagrid")
+HAGRID_SAMPLES = os.path.join(REPO, "test", "data", "hagrid_samples")
 # The first three held-out photos, on which the floors below were measured.
 FIRST = ("arms_out_beach.jpg", "seated_street.jpg", "three_people.jpg")
 
@@ -68,6 +70,36 @@ def test_the_forty_hagrid_people_split_as_declared_with_boxes_on_their_photos():
         raised = min(boxes["hands"] + boxes["ignore"], key=lambda b: b.cy)
         face = boxes["faces"][0]
         assert abs(raised.cy - face.cy) < 2.0 * face.height, name
+
+
+def test_the_28_photos_of_the_hagrid_collage_are_cut_out_with_their_boxes_all_tuning():
+    people = load_people(HAGRID_SAMPLES)
+    assert len(people) == 28 and set(load_people(HAGRID_SAMPLES, "tuning")) == set(people)
+    assert load_people(HAGRID_SAMPLES, "held-out") == {}
+    collage = cv2.imread(os.path.join(HAGRID_SAMPLES, "hagrid_samples.jpg"))
+    image, boxes = people["r0c1"]   # its region: [741, 6, 1046, 417]
+    assert image.shape == (411, 305, 3)
+    assert np.array_equal(image, collage[6:417, 741:1046])
+    for name, (image, boxes) in people.items():
+        h, w = image.shape[:2]
+        assert len(boxes["faces"]) == 1 and boxes["hands"], name
+        for box in boxes["faces"] + boxes["hands"] + boxes["ignore"]:
+            assert 0 <= box.cx - box.width / 2 and box.cx + box.width / 2 <= w, name
+            assert 0 <= box.cy - box.height / 2 and box.cy + box.height / 2 <= h, name
+    # In the lowest band (more than 3 face heights below the face): three hands hanging
+    # at the side and one on a desk.
+    lower = [n for n, (_, b) in people.items() for hand in b["hands"]
+             if hand_height(hand, b["faces"]) == "lower"]
+    assert sorted(lower) == ["r0c0", "r1c1", "r2c2", "r3c5"]
+
+
+def test_a_region_outside_its_image_is_refused(tmp_path):
+    cv2.imwrite(str(tmp_path / "collage.png"), np.zeros((40, 60, 3), np.uint8))
+    (tmp_path / "labels.yaml").write_text(
+        "a:\n  image: collage.png\n  region: [0, 0, 61, 40]\n  split: tuning\n"
+        "  faces: []\n  hands: []\n")
+    with pytest.raises(ValueError, match="not inside"):
+        load_people(str(tmp_path))
 
 
 def test_hands_are_banded_by_height_below_the_nearest_face_and_bands_add_up():

@@ -450,20 +450,31 @@ SPLITS = ("tuning", "held-out")
 
 def load_people(folder: str, split: Optional[str] = None):
     """(image, {"faces", "hands", "ignore": [Box]}) per labelled photo of `folder`, of
-    one `split` (tuning or held-out) or all of them."""
+    one `split` (tuning or held-out) or all of them. An entry is the image file of its
+    name, or, with `image` and `region` ([x0, y0, x1, y1]), that rectangle of that
+    file (a photo of a collage, its boxes in the photo's own pixels)."""
     if split is not None and split not in SPLITS:
         raise ValueError("split must be one of %s, not %r" % (SPLITS, split))
     with open(os.path.join(folder, "labels.yaml")) as f:
         labels = yaml.safe_load(f)
+    files: Dict[str, np.ndarray] = {}
     out = {}
     for name, entry in sorted(labels.items()):
         if entry.get("split") not in SPLITS:
             raise ValueError("%s: split must be one of %s" % (name, SPLITS))
         if split is not None and entry["split"] != split:
             continue
-        image = cv2.imread(os.path.join(folder, name))
-        if image is None:
-            raise FileNotFoundError(os.path.join(folder, name))
+        path = os.path.join(folder, entry.get("image", name))
+        if path not in files:
+            files[path] = cv2.imread(path)
+            if files[path] is None:
+                raise FileNotFoundError(path)
+        image = files[path]
+        if "region" in entry:
+            x0, y0, x1, y1 = (int(v) for v in entry["region"])
+            if not (0 <= x0 < x1 <= image.shape[1] and 0 <= y0 < y1 <= image.shape[0]):
+                raise ValueError("%s: region %s is not inside %s" % (name, entry["region"], path))
+            image = image[y0:y1, x0:x1].copy()
         out[name] = (image, {k: [Box.from_corners(*c) for c in entry.get(k) or []]
                              for k in ("faces", "hands", "ignore")})
     return out
