@@ -393,16 +393,22 @@ def test_merge_crops_keeps_tracked_and_adds_newcomers():
     tracked = [RotatedSquare(100, 100, 200)]
     same = RotatedSquare(110, 100, 190)
     other = RotatedSquare(400, 100, 200)
-    assert merge_crops(tracked, [same, other]) == tracked + [other]
+    assert merge_crops(tracked, [same, other], 0.25) == tracked + [other]
+    # Two people side by side, 0.2 of a crop's side apart: one at 0.25, two at 0.12.
+    beside = RotatedSquare(140, 100, 200)
+    assert merge_crops(tracked, [beside], 0.25) == tracked
+    assert merge_crops(tracked, [beside], 0.12) == tracked + [beside]
+    with pytest.raises(ValueError):
+        BodyOptions(crop_merge=0.0)
 
 
 def test_a_face_crop_stays_a_guess_until_the_person_detector_finds_someone_on_it():
     from pointing_gesture.detection.body import unconfirmed
 
     guess, other = RotatedSquare(100, 100, 200), RotatedSquare(400, 100, 200)
-    assert unconfirmed([guess, other], []) == [guess, other]
-    assert unconfirmed([guess, other], [RotatedSquare(110, 100, 190)]) == [other]
-    assert unconfirmed([guess], [RotatedSquare(160, 100, 200)]) == [guess]   # 0.3 side off
+    assert unconfirmed([guess, other], [], 0.25) == [guess, other]
+    assert unconfirmed([guess, other], [RotatedSquare(110, 100, 190)], 0.25) == [other]
+    assert unconfirmed([guess], [RotatedSquare(160, 100, 200)], 0.25) == [guess]   # 0.3 off
 
 
 real = pytest.mark.skipif(

@@ -37,6 +37,11 @@ class BodyOptions:
     pose_threshold: float = 0.5        # the person detector's score
     pose_presence: float = 0.5         # the landmark model's own person-present flag
     body_people: int = 2               # people whose landmarks are read, per run
+    # Person crops whose centres are nearer than this x the crop's side are one person
+    # found twice. 0.25 before 2026-12-21 (fourth session) merged people standing side
+    # by side (test/data/people's footballers and skiers, tuning photos: "others'
+    # bodies read, not its own" 44 -> 31 at 0.12, README "Person crops merged less").
+    crop_merge: float = 0.12
     redetect_period: float = 1.0       # s: look for newcomers this often while tracking
     # With nobody read, an image that differs from the last one searched in vain by at
     # most `still_change` grey levels in every cell of a 1/20-scale thumbnail is not
@@ -161,6 +166,8 @@ class BodyOptions:
     arm_toward_camera: float = 5.0
 
     def __post_init__(self):
+        if not 0.0 < self.crop_merge <= 1.0:
+            raise ValueError("crop_merge must be in (0, 1]")
         if not self.body_rate > 0 or not self.body_max_age > 0 or self.body_people < 1:
             raise ValueError("body_rate and body_max_age must be positive, body_people >= 1")
         if not (0.0 < self.hand_size < 1.0 and 0.0 < self.face_size < 1.0):
@@ -238,12 +245,12 @@ class BodyTracker:
             # they were without (README, "Body crops from faces").
             made = [body_crop_of(f, o) for f in faces if not any(on_crop(f, c) for c in crops)]
             face_crops += made
-            crops = merge_crops(crops, made)
+            crops = merge_crops(crops, made, o.crop_merge)
         if not crops or (due and len(crops) < o.body_people):
             self.last_detect = stamp
             found = self.people_in(image, faces=faces, known=crops)
-            face_crops = unconfirmed(face_crops, found)
-            crops = merge_crops(crops, found)
+            face_crops = unconfirmed(face_crops, found, o.crop_merge)
+            crops = merge_crops(crops, found, o.crop_merge)
         if o.search_regions and len(crops) < o.body_people:
             small = o.search_max_face * max(image.shape[:2])
             alone = [f for f in faces if max(f.width, f.height) < small
@@ -251,8 +258,8 @@ class BodyTracker:
             for i in range(min(o.search_regions, len(alone))):
                 face = alone[(self.searches + i) % len(alone)]
                 found = self.people_in(image, search_region(face, o))
-                face_crops = unconfirmed(face_crops, found)
-                crops = merge_crops(crops, found)
+                face_crops = unconfirmed(face_crops, found, o.crop_merge)
+                crops = merge_crops(crops, found, o.crop_merge)
             self.searches += bool(alone)
         people = []
         for crop in crops[:o.body_people]:
@@ -260,7 +267,7 @@ class BodyTracker:
             if body.score >= o.pose_presence and (not o.upright or upright(body)):
                 body.from_face_crop = any(c is crop for c in face_crops)
                 people.append(body)
-        self.crops = merge_crops([], [b.crop for b in people])
+        self.crops = merge_crops([], [b.crop for b in people], o.crop_merge)
         self.face_crops = [b.crop for b in people if b.from_face_crop]
         self.empty_view = view if not people else None
         if self.hand_check is not None:
@@ -285,17 +292,17 @@ class BodyTracker:
             return [self.detector.crop_of(k) for _, _, k in self.detector.detect(image, r)]
 
         if region is not None:
-            return merge_crops([], found_in(region))
+            return merge_crops([], found_in(region), self.options.crop_merge)
         whole, *tiles = person_regions(image.shape[1], image.shape[0],
                                        self.options.person_tiles_from,
                                        self.options.person_tiles_aspect)
-        crops = merge_crops([], found_in(whole))
+        crops = merge_crops([], found_in(whole), self.options.crop_merge)
         on_someone = list(known) + crops
         if tiles and not self.options.person_tiles_always and on_someone and all(
                 any(on_crop(f, c) for c in on_someone) for f in faces):
             return crops   # everyone seen is on someone: the tiles are not needed
         for tile in tiles:
-            crops = merge_crops(crops, found_in(tile))
+            crops = merge_crops(crops, found_in(tile), self.options.crop_merge)
         return crops
 
 
@@ -389,20 +396,20 @@ def on_crop(face: Box, crop: RotatedSquare) -> bool:
     return math.hypot(face.cx - crop.cx, face.cy - crop.cy) <= 0.5 * crop.side
 
 
-def unconfirmed(face_crops: Sequence[RotatedSquare], found: Sequence[RotatedSquare]
-                ) -> List[RotatedSquare]:
+def unconfirmed(face_crops: Sequence[RotatedSquare], found: Sequence[RotatedSquare],
+                radius: float) -> List[RotatedSquare]:
     """The crops from faces on which the person detector has `found` nobody (a person
-    it finds too is no longer only the face crop's guess)."""
-    return [c for c in face_crops if len(merge_crops([c], found)) > len(found)]
+    it finds too is no longer only the face crop's guess; `radius` as merge_crops')."""
+    return [c for c in face_crops if len(merge_crops([c], found, radius)) > len(found)]
 
 
-def merge_crops(tracked: Sequence[RotatedSquare], found: Sequence[RotatedSquare]
-                ) -> List[RotatedSquare]:
-    """Tracked crops first, then each found one whose centre is in none of them (the
-    same person found again)."""
+def merge_crops(tracked: Sequence[RotatedSquare], found: Sequence[RotatedSquare],
+                radius: float) -> List[RotatedSquare]:
+    """Tracked crops first, then each found one whose centre is farther than `radius`
+    x its side from each of them (nearer: the same person found again)."""
     crops = list(tracked)
     for f in found:
-        if all(math.hypot(f.cx - c.cx, f.cy - c.cy) > 0.25 * c.side for c in crops):
+        if all(math.hypot(f.cx - c.cx, f.cy - c.cy) > radius * c.side for c in crops):
             crops.append(f)
     return crops
 
