@@ -38,10 +38,12 @@ class BodyOptions:
     pose_presence: float = 0.5         # the landmark model's own person-present flag
     body_people: int = 2               # people whose landmarks are read, per run
     # Person crops whose centres are nearer than this x the crop's side are one person
-    # found twice. 0.25 before 2026-12-21 (fourth session) merged people standing side
-    # by side (test/data/people's footballers and skiers, tuning photos: "others'
-    # bodies read, not its own" 44 -> 31 at 0.12, README "Person crops merged less").
-    crop_merge: float = 0.12
+    # found twice. It also merges people standing side by side (0.1-0.2 of a side
+    # apart); 0.12 read more of them on the tuning photos (test/data/people's
+    # footballers and skiers: "others' bodies read, not its own" 44 -> 31, hands 280 ->
+    # 288 of 480, false hands 28 -> 36) but not on the held-out ones (hands 953 -> 952
+    # of 1196 over both sets: README, "Person crops merged less").
+    crop_merge: float = 0.25
     redetect_period: float = 1.0       # s: look for newcomers this often while tracking
     # With nobody read, an image that differs from the last one searched in vain by at
     # most `still_change` grey levels in every cell of a 1/20-scale thumbnail is not
