@@ -182,7 +182,9 @@ def in_process(people, canvases) -> Dict[Tuple[str, float], PeopleRecall]:
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--people-set", default="people", choices=("people", "hagrid"))
+    parser.add_argument("--people-set", default="people",
+                        choices=("people", "hagrid", "hagrid_samples"),
+                        help="test/data/<set> (hagrid_samples: tuning photos only)")
     parser.add_argument("--split", default="held-out", choices=SPLITS)
     parser.add_argument("--canvas", action="append", choices=sorted(CANVASES),
                         help="canvases to play (default: all three)")
@@ -194,6 +196,9 @@ def main() -> int:
     args = parser.parse_args()
     canvases = args.canvas or list(CANVASES)
     people = load_people(os.path.join(REPO, "test", "data", args.people_set), args.split)
+    if not people:
+        print("test/data/%s has no %s photos" % (args.people_set, args.split))
+        return 1
     played = streams(people, canvases)
 
     host_before = host_reference_ms(os.path.join(REPO, ".models"))
