@@ -407,8 +407,8 @@ def unconfirmed(face_crops: Sequence[RotatedSquare], found: Sequence[RotatedSqua
 
 def merge_crops(tracked: Sequence[RotatedSquare], found: Sequence[RotatedSquare],
                 radius: float) -> List[RotatedSquare]:
-    """Tracked crops first, then each found one whose centre is farther than `radius`
-    x its side from each of them (nearer: the same person found again)."""
+    """Tracked crops first, then each found one whose centre is farther from each of
+    them than `radius` x that crop's side (nearer: the same person found again)."""
     crops = list(tracked)
     for f in found:
         if all(math.hypot(f.cx - c.cx, f.cy - c.cy) > radius * c.side for c in crops):
