@@ -216,7 +216,12 @@ def test_the_bench_people_table_plays_only_the_canvases_and_stages_asked(monkeyp
         return PeopleRecall(faces=1, faces_found=1, hands=2, hands_found=1, frames=1)
 
     monkeypatch.setattr(bench_detector, "evaluate_people", fake_evaluate)
+    one_photo = {"a.jpg": (None, {"faces": [], "hands": [], "ignore": []})}
     monkeypatch.setattr(bench_detector, "load_people", lambda folder, split: {})
+    bench_detector.people_table(None, object(), "hagrid_samples", "held-out")
+    assert played == [] and "test/data/hagrid_samples has no held-out photos" in (
+        capsys.readouterr().out)                  # a split with no photos plays nothing
+    monkeypatch.setattr(bench_detector, "load_people", lambda folder, split: one_photo)
     bench_detector.people_table(None, object(), "people", "tuning", ["640x480"])
     assert {canvas for canvas, _, _ in played} == {"640x480"}
     assert len(played) == len(PEOPLE_DISTANCES) * (2 + len(LOOKS) - 1), played
