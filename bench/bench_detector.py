@@ -33,8 +33,8 @@ import cv2  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, LOOKS, MISSES, NEAR, PEOPLE_DISTANCES, SEATED_DISTANCE, SPLITS, PeopleRecall,
-    evaluate, evaluate_people, height_table, load_people, shrink)
+    CANVASES, LOOKS, MISSES, NEAR, PEOPLE_DISTANCES, PEOPLE_SETS, SEATED_DISTANCE, SPLITS,
+    PeopleRecall, evaluate, evaluate_people, height_table, load_people, shrink)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
 from pointing_gesture.threads import limit_library_threads  # noqa: E402
@@ -227,13 +227,6 @@ def counts_line(r: PeopleRecall) -> str:
             "false hands %d and false faces %d in %d frames" % (
                 r.faces_found, r.faces, r.faces_quick, r.hands_found, r.hands, r.hands_quick,
                 r.false_hands, r.false_faces, r.frames))
-
-
-# Issue 9's sets of other people, test/data/<name> (their READMEs say whence).
-PEOPLE_SETS = {"people": "other people, places and poses, none pointing",
-               "hagrid": "forty people in their rooms, each a hand raised by the face",
-               "hagrid_samples": "twenty-eight more people in their rooms, tuning only, "
-                                 "for hands hanging at the side"}
 
 
 def people_table(detector, body, people_set: str, split: str,

@@ -38,8 +38,8 @@ import numpy as np  # noqa: E402
 from private_ros import (CpuMeter, LaunchFailed, host_reference_line,  # noqa: E402
                          host_reference_ms, launch_file, launched)
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, PEOPLE_DISTANCES, SPLITS, PeopleRecall, acquisition_table, evaluate_people,
-    height_table, load_people, place, score_stream)
+    CANVASES, PEOPLE_DISTANCES, PEOPLE_SETS, SPLITS, PeopleRecall, acquisition_table,
+    evaluate_people, height_table, load_people, place, score_stream)
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 FRAMES = 15       # 0.5 s at 30 Hz, as in-process
@@ -183,7 +183,7 @@ def in_process(people, canvases) -> Dict[Tuple[str, float], PeopleRecall]:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--people-set", default="people",
-                        choices=("people", "hagrid", "hagrid_samples"),
+                        choices=sorted(PEOPLE_SETS),
                         help="test/data/<set> (hagrid_samples: tuning photos only)")
     parser.add_argument("--split", default="held-out", choices=SPLITS)
     parser.add_argument("--canvas", action="append", choices=sorted(CANVASES),

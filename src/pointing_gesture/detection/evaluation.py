@@ -446,6 +446,11 @@ def overlaps(a: Box, b: Box) -> bool:
 
 
 SPLITS = ("tuning", "held-out")
+# Issue 9's sets of other people, test/data/<name> (their READMEs say whence).
+PEOPLE_SETS = {"people": "other people, places and poses, none pointing",
+               "hagrid": "forty people in their rooms, each a hand raised by the face",
+               "hagrid_samples": "twenty-eight more people in their rooms, tuning only, "
+                                 "for hands hanging at the side"}
 
 
 def load_people(folder: str, split: Optional[str] = None):
