@@ -33,8 +33,9 @@ import cv2  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, LOOKS, MISSES, NEAR, PEOPLE_DISTANCES, PEOPLE_SETS, SEATED_DISTANCE, SPLITS,
-    PeopleRecall, evaluate, evaluate_people, height_table, load_people, shrink)
+    CANVASES, LOOKS, MISSES, NEAR, PEOPLE_DISTANCES, PEOPLE_SETS, SEATED_DISTANCE,
+    SIDE_BY_SIDE, SPLITS, PeopleRecall, evaluate, evaluate_people, evaluate_side_by_side,
+    height_table, load_people, shrink)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
 from pointing_gesture.threads import limit_library_threads  # noqa: E402
@@ -99,6 +100,10 @@ def main() -> int:
     parser.add_argument("--default-only", action="store_true",
                         help="of the other people, the default stages as photographed only "
                              "(no face + palm rows, no other looks: a judge's quick run)")
+    parser.add_argument("--side-by-side", action="store_true",
+                        help="of the other people, only the table of %d photos side by "
+                             "side in one image (several people at once), default stages "
+                             "as photographed" % SIDE_BY_SIDE)
     parser.add_argument("--body", action="append", default=[], metavar="NAME=VALUE",
                         help="a body stage option other than its default, as in "
                              "config/detector.yaml (e.g. hand_check=true)")
@@ -115,8 +120,9 @@ def main() -> int:
     if args.people_only:
         for people_set in people_sets:
             for split in splits:
-                people_table(detector, BodyTracker(body_options, args.models),
-                             people_set, split, args.people_canvas, args.default_only)
+                table = side_by_side_table if args.side_by_side else people_table
+                table(detector, BodyTracker(body_options, args.models), people_set, split,
+                      args.people_canvas, args.default_only)
         return 0
     paths = varied_stream(args.testdata)
     images = [cv2.imread(p) for p in paths]
@@ -227,6 +233,49 @@ def counts_line(r: PeopleRecall) -> str:
             "false hands %d and false faces %d in %d frames" % (
                 r.faces_found, r.faces, r.faces_quick, r.hands_found, r.hands, r.hands_quick,
                 r.false_hands, r.false_faces, r.frames))
+
+
+def side_by_side_table(detector, body, people_set: str, split: str,
+                       canvases: Optional[Sequence[str]] = None,
+                       default_only: bool = True) -> None:
+    """Issue 9's several people: the photos of one split of test/data/<people_set>,
+    SIDE_BY_SIDE at a time side by side in one image (evaluation.side_by_side),
+    mirrored and not, on three canvases (or `canvases`) at the face sizes of 1.5-5.5 m;
+    the default stages as photographed (`default_only` is always so here)."""
+    canvases = [c for c in CANVASES if not canvases or c in canvases]
+    people = load_people(os.path.join(REPO, "test", "data", people_set), split)
+    images = len(people) // SIDE_BY_SIDE
+    if not images:
+        print("\ntest/data/%s has too few %s photos to set %d side by side"
+              % (people_set, split, SIDE_BY_SIDE))
+        return
+    print("\n%s, %s (test/data/%s: %d photos), %d side by side in each of %d images "
+          "(a composite, each photo the middle of its own placing: augmentation, not "
+          "more people), mirrored and not, a 0.5 s stream; default stages as "
+          "photographed; hands = every visible hand\n"
+          % (PEOPLE_SETS[people_set], split, people_set, images * SIDE_BY_SIDE,
+             SIDE_BY_SIDE, images))
+    print("| canvas | distance | face recall | faces within 10 frames | hand recall "
+          "| hands within 6 frames | false hands / frame | false faces / frame |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+
+    def print_row(canvas, distance, r):
+        row = r.row()
+        print("| %s | %s | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.2f | %.2f |" % (
+            canvas, distance, 100 * row["face_recall"], 100 * row["face_within_10"],
+            100 * row["hand_recall"], 100 * row["hand_within_6"],
+            row["false_hands_per_frame"], row["false_faces_per_frame"]))
+
+    total = PeopleRecall()
+    for canvas in canvases:
+        for distance in PEOPLE_DISTANCES:
+            r = evaluate_side_by_side(detector, body, people, canvas, distance)
+            total.add(r)
+            print_row(canvas, "%.1f m" % distance, r)
+    print_row("all", "", total)
+    print("\ncounts, all cells: %s" % counts_line(total))
+    print("\nwhy each hand not reported after 0.5 s was missed (evaluation.MISSES), all "
+          "cells: " + ", ".join("%s %d" % (m, total.missed.get(m, 0)) for m in MISSES))
 
 
 def people_table(detector, body, people_set: str, split: str,

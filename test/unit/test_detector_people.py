@@ -19,8 +19,8 @@ from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E4
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
     CANVASES, LOOKS, MISSES, PEOPLE_DISTANCES, PeopleRecall, acquisition_table, degrade,
-    evaluate_people, false_boxes, first_found, hand_height, load_people, place,
-    resting_before, score_stream, why_missed, within)
+    evaluate_people, evaluate_side_by_side, false_boxes, first_found, hand_height,
+    load_people, place, resting_before, score_stream, side_by_side, why_missed, within)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 
 MODELS = os.path.join(REPO, ".models")
@@ -199,6 +199,61 @@ def test_evaluate_people_shows_the_detector_the_photos_in_the_look_asked():
     assert np.array_equal(shown["motion blur"], degrade(placed, "motion blur", 615.0))
 
 
+
+def test_photos_side_by_side_are_the_middles_of_their_placings_with_their_boxes():
+    tuning = load_people(PEOPLE, "tuning")
+    photos = [tuning[n] for n in ("boy_doughnut.jpg", "frisbee.jpg", "tennis_standing.jpg")]
+    image, truth = side_by_side(photos, "1280x720", 3.5, mirror=True)
+    assert image.shape == (720, 1280, 3)
+    share, x0 = 1280 // 3, (1280 - 1280 // 3) // 2
+    kept = {"faces": 0, "hands": 0}
+    for slot, (photo, boxes) in enumerate(photos):
+        placed, inside = place(photo, boxes, "1280x720", 3.5, mirror=True)
+        assert np.array_equal(image[:, slot * share:(slot + 1) * share],
+                              placed[:, x0:x0 + share])
+        for key in kept:
+            kept[key] += sum(x0 <= b.cx < x0 + share for b in inside[key])
+            # Each box kept lies where its placing's share went, moved with it.
+            moved = [Box(b.cx + slot * share - x0, b.cy, b.width, b.height)
+                     for b in inside[key] if x0 <= b.cx < x0 + share]
+            assert all(m in truth[key] for m in moved)
+    assert len(truth["faces"]) == kept["faces"] == 3 and len(truth["hands"]) == kept["hands"]
+    for key in ("faces", "hands"):
+        slots = [int(b.cx // share) for b in truth[key]]
+        assert all(0 <= s < 3 for s in slots)
+    # A box whose centre leaves its share but still shows is ignored, not to be found.
+    # (A face in the middle, hands at both edges: placed at 5.5 m on 640x480, x0.47,
+    # the hands' centres land 2-3 px outside the middle 213 px, their sides inside.)
+    wide = ({"faces": [Box.from_corners(240, 100, 260, 150)],
+             "hands": [Box.from_corners(0, 120, 40, 150), Box.from_corners(460, 120, 500, 150)],
+             "ignore": []})
+    blank = np.full((300, 500, 3), 128, np.uint8)
+    _, cut = side_by_side([(blank, wide)] * 3, "640x480", 5.5, mirror=False)
+    assert len(cut["faces"]) == 3 and not cut["hands"] and len(cut["ignore"]) == 6
+
+
+def test_evaluate_side_by_side_plays_each_composite_mirrored_and_not():
+    from pointing_gesture.detection.base import Detector
+
+    class Seen(Detector):   # finds nothing, keeps what it was shown
+        def __init__(self):
+            self.images = []
+
+        def detect(self, image, hints=(), hands_known=False):
+            self.images.append(image)
+            return []
+
+    people = load_people(PEOPLE, "tuning")          # 6 photos: two composites of three
+    detector = Seen()
+    r = evaluate_side_by_side(detector, None, people, "640x360", 4.5, frames=2)
+    assert r.frames == 4 and len(detector.images) == 8 and r.faces_found == 0
+    names = sorted(people)
+    first, _ = side_by_side([people[n] for n in names[:3]], "640x360", 4.5, mirror=False)
+    assert np.array_equal(detector.images[0], first)
+    faces = sum(len(side_by_side([people[n] for n in names[i:i + 3]], "640x360", 4.5, m)[1]
+                    ["faces"]) for i in (0, 3) for m in (False, True))
+    assert r.faces == faces
+
 def test_the_bench_people_table_plays_only_the_canvases_and_stages_asked(monkeypatch,
                                                                           capsys):
     """bench_detector.py --people-canvas: the people table's cells, looks and 'all'
@@ -240,6 +295,33 @@ def test_the_bench_people_table_plays_only_the_canvases_and_stages_asked(monkeyp
     assert len(played) == len(CANVASES) * len(PEOPLE_DISTANCES), played
     assert {(look, no_body) for _, look, no_body in played} == {(LOOKS[0], False)}
 
+
+
+def test_the_bench_side_by_side_table_plays_each_cell_or_says_too_few(monkeypatch, capsys):
+    import sys
+    sys.path.insert(0, os.path.join(REPO, "bench"))
+    import bench_detector
+
+    played = []
+
+    def fake_evaluate(detector, body, people, canvas, distance):
+        played.append((canvas, distance))
+        return PeopleRecall(faces=3, faces_found=3, hands=4, hands_found=3, frames=2)
+
+    monkeypatch.setattr(bench_detector, "evaluate_side_by_side", fake_evaluate)
+    two = {n: (None, {}) for n in ("a.jpg", "b.jpg")}
+    monkeypatch.setattr(bench_detector, "load_people", lambda folder, split: two)
+    bench_detector.side_by_side_table(None, object(), "people", "held-out")
+    assert played == [] and "too few held-out photos to set 3 side by side" in (
+        capsys.readouterr().out)
+    three = dict(two, **{"c.jpg": (None, {})})
+    monkeypatch.setattr(bench_detector, "load_people", lambda folder, split: three)
+    bench_detector.side_by_side_table(None, object(), "people", "tuning", ["640x360"])
+    assert played == [("640x360", d) for d in PEOPLE_DISTANCES]
+    out = capsys.readouterr().out
+    assert "3 side by side in each of 1 images" in out
+    assert ("counts, all cells: faces 15 of 15 (0 within 10 frames), hands 15 of 20 (0 "
+            "within 6 frames), false hands 0 and false faces 0 in 10 frames") in out
 
 def test_false_boxes_are_of_their_label_on_no_truth_and_off_the_ignored():
     face = Box.from_corners(100, 100, 140, 150)

@@ -403,6 +403,52 @@ def place(image: np.ndarray, boxes: Dict[str, List[Box]], canvas: str, distance:
     return out, inside
 
 
+
+SIDE_BY_SIDE = 3   # people a side-by-side composite puts in one image
+
+
+def side_by_side(photos, canvas: str, distance: float, mirror: bool):
+    """Several photos in one image: each placed as `place` does (at `distance` on
+    `canvas`, mirrored if asked), the middle of it, an equal share of the canvas's
+    width, set beside the others left to right; and their boxes moved the same way. A
+    box whose centre leaves its share is ignored where it still shows (a person cut by
+    a neighbour, as by the image's edge). A composite of people photographed apart,
+    not a photo of a group: augmentation, not more people."""
+    width, height, _ = CANVASES[canvas]
+    share = width // len(photos)
+    x0 = (width - share) // 2          # where each share is taken from its placed photo
+    image = np.zeros((height, width, 3), np.uint8)
+    truth: Dict[str, List[Box]] = {"faces": [], "hands": [], "ignore": []}
+    for slot, (photo, boxes) in enumerate(photos):
+        placed, inside = place(photo, boxes, canvas, distance, mirror)
+        left = slot * share
+        image[:, left:left + share] = placed[:, x0:x0 + share]
+        for key, kept in inside.items():
+            for b in kept:
+                moved_box = Box(b.cx + left - x0, b.cy, b.width, b.height)
+                if key != "ignore" and x0 <= b.cx < x0 + share:
+                    truth[key].append(moved_box)
+                elif b.cx + b.width / 2 > x0 and b.cx - b.width / 2 < x0 + share:
+                    truth["ignore"].append(moved_box)
+    return image, truth
+
+
+def evaluate_side_by_side(detector: Detector, body: Optional[BodyTracker], people,
+                          canvas: str, distance: float, count: int = SIDE_BY_SIDE,
+                          frames: int = 15) -> PeopleRecall:
+    """`evaluate_people` on composites of `count` photos side by side (`side_by_side`;
+    the photos in name order, each `count` in a row one composite, those left over
+    unused), mirrored and not: several people before the camera at once."""
+    photos = list(people.values())
+    total = PeopleRecall()
+    for start in range(0, len(photos) - count + 1, count):
+        for mirror in (False, True):
+            image, truth = side_by_side(photos[start:start + count], canvas, distance, mirror)
+            played = list(play(detector, image, frames, body))
+            total.add(score_stream(truth, [out for out, _ in played], played[-1][1],
+                                   body.options if body is not None else None))
+    return total
+
 # How a placed photo may look besides as photographed (issue 9's augmentations: the
 # same photos, not more people). Dim: a room with a third of the light, the camera's
 # gain raised threefold to make up for it (its read noise, 2 grey levels, and the
