@@ -467,6 +467,9 @@ def hand_box(body: BodyLandmarks, arm: str, options: BodyOptions) -> Detection:
     finger's midpoint, side `hand_size` x the body crop, scored `hand_score` x the
     wrist's visibility."""
     wrist = body.point(arm + "_wrist")
+    # The knuckles' midpoint, not the hand check crop's (2 index + pinky) / 3: on the
+    # tuning photos that one placed fewer boxes on the hands (README, fifth session
+    # of 2026-12-21).
     fingers = (body.point(arm + "_index") + body.point(arm + "_pinky")) / 2.0
     return square_at(body, HAND, wrist + options.hand_centre * (fingers - wrist),
                      options.hand_size, options.hand_score, arm + "_wrist")
