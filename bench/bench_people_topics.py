@@ -38,8 +38,9 @@ import numpy as np  # noqa: E402
 from private_ros import (CpuMeter, LaunchFailed, host_reference_line,  # noqa: E402
                          host_reference_ms, launch_file, launched)
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, PEOPLE_DISTANCES, PEOPLE_SETS, SPLITS, PeopleRecall, acquisition_table,
-    evaluate_people, height_table, load_people, place, score_stream)
+    CANVASES, PEOPLE_DISTANCES, PEOPLE_SETS, SIDE_BY_SIDE, SPLITS, PeopleRecall,
+    acquisition_table, evaluate_people, evaluate_side_by_side, height_table, load_people,
+    place, score_stream, side_by_side)
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 FRAMES = 15       # 0.5 s at 30 Hz, as in-process
@@ -107,14 +108,24 @@ def first_body(body_runs: List[Tuple[int, int]], frame_stamps: List[int]):
             bisect.bisect_right(frame_stamps, out) + 1)
 
 
-def streams(people, canvases) -> List[Tuple[str, float, np.ndarray, dict]]:
+def streams(people, canvases, together: bool = False
+            ) -> List[Tuple[str, float, np.ndarray, dict]]:
+    """(canvas, distance, image, truth) of each stream, in the order
+    evaluation.evaluate_people (`together`: evaluate_side_by_side) plays them."""
+    photos = list(people.values())
+    if together:   # SIDE_BY_SIDE photos to an image, those left over unused
+        groups = [photos[i:i + SIDE_BY_SIDE]
+                  for i in range(0, len(photos) - SIDE_BY_SIDE + 1, SIDE_BY_SIDE)]
     out = []
     for canvas in canvases:
         for distance in PEOPLE_DISTANCES:
-            for image, boxes in people.values():
+            for item in (groups if together else photos):
                 for mirror in (False, True):
-                    placed, truth = place(image, boxes, canvas, distance, mirror)
-                    out.append((canvas, distance, placed, truth))
+                    if together:
+                        image, truth = side_by_side(item, canvas, distance, mirror)
+                    else:
+                        image, truth = place(item[0], item[1], canvas, distance, mirror)
+                    out.append((canvas, distance, image, truth))
     return out
 
 
@@ -167,7 +178,8 @@ class Camera:
         return header.stamp.to_nsec()
 
 
-def in_process(people, canvases) -> Dict[Tuple[str, float], PeopleRecall]:
+def in_process(people, canvases, together: bool = False
+               ) -> Dict[Tuple[str, float], PeopleRecall]:
     from pointing_gesture.detection.body import BodyOptions, BodyTracker
     from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
     from pointing_gesture.threads import limit_library_threads
@@ -176,7 +188,8 @@ def in_process(people, canvases) -> Dict[Tuple[str, float], PeopleRecall]:
     models = os.path.join(REPO, ".models")
     detector = MediapipeDetector(MediapipeOptions(models_dir=models))
     body = BodyTracker(BodyOptions(), models)
-    return {(c, d): evaluate_people(detector, body, people, c, d)
+    evaluate = evaluate_side_by_side if together else evaluate_people
+    return {(c, d): evaluate(detector, body, people, c, d)
             for c in canvases for d in PEOPLE_DISTANCES}
 
 
@@ -191,6 +204,9 @@ def main() -> int:
     parser.add_argument("--detector", action="append", default=[], metavar="NAME=VALUE",
                         help="a detector_node parameter set over config/detector.yaml's "
                              "(for A/B runs; the in-process figures stay the defaults')")
+    parser.add_argument("--side-by-side", action="store_true",
+                        help="stream the photos %d side by side in one image (several "
+                             "people at once; evaluation.side_by_side)" % SIDE_BY_SIDE)
     parser.add_argument("--no-in-process", action="store_true",
                         help="skip the in-process figures of the same streams")
     args = parser.parse_args()
@@ -199,7 +215,11 @@ def main() -> int:
     if not people:
         print("test/data/%s has no %s photos" % (args.people_set, args.split))
         return 1
-    played = streams(people, canvases)
+    played = streams(people, canvases, args.side_by_side)
+    if not played:
+        print("test/data/%s has too few %s photos to set %d side by side"
+              % (args.people_set, args.split, SIDE_BY_SIDE))
+        return 1
 
     host_before = host_reference_ms(os.path.join(REPO, ".models"))
     launch_path = launch_file("$(find pointing_gesture)/launch/pointing.launch",
@@ -254,11 +274,14 @@ def main() -> int:
         outputs = [o if o is not None else [] for o in outputs]
         outputs[-1] = newest
         topics.setdefault((canvas, distance), PeopleRecall()).add(score_stream(truth, outputs))
-    reference = {} if args.no_in_process else in_process(people, canvases)
+    reference = {} if args.no_in_process else in_process(people, canvases,
+                                                          args.side_by_side)
 
-    print("\n%s, %s (test/data/%s: %d photos), through the nodes' topics (pointing.launch, "
+    print("\n%s, %s (test/data/%s: %d photos%s), through the nodes' topics (pointing.launch, "
           "%s) on %d CPU(s); %d streams, %d frames answered, %d not (dropped)%s\n"
           % (args.people_set, args.split, args.people_set, len(people),
+             ", %d side by side in each image: a composite, augmentation, not more people"
+             % SIDE_BY_SIDE if args.side_by_side else "",
              "defaults" if not args.detector else "defaults but " + ", ".join(args.detector),
              os.cpu_count(), len(played), answered, dropped,
              "" if args.no_in_process else "; in brackets: in-process, the same streams"))

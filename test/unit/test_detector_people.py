@@ -323,6 +323,27 @@ def test_the_bench_side_by_side_table_plays_each_cell_or_says_too_few(monkeypatc
     assert ("counts, all cells: faces 15 of 15 (0 within 10 frames), hands 15 of 20 (0 "
             "within 6 frames), false hands 0 and false faces 0 in 10 frames") in out
 
+
+def test_the_topics_bench_streams_photos_alone_or_side_by_side_as_in_process():
+    import sys
+    sys.path.insert(0, os.path.join(REPO, "bench"))
+    import bench_people_topics
+
+    people = load_people(PEOPLE, "tuning")           # 6 photos
+    alone = bench_people_topics.streams(people, ["640x360"])
+    assert len(alone) == 6 * 2 * len(PEOPLE_DISTANCES)
+    image, boxes = next(iter(people.values()))
+    placed, truth = place(image, boxes, "640x360", PEOPLE_DISTANCES[0], False)
+    assert alone[0][:2] == ("640x360", PEOPLE_DISTANCES[0])
+    assert np.array_equal(alone[0][2], placed) and alone[0][3] == truth
+    together = bench_people_topics.streams(people, ["640x360"], together=True)
+    assert len(together) == 2 * 2 * len(PEOPLE_DISTANCES)
+    first, truth = side_by_side(list(people.values())[3:6], "640x360",
+                                PEOPLE_DISTANCES[0], True)
+    assert np.array_equal(together[3][2], first) and together[3][3] == truth
+    assert bench_people_topics.streams(dict(list(people.items())[:2]), ["640x360"],
+                                       together=True) == []
+
 def test_false_boxes_are_of_their_label_on_no_truth_and_off_the_ignored():
     face = Box.from_corners(100, 100, 140, 150)
     ignored = Box.from_corners(300, 300, 400, 400)
