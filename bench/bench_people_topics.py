@@ -40,7 +40,7 @@ from private_ros import (CpuMeter, LaunchFailed, host_reference_line,  # noqa: E
 from pointing_gesture.detection.evaluation import (  # noqa: E402
     CANVASES, PEOPLE_DISTANCES, PEOPLE_SETS, SIDE_BY_SIDE, SPLITS, PeopleRecall,
     acquisition_table, evaluate_people, evaluate_side_by_side, height_table, load_people,
-    place, score_stream, side_by_side)
+    place, score_stream, side_by_side, side_by_side_groups)
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 FRAMES = 15       # 0.5 s at 30 Hz, as in-process
@@ -112,14 +112,11 @@ def streams(people, canvases, together: bool = False
             ) -> List[Tuple[str, float, np.ndarray, dict]]:
     """(canvas, distance, image, truth) of each stream, in the order
     evaluation.evaluate_people (`together`: evaluate_side_by_side) plays them."""
-    photos = list(people.values())
-    if together:   # SIDE_BY_SIDE photos to an image, those left over unused
-        groups = [photos[i:i + SIDE_BY_SIDE]
-                  for i in range(0, len(photos) - SIDE_BY_SIDE + 1, SIDE_BY_SIDE)]
+    items = side_by_side_groups(people) if together else list(people.values())
     out = []
     for canvas in canvases:
         for distance in PEOPLE_DISTANCES:
-            for item in (groups if together else photos):
+            for item in items:
                 for mirror in (False, True):
                     if together:
                         image, truth = side_by_side(item, canvas, distance, mirror)

@@ -403,7 +403,6 @@ def place(image: np.ndarray, boxes: Dict[str, List[Box]], canvas: str, distance:
     return out, inside
 
 
-
 SIDE_BY_SIDE = 3   # people a side-by-side composite puts in one image
 
 
@@ -433,17 +432,23 @@ def side_by_side(photos, canvas: str, distance: float, mirror: bool):
     return image, truth
 
 
+def side_by_side_groups(people, count: int = SIDE_BY_SIDE) -> List[list]:
+    """The photos of `people` (load_people's) in name order, `count` to a group, those
+    left over unused."""
+    photos = list(people.values())
+    return [photos[i:i + count] for i in range(0, len(photos) - count + 1, count)]
+
+
 def evaluate_side_by_side(detector: Detector, body: Optional[BodyTracker], people,
                           canvas: str, distance: float, count: int = SIDE_BY_SIDE,
                           frames: int = 15) -> PeopleRecall:
     """`evaluate_people` on composites of `count` photos side by side (`side_by_side`;
     the photos in name order, each `count` in a row one composite, those left over
     unused), mirrored and not: several people before the camera at once."""
-    photos = list(people.values())
     total = PeopleRecall()
-    for start in range(0, len(photos) - count + 1, count):
+    for photos in side_by_side_groups(people, count):
         for mirror in (False, True):
-            image, truth = side_by_side(photos[start:start + count], canvas, distance, mirror)
+            image, truth = side_by_side(photos, canvas, distance, mirror)
             played = list(play(detector, image, frames, body))
             total.add(score_stream(truth, [out for out, _ in played], played[-1][1],
                                    body.options if body is not None else None))
