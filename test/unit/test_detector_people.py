@@ -15,6 +15,7 @@ from conftest import REPO
 
 pytest.importorskip("onnxruntime")
 pytest.importorskip("filterpy")
+from pointing_gesture.detection.base import Detector  # noqa: E402
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
@@ -175,17 +176,17 @@ def test_the_looks_dim_and_blur_as_their_constants_say_and_leave_the_photo_alone
         degrade(grey, "fog", 910.0)
 
 
+class Seen(Detector):
+    """A detector that finds nothing and keeps each image it was shown."""
+
+    def __init__(self):
+        self.images = []
+
+    def detect(self, image, hints=(), hands_known=False):
+        self.images.append(image)
+        return []
+
 def test_evaluate_people_shows_the_detector_the_photos_in_the_look_asked():
-    from pointing_gesture.detection.base import Detector
-
-    class Seen(Detector):   # finds nothing, keeps what it was shown
-        def __init__(self):
-            self.images = []
-
-        def detect(self, image, hints=(), hands_known=False):
-            self.images.append(image)
-            return []
-
     people = {k: v for k, v in load_people(PEOPLE, "held-out").items() if k in FIRST[:1]}
     shown = {}
     for look in ("as photographed", "dim", "motion blur"):
@@ -197,7 +198,6 @@ def test_evaluate_people_shows_the_detector_the_photos_in_the_look_asked():
     assert np.array_equal(shown["as photographed"], placed)
     assert np.array_equal(shown["dim"], degrade(placed, "dim", 615.0, seed=0))
     assert np.array_equal(shown["motion blur"], degrade(placed, "motion blur", 615.0))
-
 
 
 def test_photos_side_by_side_are_the_middles_of_their_placings_with_their_boxes():
@@ -233,16 +233,6 @@ def test_photos_side_by_side_are_the_middles_of_their_placings_with_their_boxes(
 
 
 def test_evaluate_side_by_side_plays_each_composite_mirrored_and_not():
-    from pointing_gesture.detection.base import Detector
-
-    class Seen(Detector):   # finds nothing, keeps what it was shown
-        def __init__(self):
-            self.images = []
-
-        def detect(self, image, hints=(), hands_known=False):
-            self.images.append(image)
-            return []
-
     people = load_people(PEOPLE, "tuning")          # 6 photos: two composites of three
     detector = Seen()
     r = evaluate_side_by_side(detector, None, people, "640x360", 4.5, frames=2)
