@@ -325,6 +325,59 @@ def test_the_person_tiles_are_searched_only_while_a_face_is_on_nobody():
     assert regions_asked([face], tracked=[person]) == (1, 0)   # the face's body tracked
 
 
+def test_people_past_body_people_are_read_in_turn_their_last_landmarks_standing_in():
+    """With three people found and `body_people` 2, `body_people_kept` 3 keeps the
+    third one's crop and reads two a run, the one left unread longest first; an unread
+    person's landmarks of the run before stand for them while at most `body_max_age`
+    old. With `body_people_kept` 2, the third is never read while two are."""
+    from pointing_gesture.detection.body import BodyTracker
+
+    people = [RotatedSquare(x, 240.0, 200.0) for x in (100.0, 320.0, 540.0)]
+
+    class Detector:
+        def detect(self, image, region=None):
+            return [(0.9, None, crop) for crop in people]
+
+        def crop_of(self, crop):
+            return crop
+
+    class Landmarker:
+        def __init__(self):
+            self.read = []
+
+        def landmarks(self, image, crop):
+            self.read.append(people.index(crop))
+            ones = np.ones(33)
+            return BodyLandmarks(np.zeros((33, 2)), np.zeros(33), ones, ones, 1.0,
+                                 crop=crop)   # the next crop: where it was
+
+    def runs(stamps, kept):
+        tracker = BodyTracker.__new__(BodyTracker)   # no models
+        tracker.options = BodyOptions(**NO_PERSON_TILES, hand_check=False, upright=False,
+                                      body_people=2, body_people_kept=kept)
+        tracker.detector, tracker.landmarker = Detector(), Landmarker()
+        tracker.hand_check = None
+        tracker.reset()
+        out = []
+        for stamp in stamps:
+            tracker.landmarker.read = []
+            bodies = tracker.update(np.zeros((480, 640, 3), np.uint8), stamp)
+            out.append((tracker.landmarker.read, sorted(people.index(b.crop) for b in bodies)))
+        return out
+
+    assert runs([0.0, 0.1, 0.2, 0.3], kept=3) == [
+        ([0, 1], [0, 1]),            # the third found, not read yet: nothing stands in
+        ([2, 0], [0, 1, 2]),         # 1 unread: its landmarks of 0.0 stand in
+        ([1, 2], [0, 1, 2]),
+        ([0, 1], [0, 1, 2])]
+    # Runs 0.3 s apart: the unread one's landmarks are too old to stand in.
+    assert runs([0.0, 0.3, 0.6], kept=3) == [([0, 1], [0, 1]), ([2, 0], [0, 2]),
+                                             ([1, 2], [1, 2])]
+    assert runs([0.0, 0.1, 0.2], kept=2) == [([0, 1], [0, 1])] * 3
+    with pytest.raises(ValueError):
+        BodyOptions(body_people=2, body_people_kept=1)
+
+
 def test_a_still_image_nobody_was_found_in_is_not_searched_again():
     """With nobody read, the person detector runs again only when the image changed
     by more than `still_change` grey levels in some thumbnail cell, or after

@@ -37,6 +37,13 @@ class BodyOptions:
     pose_threshold: float = 0.5        # the person detector's score
     pose_presence: float = 0.5         # the landmark model's own person-present flag
     body_people: int = 2               # people whose landmarks are read, per run
+    # People whose crops are kept from run to run (at least `body_people`): with more
+    # found than `body_people`, each run reads `body_people` of them, those left
+    # unread longest first, and each unread one's newest landmarks (at most
+    # `body_max_age` old) stand for them, so a third person's hands come from the body
+    # stage two runs in three at the cost of two reads a run, not three (README,
+    # "Three people in turn").
+    body_people_kept: int = 2
     # Person crops whose centres are nearer than this x the crop's side are one person
     # found twice. It also merges people standing side by side (0.1-0.2 of a side
     # apart); 0.12 read more of them on the tuning photos (test/data/people's
@@ -172,6 +179,8 @@ class BodyOptions:
             raise ValueError("crop_merge must be in (0, 1]")
         if not self.body_rate > 0 or not self.body_max_age > 0 or self.body_people < 1:
             raise ValueError("body_rate and body_max_age must be positive, body_people >= 1")
+        if self.body_people_kept < self.body_people:
+            raise ValueError("body_people_kept must be at least body_people")
         if not (0.0 < self.hand_size < 1.0 and 0.0 < self.face_size < 1.0):
             raise ValueError("hand_size and face_size must be in (0, 1)")
         if not 0.0 <= self.hand_centre <= 2.0:
@@ -216,8 +225,11 @@ class BodyTracker:
         self.empty_view: Optional[np.ndarray] = None   # thumbnail of a vain search
         # Of self.crops, those of people only a face's crop has read (face_crop_checks).
         self.face_crops: List[RotatedSquare] = []
+        # Of self.crops, each one read before: (crop, its landmarks, their stamp).
+        self.read_before: List[Tuple[RotatedSquare, BodyLandmarks, float]] = []
 
     def reset(self) -> None:
+        self.read_before = []
         self.face_crops = []
         self.crops = []
         self.last_detect = None
@@ -248,7 +260,7 @@ class BodyTracker:
             made = [body_crop_of(f, o) for f in faces if not any(on_crop(f, c) for c in crops)]
             face_crops += made
             crops = merge_crops(crops, made, o.crop_merge)
-        if not crops or (due and len(crops) < o.body_people):
+        if not crops or (due and len(crops) < o.body_people_kept):
             self.last_detect = stamp
             found = self.people_in(image, faces=faces, known=crops)
             face_crops = unconfirmed(face_crops, found, o.crop_merge)
@@ -269,9 +281,20 @@ class BodyTracker:
             if body.score >= o.pose_presence and (not o.upright or upright(body)):
                 body.from_face_crop = any(c is crop for c in face_crops)
                 people.append(body)
-        self.crops = merge_crops([], [b.crop for b in people], o.crop_merge)
-        self.face_crops = [b.crop for b in people if b.from_face_crop]
-        self.empty_view = view if not people else None
+        read = merge_crops([], [b.crop for b in people], o.crop_merge)
+        # The crops not read this run wait for the next, before those read now; where
+        # one was read before, its newest landmarks stand for it while young enough.
+        waiting = merge_crops(read, crops[o.body_people:], o.crop_merge)[len(read):]
+        waiting = waiting[:o.body_people_kept - o.body_people]
+        before = [entry for entry in self.read_before
+                  if any(entry[0] is c for c in waiting)]
+        standing_in = [b for _, b, t in before if 0 <= stamp - t <= o.body_max_age]
+        self.crops = waiting + read
+        self.read_before = before + [(b.crop, b, stamp) for b in people
+                                     if any(b.crop is c for c in read)]
+        self.face_crops = [c for c in waiting if any(c is f for f in face_crops)] + [
+            b.crop for b in people if b.from_face_crop]
+        self.empty_view = view if not people and not waiting else None
         if self.hand_check is not None:
             # Here, in the body stage's thread, rather than at the birth in the
             # detector's: a look costs 5 ms, and a hand it does not see is asked again
@@ -280,7 +303,7 @@ class BodyTracker:
                 box = hand_box(body, arm, o).box
                 if not any(on_one_another(h, box) for h in hands):
                     body.hand_presence[arm] = self.hand_check.presence(image, body, arm)
-        return people
+        return people + standing_in
 
     def people_in(self, image: np.ndarray, region: Optional[Region] = None,
                   faces: Sequence[Box] = (), known: Sequence[RotatedSquare] = ()
