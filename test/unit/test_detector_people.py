@@ -186,6 +186,7 @@ class Seen(Detector):
         self.images.append(image)
         return []
 
+
 def test_evaluate_people_shows_the_detector_the_photos_in_the_look_asked():
     people = {k: v for k, v in load_people(PEOPLE, "held-out").items() if k in FIRST[:1]}
     shown = {}

@@ -226,8 +226,9 @@ class BodyTracker:
         self.empty_view: Optional[np.ndarray] = None   # thumbnail of a vain search
         # Of self.crops, those of people only a face's crop has read (face_crop_checks).
         self.face_crops: List[RotatedSquare] = []
-        # Of self.crops, each one read before: (crop, its landmarks, their stamp).
-        self.read_before: List[Tuple[RotatedSquare, BodyLandmarks, float]] = []
+        # The newest landmarks read on each of self.crops read before (the crop is
+        # theirs: BodyLandmarks.crop), and their stamp.
+        self.read_before: List[Tuple[BodyLandmarks, float]] = []
 
     def reset(self) -> None:
         self.read_before = []
@@ -287,11 +288,10 @@ class BodyTracker:
         # one was read before, its newest landmarks stand for it while young enough.
         waiting = merge_crops(read, crops[o.body_people:], o.crop_merge)[len(read):]
         waiting = waiting[:o.body_people_kept - o.body_people]
-        before = [entry for entry in self.read_before
-                  if any(entry[0] is c for c in waiting)]
-        standing_in = [b for _, b, t in before if 0 <= stamp - t <= o.body_max_age]
+        before = [(b, t) for b, t in self.read_before if any(b.crop is c for c in waiting)]
+        standing_in = [b for b, t in before if 0 <= stamp - t <= o.body_max_age]
         self.crops = waiting + read
-        self.read_before = before + [(b.crop, b, stamp) for b in people
+        self.read_before = before + [(b, stamp) for b in people
                                      if any(b.crop is c for c in read)]
         self.face_crops = [c for c in waiting if any(c is f for f in face_crops)] + [
             b.crop for b in people if b.from_face_crop]
