@@ -72,7 +72,6 @@ hand_presence: 0.25           # waits unborn (asked again next match) unless its
 arm_out_angle: 30.0           # deg out of hanging, and straight (shoulder to wrist over the
 arm_straight: 0.8             # arm's length in the image), or the wrist this many shoulder
 arm_toward_camera: 5.0        # widths in front of the shoulder (a fist seen end on)
-arm_down: both                # out of hanging from: body (shoulders to hips), image, both
 hand_crop_side: 3.5           # the hand model's crop there, in palm lengths (wrist to
 hand_crop_centre: 0.7         # knuckles): its side, and its centre from the wrist fingerward
 quick_birth: true             # a landmark hand the hand check saw is born on its first match

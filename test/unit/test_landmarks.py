@@ -14,7 +14,7 @@ cv2 = pytest.importorskip("cv2")
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.base import Region  # noqa: E402
 from pointing_gesture.detection.body import (  # noqa: E402
-    ARM_DOWNS, BodyOptions, HandCheck, arm_points, body_crop_of, faces_of, hand_box, hands_of,
+    BodyOptions, HandCheck, arm_points, body_crop_of, faces_of, hand_box, hands_of,
     hands_under, merge_crops, on_crop, person_regions, search_region, upright,
     with_body_faces, with_body_hands)
 from pointing_gesture.detection.landmarks import (  # noqa: E402
@@ -170,26 +170,6 @@ def test_an_arm_points_when_stretched_out_and_straight_or_toward_the_camera():
     assert end_on.toward_camera("right_wrist", "right_shoulder") == pytest.approx(6.0)
     assert arm_points(end_on, "right", options)
     assert not arm_points(end_on, "right", BodyOptions(arm_toward_camera=7.0))
-
-
-def test_an_arm_hanging_in_the_image_does_not_point_beside_hips_placed_askew():
-    """A person seen from below: BlazePose guesses the hips up and to one side, so an
-    arm hanging straight down the image is 65 deg out of the body's axis."""
-    askew = dict(TORSO, left_hip=(60, 130), right_hip=(40, 135))
-    hanging = body_at(dict(askew, right_elbow=(100, 150), right_wrist=(100, 200)))
-    assert arm_points(hanging, "right", BodyOptions(arm_down="body"))
-    assert not arm_points(hanging, "right", BodyOptions(arm_down="image"))
-    assert not arm_points(hanging, "right", BodyOptions())     # both, the default
-    # Out of both when the body stands upright: 76 deg from its axis and the vertical.
-    sideways = body_at(dict(TORSO, right_elbow=(60, 110), right_wrist=(20, 120)))
-    assert all(arm_points(sideways, "right", BodyOptions(arm_down=down))
-               for down in ARM_DOWNS)
-    # Out of the vertical but along the askew axis: out of one is not enough for both.
-    along = body_at(dict(askew, right_elbow=(60, 118), right_wrist=(20, 136)))
-    assert arm_points(along, "right", BodyOptions(arm_down="image"))
-    assert not arm_points(along, "right", BodyOptions())
-    with pytest.raises(ValueError):
-        BodyOptions(arm_down="floor")
 
 
 class Presence:

@@ -26,10 +26,6 @@ from .landmarks import (LANDMARK, BodyLandmarks, HandLandmarker, PoseDetector, P
                         RotatedSquare)
 
 
-ARM_DOWNS = ("body", "image", "both")   # BodyOptions.arm_down
-IMAGE_DOWN = np.array([0.0, 1.0])       # the image's vertical, rows growing downward
-
-
 @dataclass(frozen=True)
 class BodyOptions:
     body: bool = True                  # run the body stage at all
@@ -178,14 +174,6 @@ class BodyOptions:
     arm_out_angle: float = 30.0
     arm_straight: float = 0.8
     arm_toward_camera: float = 5.0
-    # What the arm is out of: "body" (its shoulders-to-hips axis), "image" (the
-    # image's vertical) or "both" (out of each by `arm_out_angle`). BlazePose places
-    # hips it cannot see (a person seated, seen from below, cut by the image's edge),
-    # and a tilted axis makes a hanging arm read 45-55 degrees out of it, a resting
-    # wrist let through as pointing; people stand upright before a level camera
-    # (`upright`), so the image's vertical is down as well (README, "Arms out of the
-    # image's vertical").
-    arm_down: str = "both"
 
     def __post_init__(self):
         if not 0.0 < self.crop_merge <= 1.0:
@@ -215,8 +203,6 @@ class BodyOptions:
                 and 0.0 <= self.arm_out_angle <= 180.0):
             raise ValueError("hand_presence and arm_straight must be in [0, 1], "
                              "arm_out_angle in [0, 180] degrees")
-        if self.arm_down not in ARM_DOWNS:
-            raise ValueError("arm_down must be one of %s, not %r" % (ARM_DOWNS, self.arm_down))
 
 
 class BodyTracker:
@@ -522,31 +508,21 @@ def hands_under(box: Box, bodies: Sequence[BodyLandmarks], options: BodyOptions
 
 
 def arm_points(body: BodyLandmarks, arm: str, options: BodyOptions) -> bool:
-    """The arm is stretched out of hanging (from the body's axis, the image's vertical
-    or both: `arm_down`) and straight in the image, or its wrist is far in front of
-    its shoulder (an arm pointing at the camera)."""
+    """The arm is stretched out of hanging and straight in the image, or its wrist is
+    far in front of its shoulder (an arm pointing at the camera)."""
     if body.toward_camera(arm + "_wrist", arm + "_shoulder") >= options.arm_toward_camera:
         return True
     shoulder, elbow, wrist = (body.point(arm + n) for n in ("_shoulder", "_elbow", "_wrist"))
     shoulders = (body.point("left_shoulder") + body.point("right_shoulder")) / 2.0
     hips = (body.point("left_hip") + body.point("right_hip")) / 2.0
-    reach = wrist - shoulder
+    down, reach = hips - shoulders, wrist - shoulder
     length = float(np.hypot(*(elbow - shoulder)) + np.hypot(*(wrist - elbow)))
-    downs = {"body": [hips - shoulders], "image": [IMAGE_DOWN],
-             "both": [hips - shoulders, IMAGE_DOWN]}[options.arm_down]
-    angles = [angle_between(down, reach) for down in downs]
-    if length < 1e-6 or None in angles:
+    norms = float(np.hypot(*down) * np.hypot(*reach))
+    if length < 1e-6 or norms < 1e-6:
         return False
-    return (min(angles) >= options.arm_out_angle
+    angle = math.degrees(math.acos(float(np.clip(down @ reach / norms, -1.0, 1.0))))
+    return (angle >= options.arm_out_angle
             and float(np.hypot(*reach)) >= options.arm_straight * length)
-
-
-def angle_between(a: np.ndarray, b: np.ndarray) -> Optional[float]:
-    """The angle between two image vectors, degrees; None where one is nought."""
-    norms = float(np.hypot(*a) * np.hypot(*b))
-    if norms < 1e-6:
-        return None
-    return math.degrees(math.acos(float(np.clip(a @ b / norms, -1.0, 1.0))))
 
 
 def landmark_box(body: BodyLandmarks, label: int, points: Sequence[str], size: float,
