@@ -28,7 +28,7 @@ interleave: false             # true: face looks and hand look on alternate fram
 body_interleave: true         # the same while the body stage sees every tracked person's wrists
 palm_check: true              # before a hand track is born on a palm box, the hand landmark
 palm_check_model: hand_landmark_lite   # model looks at it: no hand seen (presence under
-palm_presence: 0.35           # palm_presence), no birth yet (knees, pouches, poles)
+palm_presence: 0.25           # palm_presence), no birth yet (knees, pouches, poles)
 
 # Body stage (BlazePose, models from `make models`): in a thread of its own, it gives
 # the hands the palm model misses (every pointing hand of d435_pointing on the first

@@ -149,13 +149,12 @@ class MediapipeOptions:
     # (presence under `palm_presence`), the track waits, unborn, and is looked at again
     # at its next palm box: knees, pouches and poles, most false hands left once the
     # body stage's wrists are checked. A look a birth, so a tracked hand costs nothing
-    # (15 looks in 480 frames of d435_pointing's varied stream, 5 ms each). 0.35 (since
-    # 2026-12-22; 0.25 before, mediapipe's own 0.5): on the tuning halves with today's
-    # other defaults, 0.25 / 0.35 / 0.5 gave hagrid false hands 65 / 60 / 59 for 677 /
-    # 677 / 676 hands (README, "The palm check at 0.35").
+    # (15 looks in 480 frames of d435_pointing's varied stream, 5 ms each). 0.25 rather
+    # than mediapipe's 0.5: on the tuning photos hands 50 against 48 %, false hands 0.33
+    # against 0.31 a frame (README).
     palm_check: bool = True
     palm_check_model: str = "hand_landmark_lite"
-    palm_presence: float = 0.35
+    palm_presence: float = 0.25
 
     def __post_init__(self):
         if self.face_looks < 1 or self.hand_looks < 1 or self.max_people < 1:
