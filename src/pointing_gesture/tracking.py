@@ -164,6 +164,10 @@ class TrackerBank:
                 out.append(Detection(track.label, track.box, score, track.id))
         return out
 
+    def end(self, track_id: int) -> None:
+        """The born track `track_id` ends now (nothing vouches for it any more)."""
+        self.tracks = [t for t in self.tracks if t.id != track_id]
+
     def live(self) -> List[Detection]:
         """Every live track's current box, born or not (id 0): where to look next."""
         return [Detection(t.label, t.box, t.score, t.id) for t in self.tracks]

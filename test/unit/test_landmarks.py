@@ -1041,3 +1041,51 @@ def test_palm_model_runs_in_one_blocked_layout():
             os.remove(options.optimized_model_filepath)
     assert optimised.count("ReorderInput") == 0, optimised
     assert optimised.count("ReorderOutput") <= 4, optimised
+
+
+def test_a_hand_born_on_its_arm_alone_ends_once_a_newer_run_has_the_arm_bent_and_no_hand():
+    """pose_recheck: a landmark hand born because its arm points (the hand model saw
+    no hand) is looked at again at each newer body run, and its track ends once that
+    run has the arm out of pointing and the hand model still sees no hand; the arm
+    still pointing, or the hand model seeing a hand, keeps it."""
+    from pointing_gesture.detection.base import Detector
+    from pointing_gesture.detection.pipeline import DetectionPipeline
+    from pointing_gesture.tracking import TrackerBank
+
+    class Nothing(Detector):
+        def detect(self, image, hints=(), hands_known=False):
+            return []
+
+    image = np.zeros((480, 640, 3), np.uint8)
+    hand = dict(right_wrist=(20, 120), right_index=(12, 121), right_pinky=(12, 126))
+    options = BodyOptions()
+
+    def pointing():
+        return body_at(dict(TORSO, right_elbow=(60, 110), **hand))
+
+    def bent():   # the same wrist, the elbow dropped: 0.72 straight
+        return body_at(dict(TORSO, right_elbow=(60, 150), **hand))
+
+    assert arm_points(pointing(), "right", options) and not arm_points(bent(), "right", options)
+
+    def reported(later, presence=0.1, recheck=True):
+        """Hands reported on each frame: three of a pointing body (one run), then
+        three of `later` (a newer run)."""
+        check = hand_check(presence)
+        pipeline = DetectionPipeline(Nothing(), TrackerBank(THIRD_FRAME),
+                                     BodyOptions(pose_recheck=recheck), check)
+        first, second = pointing(), later()
+        for body in (first, second):
+            body.visibility[LANDMARK["left_wrist"]] = 0.0     # one hand in view
+        counts = []
+        for i in range(6):
+            out = pipeline.process(image, i / 30.0, [first if i < 3 else second])
+            counts.append(len([d for d in out if d.label == HAND]))
+        return counts, len(check.model.crops)
+
+    # Born on the third frame on its arm (one look), looked at again on the newer run.
+    assert reported(pointing) == ([0, 0, 1, 1, 1, 1], 2)   # still points: kept
+    assert reported(bent) == ([0, 0, 1, 0, 0, 0], 2)       # ended; a new track, unborn
+    assert reported(bent, presence=0.9) == ([0, 0, 1, 1, 1, 1], 2)   # the model sees it
+    assert reported(bent, recheck=False) == ([0, 0, 1, 1, 1, 1], 1)
+

@@ -174,6 +174,12 @@ class BodyOptions:
     arm_out_angle: float = 30.0
     arm_straight: float = 0.8
     arm_toward_camera: float = 5.0
+    # A landmark hand born on its arm's pose alone (the hand model saw no hand there)
+    # is looked at again at each newer body run: once its arm no longer points and the
+    # hand model still sees no hand, nothing vouches for it and its track ends
+    # (BlazePose's first read of a person puts a hidden hand's wrist on a straight arm
+    # that later reads bend; README, "Pose-only hands looked at again").
+    pose_recheck: bool = True
 
     def __post_init__(self):
         if not 0.0 < self.crop_merge <= 1.0:

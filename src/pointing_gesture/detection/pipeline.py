@@ -1,15 +1,15 @@
 """A detector and the tracker bank together: what the detector node runs per frame."""
 from __future__ import annotations
 
-from typing import List, Optional, Sequence
+from typing import Dict, List, Optional, Sequence, Set
 
 import numpy as np
 
 from ..boxes import FACE, HAND, Box, Detection
 from ..tracking import TrackerBank, TrackerOptions
 from .base import Detector, ModelError
-from .body import (BodyOptions, HandCheck, hands_under, on_crop, with_body_faces,
-                   with_body_hands)
+from .body import (BodyOptions, HandCheck, arm_points, hands_under, on_crop,
+                   with_body_faces, with_body_hands)
 from .landmarks import BodyLandmarks
 from .mediapipe import MediapipeDetector, MediapipeOptions
 from .yolo import YoloDetector, YoloOptions
@@ -37,6 +37,9 @@ class DetectionPipeline:
         self.body_options = body_options or BodyOptions()
         self.hand_check = hand_check
         self.hints: List[Detection] = []
+        self.hand_ids: Set[int] = set()      # hand tracks born so far
+        # Of them, those born on an arm's pose alone: the bodies last judged on.
+        self.pose_only: Dict[int, List[BodyLandmarks]] = {}
 
     @classmethod
     def from_options(cls, detector_options, tracker_options: Optional[TrackerOptions] = None,
@@ -52,6 +55,7 @@ class DetectionPipeline:
         back)."""
         self.detector.reset()
         self.hints = []
+        self.hand_ids, self.pose_only = set(), {}
         if self.tracker is not None:
             self.tracker = TrackerBank(self.tracker.options)
 
@@ -98,9 +102,58 @@ class DetectionPipeline:
         if self.tracker is None:
             return [d for d in found if vet is None or vet(d)]
         tracks = self.tracker.update(found, stamp, vet=vet, quick=quick)
+        if self.body_options.pose_recheck and self.hand_check is not None:
+            tracks = self.recheck_pose_only(image, tracks, own, bodies)
         # Look closer where anything is tracked, born or not, so newcomers are born fast.
         self.hints = self.tracker.live()
         return tracks
+
+    def recheck_pose_only(self, image: np.ndarray, tracks: List[Detection],
+                          own: Sequence[Detection], bodies: Sequence[BodyLandmarks]
+                          ) -> List[Detection]:
+        """`tracks` less the landmark hands born on their arm's pose alone whose arm,
+        in a body run newer than the one they were last judged on, no longer points
+        and where the hand model still sees no hand (`pose_recheck`)."""
+        o, check = self.body_options, self.hand_check
+        born = {t.id: t for t in self.tracker.tracks if t.id and t.label == HAND}
+        for track_id, track in born.items():
+            if track_id in self.hand_ids:
+                continue
+            self.hand_ids.add(track_id)
+            if not any(track.last is f for f in own) and not any(
+                    check.saw(body, arm)
+                    for body, arm in hands_under(track.last.box, bodies, o)):
+                self.pose_only[track_id] = list(bodies)
+        self.hand_ids &= set(born)
+        ended = set()
+        for track_id, judged_on in list(self.pose_only.items()):
+            if track_id not in born:
+                del self.pose_only[track_id]
+                continue
+            if any(born[track_id].last is f for f in own):
+                del self.pose_only[track_id]   # the palm model sees it now
+                continue
+            if not bodies or all(any(b is j for j in judged_on) for b in bodies):
+                continue   # no newer run than the one it was judged on
+            self.pose_only[track_id] = list(bodies)
+            arms = hands_under(born[track_id].box, bodies, o)
+            if not arms:
+                continue   # its wrist moved off it: the tracker decides
+            if any(self.presence(image, body, arm) >= o.hand_presence
+                   for body, arm in arms):
+                del self.pose_only[track_id]   # the hand model sees it now
+            elif not any(arm_points(body, arm, o) for body, arm in arms):
+                ended.add(track_id)
+        for track_id in ended:
+            self.tracker.end(track_id)
+            del self.pose_only[track_id]
+        return [d for d in tracks if d.track_id not in ended]
+
+    def presence(self, image: np.ndarray, body: BodyLandmarks, arm: str) -> float:
+        """The hand model's hand presence at the arm's wrist: the body stage's look,
+        else one now."""
+        presence = body.hand_presence.get(arm)
+        return self.hand_check.presence(image, body, arm) if presence is None else presence
 
     def faces_seen(self) -> List[Box]:
         """Every tracked face, born or not yet: where the body stage looks for people
