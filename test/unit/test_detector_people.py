@@ -443,7 +443,9 @@ def test_the_twenty_held_out_hagrid_people():
     80 frames. The floors are two boxes under that (CPUs' float differences flip a
     box or two); issue 9's targets (85 % of hands, 85 % within 6) are not met. With
     the hand crops up to the face (1acbcf0): faces 80, hands 73, 66 within 6, 9 false
-    hands; the hands' and false hands' floors were raised to two boxes from those."""
+    hands; the hands' and false hands' floors were raised to two boxes from those.
+    With pose_recheck (2026-12-22, an AMD Zen 3 host where 12 false hands had failed
+    it): faces 80, hands 77, 77 within 6, 11 false hands."""
     detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS))
     body = BodyTracker(BodyOptions(), MODELS)
     people = load_people(HAGRID, "held-out")

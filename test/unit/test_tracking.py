@@ -25,6 +25,18 @@ def test_birth_after_min_hits_and_stable_id():
     assert {o[0].track_id for o in outs[2:]} == {1}
 
 
+def test_an_ended_track_is_gone_and_its_next_match_is_a_new_unborn_track():
+    bank = TrackerBank(TrackerOptions(min_hits=3))
+    for i in range(3):
+        out = bank.update([det(HAND, 100, 100, 30), det(FACE, 300, 100, 50)], i * DT)
+    ids = {o.label: o.track_id for o in out}
+    bank.end(ids[HAND])
+    assert [t.label for t in bank.tracks] == [FACE]
+    out = bank.update([det(HAND, 100, 100, 30), det(FACE, 300, 100, 50)], 3 * DT)
+    assert [o.track_id for o in out] == [ids[FACE]]   # the hand again: unborn
+    assert len(bank.tracks) == 2
+
+
 def test_ids_survive_a_crossing():
     bank = TrackerBank()
     ids = []
