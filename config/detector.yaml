@@ -42,7 +42,7 @@ pose_landmark_model: pose_landmark_full
 pose_threshold: 0.5           # person detector score
 pose_presence: 0.5            # the landmark model's person-present flag
 body_people: 2                # people read per run
-body_people_kept: 2           # people kept from run to run, read body_people a run in turn
+body_people_kept: 3           # people kept from run to run, read body_people a run in turn
 crop_merge: 0.25              # person crops nearer than this x their side: one person
 redetect_period: 1.0          # s: look for newcomers this often while tracking
 still_change: 5.0             # grey levels: nobody read and the image as still, no new search

@@ -41,10 +41,11 @@ class BodyOptions:
     # found than `body_people`, each run reads `body_people` of them, those left
     # unread longest first, and each unread one's newest landmarks (at most
     # `body_max_age` old) stand for them, so a third person's hands come from the body
-    # stage two runs in three at the cost of two reads a run, not three. 3 gave three
-    # people side by side 588 -> 670 held-out hands of 1030, but a guard one false
-    # hand more (README, "Three people in turn"), so 2: as before.
-    body_people_kept: int = 2
+    # stage two runs in three at the cost of two reads a run, not three. 3: three
+    # people side by side 588 -> 670 held-out hands of 1030 for one false hand more in
+    # 270 frames, the same as photographed (README, "Three people in turn"). With two
+    # tracked the person detector still looks for a third each `redetect_period`.
+    body_people_kept: int = 3
     # Person crops whose centres are nearer than this x the crop's side are one person
     # found twice. It also merges people standing side by side (0.1-0.2 of a side
     # apart); 0.12 read more of them on the tuning photos (test/data/people's
