@@ -284,6 +284,28 @@ def test_images_much_wider_than_tall_get_the_squares_at_any_size():
         BodyOptions(person_tiles_aspect=-1.0)
 
 
+def test_overlapping_squares_put_a_square_on_the_middle_of_a_wide_image():
+    """person_tiles_overlap 0.5: neighbouring squares at most half a side apart, so a
+    third square is centred between 1280x720's two (and 640x360's, and 1920x1080's);
+    640x480's two already overlap by two thirds and stay two; 0 is as before."""
+    assert person_regions(1280, 720, 1000, 1.3, 0.0) == person_regions(1280, 720, 1000, 1.3)
+    whole, *squares = person_regions(1280, 720, 1000, 1.3, 0.5)
+    assert whole is None
+    assert [r.cx for r in squares] == pytest.approx([359.5, 639.5, 919.5])
+    assert {(r.cy, r.side) for r in squares} == {(359.5, 720.0)}
+    assert [r.cx for r in person_regions(640, 360, 1000, 1.3, 0.5)[1:]] == pytest.approx(
+        [179.5, 319.5, 459.5])
+    assert [r.cx for r in person_regions(640, 480, 1000, 1.3, 0.5)[1:]] == pytest.approx(
+        [239.5, 399.5])
+    assert len(person_regions(1920, 1080, 1000, 1.3, 0.5)) == 4
+    tall = person_regions(720, 1280, 1000, 1.3, 0.5)
+    assert [r.cy for r in tall[1:]] == pytest.approx([359.5, 639.5, 919.5])
+    assert person_regions(640, 480, 1000, 0.0, 0.5) == [None]   # no squares at all
+    for bad in (-0.1, 0.95):
+        with pytest.raises(ValueError):
+            BodyOptions(person_tiles_overlap=bad)
+
+
 def test_the_person_tiles_are_searched_only_while_a_face_is_on_nobody():
     """With `person_tiles_always` false, a 1280x720 image's two person tiles are
     searched only where the whole-image search found nobody or left a face (born or

@@ -131,6 +131,12 @@ class BodyOptions:
     # 640x480, 1.33, two overlapping squares, since 2026-12-21: README, "Person
     # squares on 640x480").
     person_tiles_aspect: float = 1.3
+    # The least overlap of neighbouring squares, a fraction of their side: 0, as few
+    # as cover the image (1280x720: two, meeting in its middle third, where a person
+    # standing between two others is cut by both); 0.5, squares at most half a side
+    # apart, so anyone up to half a side wide is whole in one (1280x720 and 640x360:
+    # three; 640x480: two, as with 0). Each square is a person-detector run.
+    person_tiles_overlap: float = 0.0
     # False: the tiles are searched only while the whole-image search leaves nobody
     # found or a face (`faces` of update, born or not) on nobody's crop: a newcomer
     # the whole image finds then costs one person-detector run, not three (17.5 ms
@@ -203,6 +209,8 @@ class BodyOptions:
             raise ValueError("person_tiles_from must be 0 (off) or a number of pixels")
         if not self.person_tiles_aspect >= 0:
             raise ValueError("person_tiles_aspect must be 0 (off) or a ratio")
+        if not 0.0 <= self.person_tiles_overlap <= 0.9:
+            raise ValueError("person_tiles_overlap must be in [0, 0.9] of a square's side")
         if not (self.hand_crop_side > 0 and 0.0 <= self.hand_crop_centre <= 3.0):
             raise ValueError("hand_crop_side must be positive, hand_crop_centre in [0, 3] "
                              "palm lengths")
@@ -328,7 +336,8 @@ class BodyTracker:
             return merge_crops([], found_in(region), self.options.crop_merge)
         whole, *tiles = person_regions(image.shape[1], image.shape[0],
                                        self.options.person_tiles_from,
-                                       self.options.person_tiles_aspect)
+                                       self.options.person_tiles_aspect,
+                                       self.options.person_tiles_overlap)
         crops = merge_crops([], found_in(whole), self.options.crop_merge)
         on_someone = list(known) + crops
         if tiles and not self.options.person_tiles_always and on_someone and all(
@@ -365,18 +374,19 @@ class RunSchedule:
         return True
 
 
-def person_regions(width: int, height: int, tiles_from: int, tiles_aspect: float = 0.0
-                   ) -> List[Optional[Region]]:
+def person_regions(width: int, height: int, tiles_from: int, tiles_aspect: float = 0.0,
+                   overlap: float = 0.0) -> List[Optional[Region]]:
     """The whole image (None), and where its longer side is `tiles_from` (> 0) or
     more, or `tiles_aspect` (> 0) times its shorter side or more, squares as wide as
-    its shorter side, spread evenly along the longer."""
+    its shorter side, spread evenly along the longer, as few as leave neighbours
+    overlapping by `overlap` of a side or more."""
     regions: List[Optional[Region]] = [None]
     short, long = min(width, height), max(width, height)
     by_size = 0 < tiles_from <= long
     by_aspect = tiles_aspect > 0 and long >= tiles_aspect * short
     if short < 1 or not (by_size or by_aspect):
         return regions
-    count = -(-long // short)
+    count = 1 + math.ceil((long - short) / ((1.0 - overlap) * short) - 1e-9)
     for i in range(count):
         centre = short / 2.0 + i * (long - short) / max(count - 1, 1) - 0.5
         regions.append(Region(centre, (height - 1) / 2.0, float(short)) if width >= height
