@@ -65,7 +65,7 @@ body_crop_side: 10.7          # the face to the crop's centre, and its side (mea
 face_crop_checks: true        # such a body's wrists need the hand model to see a hand
 person_tiles_from: 1000       # >0 px: images this wide are also searched for people in squares
 person_tiles_aspect: 1.3      # >0: and images this many times as wide as tall (640x360, 640x480)
-person_tiles_overlap: 0.0     # least overlap of neighbouring squares, of a side (0.5: 1280x720 gets three)
+person_tiles_overlap: 0.5     # least overlap of neighbouring squares, of a side (0.5: 1280x720 gets three)
 person_tiles_always: false    # false: only while the whole image leaves a face on nobody
 hand_check: true              # the hand landmark model looks at a landmark hand before
 hand_landmark_model: hand_landmark_lite  # a track is born on it: one it sees no hand in

@@ -307,7 +307,7 @@ def test_overlapping_squares_put_a_square_on_the_middle_of_a_wide_image():
 
 
 def test_the_person_tiles_are_searched_only_while_a_face_is_on_nobody():
-    """With `person_tiles_always` false, a 1280x720 image's two person tiles are
+    """With `person_tiles_always` false, a 1280x720 image's person tiles (three) are
     searched only where the whole-image search found nobody or left a face (born or
     not) on no crop, found or tracked; with it true, always."""
     from pointing_gesture.detection.body import BodyTracker
@@ -337,13 +337,17 @@ def test_the_person_tiles_are_searched_only_while_a_face_is_on_nobody():
     elsewhere = Box(1100.0, 200.0, 40.0, 40.0)
     person = RotatedSquare(640.0, 330.0, 400.0)
     whole_finds[:] = [person]
+    o = BodyOptions()
+    everywhere = len(person_regions(1280, 720, o.person_tiles_from, o.person_tiles_aspect,
+                                    o.person_tiles_overlap))
+    assert everywhere == 4        # the whole image and three squares (overlap 0.5)
     assert regions_asked([face]) == (1, 1)                # found whole: no tiles
     assert regions_asked([]) == (1, 1)
-    assert regions_asked([face, elsewhere]) == (3, 1)     # a face on nobody: tiles
-    assert regions_asked([face], always=True) == (3, 1)
+    assert regions_asked([face, elsewhere]) == (everywhere, 1)   # a face on nobody: tiles
+    assert regions_asked([face], always=True) == (everywhere, 1)
     whole_finds[:] = []
-    assert regions_asked([]) == (3, 0)                    # nobody found: tiles
-    assert regions_asked([face]) == (3, 0)
+    assert regions_asked([]) == (everywhere, 0)           # nobody found: tiles
+    assert regions_asked([face]) == (everywhere, 0)
     assert regions_asked([face], tracked=[person]) == (1, 0)   # the face's body tracked
 
 

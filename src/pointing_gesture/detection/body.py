@@ -119,10 +119,11 @@ class BodyOptions:
     face_crop_checks: bool = True
     # With `person_tiles_from` > 0, images whose longer side is at least that many
     # pixels are also searched for people in squares as tall as the image, side by
-    # side (1280x720: two), which the person detector sees at twice the whole image's
-    # scale (d435_pointing on 1280x720 at 5.5 m: the man found, the raised fist within
-    # 6 frames 71 -> 100 %). On by default with `hand_check` (whose look at birth
-    # takes away the wrists of the extra people it finds: README, "Benchmark").
+    # side (1280x720: three, `person_tiles_overlap`), which the person detector sees
+    # at twice the whole image's scale (d435_pointing on 1280x720 at 5.5 m: the man
+    # found, the raised fist within 6 frames 71 -> 100 %). On by default with
+    # `hand_check` (whose look at birth takes away the wrists of the extra people it
+    # finds: README, "Benchmark").
     person_tiles_from: int = 1000
     # And images whose longer side is at least `person_tiles_aspect` times the shorter
     # (0: by size only), whatever their size: the squares enlarge the whole image's
@@ -135,11 +136,13 @@ class BodyOptions:
     # as cover the image (1280x720: two, meeting in its middle third, where a person
     # standing between two others is cut by both); 0.5, squares at most half a side
     # apart, so anyone up to half a side wide is whole in one (1280x720 and 640x360:
-    # three; 640x480: two, as with 0). Each square is a person-detector run.
-    person_tiles_overlap: float = 0.0
+    # three; 640x480: two, as with 0). Each square is a person-detector run. 0.5: three
+    # people side by side 670 -> 699 held-out hands of 1030, false hands 95 -> 92, the
+    # photos one to an image as before (README, "A square in the middle").
+    person_tiles_overlap: float = 0.5
     # False: the tiles are searched only while the whole-image search leaves nobody
     # found or a face (`faces` of update, born or not) on nobody's crop: a newcomer
-    # the whole image finds then costs one person-detector run, not three (17.5 ms
+    # the whole image finds then costs one person-detector run, not four (17.5 ms
     # each on this host; a newcomer's first run on 1280x720 72 ms median). Default
     # since 2026-12-18 with `quick_birth`, `still_change`, RunSchedule and the
     # detector's `scan_looks`, which together took a raised hand reported within 6
