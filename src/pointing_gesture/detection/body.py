@@ -389,6 +389,8 @@ def person_regions(width: int, height: int, tiles_from: int, tiles_aspect: float
     by_aspect = tiles_aspect > 0 and long >= tiles_aspect * short
     if short < 1 or not (by_size or by_aspect):
         return regions
+    # Squares at most (1 - overlap) x short apart; the 1e-9 keeps a spacing that is
+    # a whole number of steps but not exact in floating point from adding a square.
     count = 1 + math.ceil((long - short) / ((1.0 - overlap) * short) - 1e-9)
     for i in range(count):
         centre = short / 2.0 + i * (long - short) / max(count - 1, 1) - 0.5
