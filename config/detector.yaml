@@ -21,8 +21,6 @@ face_crop: 4.0                # face crop side, in face sizes
 reach_crop: 4.2               # hand crop side, in face sizes
 reach: 1.9                    # hand crop centre beside the face, in face sizes
 drop: 1.8                     # and below it, in face sizes
-wrist_crop: 0.0               # > 0: hand crops of this side (face sizes) on the body stage's
-                              # hands of a tracked person instead (0: off)
 max_people: 4                 # tracked faces that get crops, biggest first
 face_looks: 2                 # face-model runs per frame while someone is tracked
 hand_looks: 1                 # palm-model runs per frame (each costs ~3 face runs)

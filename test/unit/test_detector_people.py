@@ -182,7 +182,7 @@ class Seen(Detector):
     def __init__(self):
         self.images = []
 
-    def detect(self, image, hints=(), hands_known=False, hand_points=None):
+    def detect(self, image, hints=(), hands_known=False):
         self.images.append(image)
         return []
 

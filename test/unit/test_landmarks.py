@@ -856,53 +856,6 @@ def test_pipeline_knows_the_hands_only_when_every_tracked_face_has_both_wrists()
     assert not pipeline.wrists_seen([seen])
 
 
-def test_with_wrist_crop_the_hand_crops_of_a_person_the_body_stage_reads_go_to_its_hands():
-    """A hand hanging at the hip lies past both crops beside the face; with
-    `wrist_crop`, a tracked face whose body's wrists are visible has its hand crops
-    centred on that body's landmark hands; a face on no body, or with the option
-    off, keeps the crops beside it; with one wrist visible, the crop beside the face
-    on the other side stays."""
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
-    from pointing_gesture.detection.pipeline import DetectionPipeline
-
-    pipeline = DetectionPipeline.__new__(DetectionPipeline)   # no models needed
-    pipeline.body_options = BodyOptions()
-    face = Detection(FACE, Box(300.0, 100.0, 40.0, 40.0), 0.9, 1)
-    stranger = Detection(FACE, Box(600.0, 100.0, 40.0, 40.0), 0.9, 2)
-    hanging = {"nose": (300, 102), "left_wrist": (240, 330), "left_index": (240, 350),
-               "left_pinky": (240, 350), "right_wrist": (360, 330), "right_index": (360, 350),
-               "right_pinky": (360, 350)}
-    body = body_at(hanging)
-    pipeline.hints = [face, stranger]
-    points = pipeline.hand_points([body])
-    assert set(points) == {face.box}                     # the stranger has no body
-    assert sorted(points[face.box]) == pytest.approx([(240.0, 346.0), (360.0, 346.0)])
-    assert pipeline.hand_points([]) == {}
-
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-    detector.options = MediapipeOptions()                     # wrist_crop 0: off
-    beside = detector.person_regions(face.box)[1]
-    assert not any(abs(c.cx - 240.0) <= c.side / 2 and abs(c.cy - 346.0) <= c.side / 2
-                   for c in beside)                      # the hanging hand is missed
-    assert detector.person_regions(face.box, points[face.box])[1] == beside
-    detector.options = MediapipeOptions(wrist_crop=3.0)
-    crops = detector.person_regions(face.box, points[face.box])[1]
-    assert [(c.cx, c.cy, c.side) for c in crops] == pytest.approx(
-        [(240.0, 346.0, 120.0), (360.0, 346.0, 120.0)])
-    assert detector.person_regions(stranger.box, ())[1] == \
-        MediapipeDetector.person_regions(detector, stranger.box)[1]
-    # One hand known, on the face's left: the right-hand crop beside the face stays.
-    one = detector.person_regions(face.box, [(240.0, 346.0)])[1]
-    assert one[0].cx == pytest.approx(240.0) and one[1] == beside[1]
-    # looks() goes round the face's crops at its hands, then the stranger's beside him.
-    detector.frame, detector.pending_streak = 0, 0
-    taken = []
-    for _ in range(4):
-        taken += detector.looks(640, 480, [face, stranger], hand_points=points)[1]
-        detector.frame += 1
-    assert taken == crops + detector.person_regions(stranger.box)[1]
-
-
 THIRD_FRAME = TrackerOptions(hand_min_hits=3)   # hands born on their third frame
 
 
@@ -918,7 +871,7 @@ def test_pipeline_asks_the_palm_check_only_with_the_body_stage_and_off_the_wrist
         def __init__(self, boxes):
             self.boxes, self.asked = boxes, 0
 
-        def detect(self, image, hints=(), hands_known=False, hand_points=None):
+        def detect(self, image, hints=(), hands_known=False):
             return [Detection(HAND, b, 0.9) for b in self.boxes]
 
         def is_hand(self, detection):
@@ -966,7 +919,7 @@ def test_pipeline_asks_the_hand_check_of_landmark_hands_at_birth_only():
         def __init__(self, boxes):
             self.boxes = boxes
 
-        def detect(self, image, hints=(), hands_known=False, hand_points=None):
+        def detect(self, image, hints=(), hands_known=False):
             return [Detection(HAND, b, 0.9) for b in self.boxes]
 
     image = np.zeros((480, 640, 3), np.uint8)
@@ -1003,7 +956,7 @@ def test_with_quick_birth_a_landmark_hand_the_hand_check_saw_is_born_at_once():
         def __init__(self, boxes):
             self.boxes = boxes
 
-        def detect(self, image, hints=(), hands_known=False, hand_points=None):
+        def detect(self, image, hints=(), hands_known=False):
             return [Detection(HAND, b, 0.9) for b in self.boxes]
 
         def is_hand(self, detection):
@@ -1044,7 +997,7 @@ def test_the_body_stage_is_given_each_face_from_its_first_frame():
         def __init__(self, found):
             self.found = found
 
-        def detect(self, image, hints=(), hands_known=False, hand_points=None):
+        def detect(self, image, hints=(), hands_known=False):
             return list(self.found)
 
     image = np.zeros((480, 640, 3), np.uint8)
@@ -1126,7 +1079,7 @@ def test_a_hand_born_on_its_arm_alone_ends_once_a_newer_run_has_the_arm_bent_and
     from pointing_gesture.tracking import TrackerBank
 
     class Nothing(Detector):
-        def detect(self, image, hints=(), hands_known=False, hand_points=None):
+        def detect(self, image, hints=(), hands_known=False):
             return []
 
     image = np.zeros((480, 640, 3), np.uint8)

@@ -5,16 +5,12 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
-from typing import List, Mapping, Optional, Sequence, Tuple
+from typing import List, Sequence, Tuple
 
 import cv2
 import numpy as np
 
-from ..boxes import Box, Detection
-
-
-# For a tracked face's box, the image points where its person's hands are.
-HandPoints = Mapping[Box, Sequence[Tuple[float, float]]]
+from ..boxes import Detection
 
 
 class ModelError(RuntimeError):
@@ -25,14 +21,10 @@ class Detector:
     """Finds hands and faces in one BGR image. `hints` are the tracker's predicted
     boxes for this frame, which a backend may use to look closer (crops);
     `hands_known`: every tracked person's hands come from elsewhere this frame (the
-    body stage), so a backend may look for hands less often; `hand_points`: for a
-    tracked face's box (a hint's), where the body stage puts that person's hands
-    (image x, y), so a backend may look for hands there."""
+    body stage), so a backend may look for hands less often."""
 
     def detect(self, image: np.ndarray, hints: Sequence[Detection] = (),
-               hands_known: bool = False,
-               hand_points: Optional[HandPoints] = None
-               ) -> List[Detection]:
+               hands_known: bool = False) -> List[Detection]:
         raise NotImplementedError
 
     def reset(self) -> None:

@@ -13,13 +13,13 @@ import json
 import math
 import os
 from dataclasses import dataclass
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Dict, List, Sequence, Tuple
 
 import numpy as np
 
 from ..boxes import FACE, HAND, Box, Detection
-from .base import (Detector, HandPoints, ModelError, Region, SsdSpec, check_image,
-                   model_input, nms, onnx_session, ssd_anchor_centres)
+from .base import (Detector, ModelError, Region, SsdSpec, check_image, model_input, nms,
+                   onnx_session, ssd_anchor_centres)
 from .landmarks import HandLandmarker, RotatedSquare, unit
 
 
@@ -128,10 +128,6 @@ class MediapipeOptions:
     reach_crop: float = 4.2             # hand crop side, in face sizes
     reach: float = 1.9                  # hand crop centre beside the face, in face sizes
     drop: float = 1.8                   # and below it, in face sizes
-    # Where the body stage has a tracked person's wrists, their hand crops (this side,
-    # in face sizes; 0: off) are centred on its hands instead: a hand hanging at the
-    # hip lies past the crops beside the face, and the palm model then never sees it.
-    wrist_crop: float = 0.0
     max_people: int = 4                 # tracked faces that get crops, biggest first
     # Model runs per frame while someone is tracked (see MediapipeDetector.looks).
     face_looks: int = 2
@@ -238,29 +234,19 @@ class MediapipeDetector(Detector):
                     regions.append(Region(cx, cy, side))
         return regions
 
-    def person_regions(self, face: Box, hand_points: Sequence[Tuple[float, float]] = ()
-                       ) -> Tuple[Region, List[Region]]:
+    def person_regions(self, face: Box) -> Tuple[Region, List[Region]]:
         """A crop for the face, and two crops at arm's reach, one on either side of
-        the face and reaching below it, for the hands; with `wrist_crop`, a crop on
-        each of `hand_points` (the body stage's hands of this person) instead, the
-        crop beside the face farther from it kept where only one hand is known."""
+        the face and reaching below it, for the hands."""
         o = self.options
         size = max(face.width, face.height)
         face_region = Region(face.cx, face.cy, o.face_crop * size)
         hands = [Region(face.cx + side * o.reach * size, face.cy + o.drop * size,
                         o.reach_crop * size) for side in (-1.0, 1.0)]
-        if o.wrist_crop > 0 and hand_points:
-            at_hands = [Region(x, y, o.wrist_crop * size) for x, y in hand_points[:2]]
-            if len(at_hands) == 1:
-                x, y = hand_points[0]
-                at_hands.append(max(hands, key=lambda r: (r.cx - x) ** 2 + (r.cy - y) ** 2))
-            hands = at_hands
         return face_region, hands
 
     # --- detection --------------------------------------------------------------------
     def looks(self, width: int, height: int, faces: Sequence[Detection],
-              hands: Sequence[Detection] = (), hands_known: bool = False,
-              hand_points: Optional[HandPoints] = None
+              hands: Sequence[Detection] = (), hands_known: bool = False
               ) -> Tuple[List[Region], List[Region]]:
         """This frame's face and palm regions, within a fixed budget of model runs.
 
@@ -275,16 +261,14 @@ class MediapipeDetector(Detector):
         three times the face model, so this budget, not the number of tracks, sets the frame
         time; the tracker carries boxes between looks. With `interleave`, or
         `body_interleave` and `hands_known` (the body stage sees every tracked person's
-        wrists), the palm model runs only on every other frame. `hand_points`: see
-        `person_regions`."""
+        wrists), the palm model runs only on every other frame."""
         o = self.options
         scans = self.scan_regions(width, height)
         if not faces:
             if not o.scan_looks or len(scans) <= o.scan_looks:
                 return scans, []
             return scans[:1] + self._in_turn(scans[1:], o.scan_looks - 1), []
-        points = hand_points or {}
-        regions = [self.person_regions(f.box, points.get(f.box, ())) for f in faces]
+        regions = [self.person_regions(f.box) for f in faces]
         face_cycle = [face for face, _ in regions] + [scans[self.frame % len(scans)]]
         born = [r for f, r in zip(faces, regions) if f.track_id] or regions
         hand_cycle = [crop for _, crops in born for crop in crops]
@@ -318,8 +302,7 @@ class MediapipeDetector(Detector):
         return [cycle[(start + i) % len(cycle)] for i in range(min(count, len(cycle)))]
 
     def detect(self, image: np.ndarray, hints: Sequence[Detection] = (),
-               hands_known: bool = False, hand_points: Optional[HandPoints] = None
-               ) -> List[Detection]:
+               hands_known: bool = False) -> List[Detection]:
         """Faces and hands, looking where `looks` says (hints: the tracker's boxes)."""
         o = self.options
         image = check_image(image)
@@ -328,7 +311,7 @@ class MediapipeDetector(Detector):
                        key=lambda d: (d.track_id == 0, -d.box.width))[:o.max_people]
         face_regions, hand_regions = self.looks(width, height, faces,
                                                 [h for h in hints if h.label == HAND],
-                                                hands_known, hand_points)
+                                                hands_known)
         self.frame += 1
         kept = {}
         for label, model, threshold, regions in (

@@ -1,15 +1,15 @@
 """A detector and the tracker bank together: what the detector node runs per frame."""
 from __future__ import annotations
 
-from typing import Dict, List, Optional, Sequence, Set, Tuple
+from typing import Dict, List, Optional, Sequence, Set
 
 import numpy as np
 
 from ..boxes import FACE, HAND, Box, Detection
 from ..tracking import TrackerBank, TrackerOptions
-from .base import Detector, HandPoints, ModelError
-from .body import (BodyOptions, HandCheck, arm_points, hand_box, hands_under, on_crop,
-                   visible_hands, with_body_faces, with_body_hands)
+from .base import Detector, ModelError
+from .body import (BodyOptions, HandCheck, arm_points, hands_under, on_crop,
+                   with_body_faces, with_body_hands)
 from .landmarks import BodyLandmarks
 from .mediapipe import MediapipeDetector, MediapipeOptions
 from .yolo import YoloDetector, YoloOptions
@@ -64,8 +64,7 @@ class DetectionPipeline:
         """This frame's detections: tracked (smoothed, with ids) when tracking.
         `bodies`: the body stage's newest landmarks (of this frame or a recent one),
         whose hands are added where the detector found none."""
-        found = self.detector.detect(image, self.hints, hands_known=self.wrists_seen(bodies),
-                                     hand_points=self.hand_points(bodies))
+        found = self.detector.detect(image, self.hints, hands_known=self.wrists_seen(bodies))
         own = list(found)   # the detector's boxes, before the body stage's are added
         if bodies:
             size = image.shape[1], image.shape[0]
@@ -161,22 +160,6 @@ class DetectionPipeline:
         too small for its whole-image search, from a newcomer's first frame (a face
         track is born on its third)."""
         return [h.box for h in self.hints if h.label == FACE]
-
-    def hand_points(self, bodies: Sequence[BodyLandmarks]) -> HandPoints:
-        """For each tracked face (born or not) on a body (its nose on the face), where
-        that body's visible hands are: the centres of its landmark hand boxes."""
-        points: Dict[Box, List[Tuple[float, float]]] = {}
-        if not bodies:
-            return points
-        for face in (h.box for h in self.hints if h.label == FACE):
-            body = next((b for b in bodies if face.contains(*b.point("nose"), scale=1.5)),
-                        None)
-            if body is not None:
-                points[face] = [
-                    (hand.box.cx, hand.box.cy) for hand in
-                    (hand_box(body, arm, self.body_options)
-                     for _, arm in visible_hands([body], self.body_options))]
-        return points
 
     def wrists_seen(self, bodies: Sequence[BodyLandmarks]) -> bool:
         """The body stage gives every tracked person's hands: some body has both wrists

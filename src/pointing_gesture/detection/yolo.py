@@ -10,13 +10,12 @@ boxes in input pixels of the letterboxed square. `class_labels` maps class indic
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import List, Optional, Sequence, Tuple
+from typing import List, Sequence, Tuple
 
 import numpy as np
 
 from ..boxes import FACE, HAND, Box, Detection
-from .base import (Detector, HandPoints, ModelError, Region, check_image, nms,
-                   onnx_session)
+from .base import Detector, ModelError, Region, check_image, nms, onnx_session
 
 LABELS = {"hand": HAND, "face": FACE}
 
@@ -79,9 +78,7 @@ class YoloDetector(Detector):
         self.input_name = self.session.get_inputs()[0].name
 
     def detect(self, image: np.ndarray, hints: Sequence[Detection] = (),
-               hands_known: bool = False,
-               hand_points: Optional[HandPoints] = None
-               ) -> List[Detection]:
+               hands_known: bool = False) -> List[Detection]:
         o = self.options
         image = check_image(image)
         region = Region.whole(image.shape[1], image.shape[0])
