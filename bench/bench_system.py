@@ -83,6 +83,10 @@ def main() -> int:
     parser.add_argument("--seconds", type=float, default=40.0)
     parser.add_argument("--warmup", type=float, default=8.0)
     parser.add_argument("--testdata", default=os.path.join(REPO, "..", "shared", "testdata"))
+    parser.add_argument("--recording", default="d435_pointing",
+                        choices=("d435_pointing", "d435_two_people"),
+                        help="the folder of real frames played (d435_two_people: two "
+                             "people in every frame; default: the pointing man)")
     parser.add_argument("--body", default="true", choices=("true", "false"),
                         help="the detector's body stage (default: on, as the node's default)")
     parser.add_argument("--hand-check", default="true", choices=("true", "false"),
@@ -100,7 +104,7 @@ def main() -> int:
                         help="a detector_node parameter set over config/detector.yaml's "
                              "(an A/B run; e.g. body_from_faces=false)")
     args = parser.parse_args()
-    folder = os.path.abspath(os.path.join(args.testdata, "d435_pointing"))
+    folder = os.path.abspath(os.path.join(args.testdata, args.recording))
     if not os.path.isdir(folder):
         print("no test frames at %s" % folder)
         return 1
@@ -150,10 +154,10 @@ def main() -> int:
     processing_p95 = column(det, "processing ms p95")
     processing_median = column(det, "processing ms median")
     dropped = column(det, "frames dropped per second")
-    print("whole chain on %d CPU(s): roscore, 30 Hz real frames (varied, %s), detector "
+    print("whole chain on %d CPU(s): roscore, 30 Hz real frames (%s, varied, %s), detector "
           "(body stage %s%s, palm check %s), pointing and behaviour nodes, %s; %.0f s "
           "after %.0f s warm-up\n"
-          % (os.cpu_count(), args.canvas or "as recorded",
+          % (os.cpu_count(), args.recording, args.canvas or "as recorded",
              "on" if args.body == "true" else "off",
              ", hand check (%s) and person tiles %s"
              % (args.hand_model, "on" if args.hand_check == "true" else "off"),
