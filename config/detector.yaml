@@ -7,6 +7,7 @@ max_age: 0.25                 # seconds: older images are dropped, not processed
 # mediapipe backend (models converted by `make models` into models_dir)
 models_dir: ""                # empty: <package>/.models
 face_model: face_detection_full_range_sparse   # or face_detection_short_range
+face_crop_model: ""           # the face model of the crop around a tracked face; "": face_model
 palm_model: palm_detection_full                # or palm_detection_lite (faster, fewer fists)
 face_threshold: 0.5
 palm_threshold: 0.35

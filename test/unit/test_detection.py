@@ -355,7 +355,7 @@ def test_a_tracked_face_looked_at_and_not_found_does_not_drop_a_palm_box():
     detector.frame, detector.pending_streak, detector.palm_checker = 0, 0, None
     face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
     fist_face = Detection(FACE, Box(420.0, 200.0, 30.0, 30.0), 0.6, 2)   # a fist
-    detector.face = _FixedModel([[320.0, 150.0, 40.0, 40.0]])           # the real face
+    detector.face = detector.face_crop = _FixedModel([[320.0, 150.0, 40.0, 40.0]])  # the face
     detector.palm = _FixedModel([[420.0, 200.0, 24.0, 24.0]])           # the fist
     image = np.zeros((480, 640, 3), np.uint8)
 
@@ -400,7 +400,7 @@ def test_palm_check_asks_the_hand_landmark_model_of_palm_boxes_only():
                                         palm_presence=0.5)
     detector.frame, detector.pending_streak = 0, 0
     face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
-    detector.face = _FixedModel([[320.0, 150.0, 40.0, 40.0]])
+    detector.face = detector.face_crop = _FixedModel([[320.0, 150.0, 40.0, 40.0]])
     palm = [[420.0, 200.0, 24.0, 24.0, 420.0, 210.0, 0.0, 0.0, 420.0, 190.0]]
     detector.palm = type("Palm", (), {"run": lambda self, image, region, threshold: (
         np.array(palm, float), np.full(1, 0.9))})()

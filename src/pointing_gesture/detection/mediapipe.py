@@ -92,6 +92,10 @@ def palm_crop(palm: np.ndarray) -> RotatedSquare:
 class MediapipeOptions:
     models_dir: str = ""                # .models from `make models`
     face_model: str = "face_detection_full_range_sparse"
+    # The face model for the crop around a tracked face (4 face sizes, the face a
+    # quarter of it: the short-range model's selfie scale, 1.7 against 4.3 ms a run);
+    # empty: face_model. The scans for newcomers keep face_model.
+    face_crop_model: str = ""
     palm_model: str = "palm_detection_full"  # finds more sideways fists than the lite one
     face_threshold: float = 0.5
     palm_threshold: float = 0.35
@@ -197,16 +201,20 @@ class MediapipeDetector(Detector):
         specs = {"face_detection_full_range_sparse": FACE_FULL_RANGE,
                  "face_detection_short_range": FACE_SHORT_RANGE,
                  "palm_detection_lite": PALM, "palm_detection_full": PALM}
-        models = []
+        models = {}
         for name, threads in ((options.face_model, options.face_threads),
-                              (options.palm_model, options.threads)):
+                              (options.palm_model, options.threads),
+                              (options.face_crop_model, options.face_threads)):
+            if not name or name in models:
+                continue   # no crop model of its own, or the face model again
             if name not in specs or name not in manifest:
                 raise ModelError("unknown model %r (have %s)" % (name, sorted(manifest)))
-            models.append(SsdModel(os.path.join(options.models_dir, name + ".onnx"),
-                                   specs[name], tuple(manifest[name]["input_range"]),
-                                   threads, PALM_KEYPOINTS if name == options.palm_model
-                                   else 0))
-        self.face, self.palm = models
+            models[name] = SsdModel(os.path.join(options.models_dir, name + ".onnx"),
+                                    specs[name], tuple(manifest[name]["input_range"]),
+                                    threads, PALM_KEYPOINTS if name == options.palm_model
+                                    else 0)
+        self.face, self.palm = models[options.face_model], models[options.palm_model]
+        self.face_crop = models[options.face_crop_model or options.face_model]
         self.palm_checker = (HandLandmarker(os.path.join(
             options.models_dir, options.palm_check_model + ".onnx"), options.face_threads)
             if options.palm_check else None)
@@ -314,10 +322,12 @@ class MediapipeDetector(Detector):
                                                 hands_known)
         self.frame += 1
         kept = {}
-        for label, model, threshold, regions in (
-                (FACE, self.face, o.face_threshold, face_regions),
-                (HAND, self.palm, o.palm_threshold, hand_regions)):
-            found = [model.run(image, region, threshold) for region in regions]
+        crops = [self.person_regions(f.box)[0] for f in faces]
+        for label, threshold, regions in ((FACE, o.face_threshold, face_regions),
+                                          (HAND, o.palm_threshold, hand_regions)):
+            found = [(self.palm if label == HAND else
+                      self.face_crop if region in crops else self.face
+                      ).run(image, region, threshold) for region in regions]
             if found:
                 kept[label] = nms(np.concatenate([b for b, _ in found]),
                                   np.concatenate([s for _, s in found]), o.nms_iou,
@@ -329,7 +339,7 @@ class MediapipeDetector(Detector):
         # sometimes takes a raised fist for a face for a few frames, and that track's
         # box must not then drop the fist's palm box (d435_pointing without the body
         # stage: pointing fists at 2.1 m 50 -> 93 %).
-        unseen = [f for f in faces if self.person_regions(f.box)[0] not in face_regions]
+        unseen = [f for f, crop in zip(faces, crops) if crop not in face_regions]
         face_boxes = np.concatenate([face_boxes, np.array(
             [[f.box.cx, f.box.cy, f.box.width, f.box.height] for f in unseen]).reshape(-1, 4)])
         self.image, self.palms = image, {}
