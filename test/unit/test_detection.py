@@ -376,6 +376,45 @@ def test_a_tracked_face_looked_at_and_not_found_does_not_drop_a_palm_box():
     assert hands_found() == []
 
 
+class _RegionLog(_FixedModel):
+    """A stand-in SSD model that finds nothing and keeps the regions it was run on."""
+
+    def __init__(self):
+        super().__init__([])
+        self.regions = []
+
+    def run(self, image, region, threshold):
+        self.regions.append(region)
+        return super().run(image, region, threshold)
+
+
+def test_the_crop_around_a_tracked_face_goes_to_face_crop_model_and_the_scan_to_face_model():
+    """The crop around each tracked face (4 face sizes) is looked at by the crop's
+    face model (`face_crop_model`) and the scans for newcomers by `face_model`."""
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    detector.options = MediapipeOptions(body_interleave=False)
+    detector.frame, detector.pending_streak, detector.palm_checker = 0, 0, None
+    detector.face, detector.face_crop, detector.palm = _RegionLog(), _RegionLog(), _RegionLog()
+    face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
+    image = np.zeros((480, 640, 3), np.uint8)
+    for _ in range(3):   # face_looks 2 a frame, in turn: the crop, the scan, ...
+        detector.detect(image, [face])
+    crop = detector.person_regions(face.box)[0]
+    assert detector.face_crop.regions and all(r == crop for r in detector.face_crop.regions)
+    scans = detector.scan_regions(640, 480)
+    assert detector.face.regions and all(r in scans for r in detector.face.regions)
+    assert len(detector.face.regions) + len(detector.face_crop.regions) == 6
+    assert len(detector.palm.regions) == 3
+    # Nobody tracked: the scan alone, all of it with face_model.
+    detector.face.regions, detector.face_crop.regions = [], []
+    detector.detect(image, [])
+    assert detector.face_crop.regions == [] and detector.face.regions == scans
+
+
+
 class _FixedChecker:
     """A stand-in hand landmark model: the same presence wherever it looks; counts its
     runs."""

@@ -131,3 +131,18 @@ def test_detected_boxes_give_the_labelled_gestures(detector, body):
     assert sides == 14
     assert pointing >= 13, pointing
     assert false_pointing <= 1, false_pointing
+
+
+def test_the_face_crop_model_is_loaded_once_or_on_its_own(detector):
+    """`face_crop_model` empty: the face model's session serves the crops too; the
+    short-range model: a session of its own, at its 128 px input; a name that is no
+    face model of the manifest stops the detector at start."""
+    from pointing_gesture.detection.base import ModelError
+
+    assert detector.face_crop is detector.face
+    short = MediapipeDetector(MediapipeOptions(models_dir=MODELS,
+                                               face_crop_model="face_detection_short_range"))
+    assert short.face_crop is not short.face and short.face_crop.spec.input_size == 128
+    assert short.face.spec.input_size == 192
+    with pytest.raises(ModelError, match="unknown model"):
+        MediapipeDetector(MediapipeOptions(models_dir=MODELS, face_crop_model="palm"))
