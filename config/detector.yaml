@@ -48,6 +48,7 @@ crop_merge: 0.25              # person crops nearer than this x their side: one 
 redetect_period: 1.0          # s: look for newcomers this often while tracking
 still_change: 5.0             # grey levels: nobody read and the image as still, no new search
 wrist_visibility: 0.5         # least wrist visibility that gives a hand
+interleave_wrists: 2          # visible wrists a person's body needs for body_interleave
 hand_size: 0.076              # landmark hand box side, fraction of the body crop
 hand_centre: 0.8              # its centre: this much of the way from wrist to knuckles
 hand_score: 0.6               # score of a landmark hand (and face, times its nose visibility)

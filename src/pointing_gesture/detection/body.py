@@ -62,6 +62,12 @@ class BodyOptions:
     # detector's second core. 0: search at every run.
     still_change: float = 5.0
     wrist_visibility: float = 0.5      # least visibility of a wrist that gives a hand
+    # Visible wrists a tracked person's body needs for the body stage to stand in for
+    # the palm model (`body_interleave`: the palm model every other frame): 2, both; 1,
+    # one; 0, the body read. With a wrist hidden (a seated person's, by the sofa) the
+    # palm model ran every frame, and with two people the detector's p95 sat on its
+    # target (README, "Two people in every frame").
+    interleave_wrists: int = 2
     # Hand box side as a fraction of the body crop (0.076 on the d435_pointing man:
     # the hand-drawn boxes, IQR 0.073-0.079).
     hand_size: float = 0.076
@@ -196,6 +202,8 @@ class BodyOptions:
             raise ValueError("crop_merge must be in (0, 1]")
         if not self.body_rate > 0 or not self.body_max_age > 0 or self.body_people < 1:
             raise ValueError("body_rate and body_max_age must be positive, body_people >= 1")
+        if self.interleave_wrists not in (0, 1, 2):
+            raise ValueError("interleave_wrists must be 0, 1 or 2 visible wrists")
         if self.body_people_kept < self.body_people:
             raise ValueError("body_people_kept must be at least body_people")
         if not (0.0 < self.hand_size < 1.0 and 0.0 < self.face_size < 1.0):

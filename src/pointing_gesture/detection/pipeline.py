@@ -162,13 +162,15 @@ class DetectionPipeline:
         return [h.box for h in self.hints if h.label == FACE]
 
     def wrists_seen(self, bodies: Sequence[BodyLandmarks]) -> bool:
-        """The body stage gives every tracked person's hands: some body has both wrists
-        visible, and each tracked face is that body's (its nose on the face) or lies
-        inside its crop (a second track of the same face, a fist taken for one). A
-        face outside every such body is someone the palm model must look at."""
-        visibility = self.body_options.wrist_visibility
+        """The body stage gives every tracked person's hands: some body has
+        `interleave_wrists` (2: both) wrists visible, and each tracked face is that
+        body's (its nose on the face) or lies inside its crop (a second track of the
+        same face, a fist taken for one). A face outside every such body is someone
+        the palm model must look at."""
+        visibility, need = self.body_options.wrist_visibility, self.body_options.interleave_wrists
         seen = [b for b in bodies
-                if b.visible("left_wrist", visibility) and b.visible("right_wrist", visibility)]
+                if b.visible("left_wrist", visibility) + b.visible("right_wrist", visibility)
+                >= need]
         faces = [h.box for h in self.hints if h.label == FACE and h.track_id]
         return bool(seen and faces) and all(
             any(face.contains(*b.point("nose"), scale=1.5) or on_crop(face, b.crop)
