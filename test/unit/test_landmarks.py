@@ -856,6 +856,31 @@ def test_pipeline_knows_the_hands_only_when_every_tracked_face_has_both_wrists()
     assert not pipeline.wrists_seen([seen])
 
 
+def test_interleave_wrists_sets_how_many_visible_wrists_let_the_body_stand_in():
+    """A tracked person with one wrist hidden (a seated man's, by the sofa): with
+    `interleave_wrists` 2 (both) the palm model is still needed every frame; 1 lets
+    that body stand in; 0 any body read; never a face on no body."""
+    from pointing_gesture.detection.pipeline import DetectionPipeline
+
+    pipeline = DetectionPipeline.__new__(DetectionPipeline)   # no models needed
+    face = Detection(FACE, Box(100.0, 50.0, 30.0, 30.0), 0.9, 1)
+    wrists = {"nose": (102, 52), "left_wrist": (60, 150), "right_wrist": (140, 150)}
+    one_hidden, none_visible = body_at(wrists), body_at(wrists)
+    one_hidden.visibility[LANDMARK["right_wrist"]] = 0.1
+    none_visible.visibility[LANDMARK["left_wrist"]] = 0.1
+    none_visible.visibility[LANDMARK["right_wrist"]] = 0.1
+    pipeline.hints = [face]
+    known = {}
+    for need in (2, 1, 0):
+        pipeline.body_options = BodyOptions(interleave_wrists=need)
+        known[need] = (pipeline.wrists_seen([one_hidden]), pipeline.wrists_seen([none_visible]))
+    assert known == {2: (False, False), 1: (True, False), 0: (True, True)}
+    elsewhere = body_at({**wrists, "nose": (600, 52)}, crop=RotatedSquare(600.0, 100.0, 300.0))
+    assert not pipeline.wrists_seen([elsewhere])           # the face is on no body
+    with pytest.raises(ValueError):
+        BodyOptions(interleave_wrists=3)
+
+
 THIRD_FRAME = TrackerOptions(hand_min_hits=3)   # hands born on their third frame
 
 
