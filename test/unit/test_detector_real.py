@@ -135,8 +135,8 @@ def test_detected_boxes_give_the_labelled_gestures(detector, body):
 
 def test_the_face_crop_model_is_loaded_once_or_on_its_own(detector):
     """`face_crop_model` empty: the face model's session serves the crops too; the
-    short-range model: a session of its own, at its 128 px input; a name that is no
-    face model of the manifest stops the detector at start."""
+    short-range model: a session of its own, at its 128 px input; a name that is no face
+    model of the manifest, or a palm model, stops the detector at start."""
     from pointing_gesture.detection.base import ModelError
 
     assert detector.face_crop is detector.face
@@ -146,3 +146,6 @@ def test_the_face_crop_model_is_loaded_once_or_on_its_own(detector):
     assert short.face.spec.input_size == 192
     with pytest.raises(ModelError, match="unknown model"):
         MediapipeDetector(MediapipeOptions(models_dir=MODELS, face_crop_model="palm"))
+    with pytest.raises(ModelError, match="not a face model"):
+        MediapipeDetector(MediapipeOptions(models_dir=MODELS,
+                                           face_crop_model="palm_detection_lite"))

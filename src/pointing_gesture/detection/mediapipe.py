@@ -94,7 +94,9 @@ class MediapipeOptions:
     face_model: str = "face_detection_full_range_sparse"
     # The face model for the crop around a tracked face (4 face sizes, the face a
     # quarter of it: the short-range model's selfie scale, 1.7 against 4.3 ms a run);
-    # empty: face_model. The scans for newcomers keep face_model.
+    # empty: face_model. The scans for newcomers keep face_model. The short-range one
+    # was judged and not made the default: held-out false faces over a guard's
+    # ceiling, one d435 pointing side wrong (README, "Two people in every frame").
     face_crop_model: str = ""
     palm_model: str = "palm_detection_full"  # finds more sideways fists than the lite one
     face_threshold: float = 0.5
@@ -209,6 +211,8 @@ class MediapipeDetector(Detector):
                 continue   # no crop model of its own, or the face model again
             if name not in specs or name not in manifest:
                 raise ModelError("unknown model %r (have %s)" % (name, sorted(manifest)))
+            if name != options.palm_model and specs[name] is PALM:
+                raise ModelError("%r is a palm model, not a face model" % name)
             models[name] = SsdModel(os.path.join(options.models_dir, name + ".onnx"),
                                     specs[name], tuple(manifest[name]["input_range"]),
                                     threads, PALM_KEYPOINTS if name == options.palm_model
