@@ -414,7 +414,6 @@ def test_the_crop_around_a_tracked_face_goes_to_face_crop_model_and_the_scan_to_
     assert detector.face_crop.regions == [] and detector.face.regions == scans
 
 
-
 class _FixedChecker:
     """A stand-in hand landmark model: the same presence wherever it looks; counts its
     runs."""

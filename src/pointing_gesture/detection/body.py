@@ -65,8 +65,9 @@ class BodyOptions:
     # Visible wrists a tracked person's body needs for the body stage to stand in for
     # the palm model (`body_interleave`: the palm model every other frame): 2, both; 1,
     # one; 0, the body read. With a wrist hidden (a seated person's, by the sofa) the
-    # palm model ran every frame, and with two people the detector's p95 sat on its
-    # target (README, "Two people in every frame").
+    # palm model runs every frame, and with two people the detector's p95 sits on its
+    # target; 1 was judged and not made the default: 13 held-out hands fewer of 1196
+    # against at most 12 (README, "Two people in every frame").
     interleave_wrists: int = 2
     # Hand box side as a fraction of the body crop (0.076 on the d435_pointing man:
     # the hand-drawn boxes, IQR 0.073-0.079).
