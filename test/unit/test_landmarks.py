@@ -1140,3 +1140,59 @@ def test_a_hand_born_on_its_arm_alone_ends_once_a_newer_run_has_the_arm_bent_and
     assert reported(bent, presence=0.9) == ([0, 0, 1, 1, 1, 1], 2)   # the model sees it
     assert reported(bent, recheck=False) == ([0, 0, 1, 1, 1, 1], 1)
 
+
+
+def test_new_face_search_looks_for_a_face_on_nobody_once_at_once():
+    """With `new_face_search`, a tracked face on no crop that the last person search
+    did not have starts a search at the next run, not `redetect_period` later; the
+    same face still on nobody after that search does not start another. Without it,
+    the search waits for `redetect_period`."""
+    from pointing_gesture.detection.body import BodyTracker
+
+    people = [RotatedSquare(x, 240.0, 200.0) for x in (100.0, 320.0, 540.0)]
+    faces = [Box(x, 180.0, 30.0, 30.0) for x in (100.0, 320.0, 540.0)]
+    findable = [2]     # how many of `people` the person detector finds now
+
+    class Detector:
+        runs = 0
+
+        def detect(self, image, region=None):
+            Detector.runs += 1
+            return [(0.9, None, crop) for crop in people[:findable[0]]]
+
+        def crop_of(self, crop):
+            return crop
+
+    class Landmarker:
+        def landmarks(self, image, crop):
+            ones = np.ones(33)
+            return BodyLandmarks(np.zeros((33, 2)), np.zeros(33), ones, ones, 1.0,
+                                 crop=crop)
+
+    def searches(steps, new_face_search):
+        """(searches so far, people read or standing in) after each (stamp, faces,
+        people findable) step."""
+        tracker = BodyTracker.__new__(BodyTracker)   # no models
+        tracker.options = BodyOptions(**NO_PERSON_TILES, hand_check=False, upright=False,
+                                      body_people=2, body_people_kept=3,
+                                      new_face_search=new_face_search)
+        tracker.detector, tracker.landmarker = Detector(), Landmarker()
+        tracker.hand_check = None
+        tracker.reset()
+        Detector.runs = 0
+        out = []
+        for stamp, seen, count in steps:
+            findable[0] = count
+            bodies = tracker.update(np.zeros((480, 640, 3), np.uint8), stamp, seen)
+            out.append((Detector.runs, len(bodies)))
+        return out
+
+    # The first search, before any face is tracked, finds two; the third face comes.
+    arriving = [(0.0, [], 2), (0.1, faces, 3), (0.2, faces, 3), (0.3, faces, 3)]
+    assert searches(arriving, True) == [(1, 2), (2, 2), (2, 3), (2, 3)]
+    assert searches(arriving, False) == [(1, 2), (1, 2), (1, 2), (1, 2)]
+    # A face whose person the detector does not find: one search for it, not one a run.
+    unfound = [(0.0, [], 2), (0.1, faces, 2), (0.2, faces, 2), (0.3, faces, 2)]
+    assert searches(unfound, True) == [(1, 2), (2, 2), (2, 2), (2, 2)]
+    # Each redetect_period as before.
+    assert searches([(0.0, [], 2), (1.0, faces, 3)], False) == [(1, 2), (2, 2)]

@@ -54,6 +54,11 @@ class BodyOptions:
     # of 1196 over both sets: README, "Person crops merged less").
     crop_merge: float = 0.25
     redetect_period: float = 1.0       # s: look for newcomers this often while tracking
+    # A tracked face on no person's crop that the last search did not have (someone
+    # the first search missed, or just arrived) starts a search at once, with the
+    # faces, so the squares of `person_tiles_from` too, rather than at
+    # `redetect_period`: once per such face (README, "A search for each new face").
+    new_face_search: bool = False
     # With nobody read, an image that differs from the last one searched in vain by at
     # most `still_change` grey levels in every cell of a 1/20-scale thumbnail is not
     # searched again until `redetect_period` has passed: the person detector is
@@ -250,6 +255,7 @@ class BodyTracker:
         self.crops: List[RotatedSquare] = []
         self.last_detect: Optional[float] = None
         self.searches = 0    # face searches so far: whose turn it is
+        self.searched_faces: List[Box] = []   # the faces the last person search had
         self.empty_view: Optional[np.ndarray] = None   # thumbnail of a vain search
         # Of self.crops, those of people only a face's crop has read (face_crop_checks).
         self.face_crops: List[RotatedSquare] = []
@@ -263,6 +269,7 @@ class BodyTracker:
         self.crops = []
         self.last_detect = None
         self.searches = 0
+        self.searched_faces = []
         self.empty_view = None
 
     def update(self, image: np.ndarray, stamp: float, faces: Sequence[Box] = (),
@@ -289,8 +296,10 @@ class BodyTracker:
             made = [body_crop_of(f, o) for f in faces if not any(on_crop(f, c) for c in crops)]
             face_crops += made
             crops = merge_crops(crops, made, o.crop_merge)
+        due = due or (o.new_face_search and bool(self.new_faces(faces, crops)))
         if not crops or (due and len(crops) < o.body_people_kept):
             self.last_detect = stamp
+            self.searched_faces = list(faces)
             found = self.people_in(image, faces=faces, known=crops)
             face_crops = unconfirmed(face_crops, found, o.crop_merge)
             crops = merge_crops(crops, found, o.crop_merge)
@@ -332,6 +341,13 @@ class BodyTracker:
                 if not any(on_one_another(h, box) for h in hands):
                     body.hand_presence[arm] = self.hand_check.presence(image, body, arm)
         return people + standing_in
+
+    def new_faces(self, faces: Sequence[Box], crops: Sequence[RotatedSquare]) -> List[Box]:
+        """The faces on no crop that no face of the last search lies on (widened to
+        twice its size: the same face, moved a little)."""
+        return [f for f in faces if not any(on_crop(f, c) for c in crops)
+                and not any(abs(f.cx - g.cx) <= g.width and abs(f.cy - g.cy) <= g.height
+                            for g in self.searched_faces)]
 
     def people_in(self, image: np.ndarray, region: Optional[Region] = None,
                   faces: Sequence[Box] = (), known: Sequence[RotatedSquare] = ()
