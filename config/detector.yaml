@@ -46,7 +46,7 @@ body_people: 2                # people read per run
 body_people_kept: 3           # people kept from run to run, read body_people a run in turn
 crop_merge: 0.25              # person crops nearer than this x their side: one person
 redetect_period: 1.0          # s: look for newcomers this often while tracking
-new_face_search: false        # a face on no body, new since the last search: search now
+new_face_search: true         # a face on no body, new since the last search: search now
 still_change: 5.0             # grey levels: nobody read and the image as still, no new search
 wrist_visibility: 0.5         # least wrist visibility that gives a hand
 interleave_wrists: 2          # visible wrists a person's body needs for body_interleave

@@ -58,7 +58,7 @@ class BodyOptions:
     # the first search missed, or just arrived) starts a search at once, with the
     # faces, so the squares of `person_tiles_from` too, rather than at
     # `redetect_period`: once per such face (README, "A search for each new face").
-    new_face_search: bool = False
+    new_face_search: bool = True
     # With nobody read, an image that differs from the last one searched in vain by at
     # most `still_change` grey levels in every cell of a 1/20-scale thumbnail is not
     # searched again until `redetect_period` has passed: the person detector is
