@@ -33,8 +33,9 @@ import cv2  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, LOOKS, MISSES, NEAR, PEOPLE_DISTANCES, PEOPLE_SETS, SEATED_DISTANCE,
-    SIDE_BY_SIDE, SPLITS, PeopleRecall, evaluate, evaluate_people, evaluate_side_by_side,
+    ARRIVAL_FRAMES, ARRIVAL_MARKS, ARRIVE_FRAME, CANVASES, LOOKS, MISSES, NEAR,
+    PEOPLE_DISTANCES, PEOPLE_SETS, SEATED_DISTANCE, SIDE_BY_SIDE, SPLITS, ArrivalRecall,
+    PeopleRecall, evaluate, evaluate_arrival, evaluate_people, evaluate_side_by_side,
     height_table, load_people, shrink)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
@@ -104,6 +105,10 @@ def main() -> int:
                         help="of the other people, only the table of %d photos side by "
                              "side in one image (several people at once), default stages "
                              "as photographed" % SIDE_BY_SIDE)
+    parser.add_argument("--arrival", action="store_true",
+                        help="of the other people, only the table of someone arriving: "
+                             "the middle of %d photos side by side comes in on frame %d "
+                             "(evaluation.arrival)" % (SIDE_BY_SIDE, ARRIVE_FRAME + 1))
     parser.add_argument("--body", action="append", default=[], metavar="NAME=VALUE",
                         help="a body stage option other than its default, as in "
                              "config/detector.yaml (e.g. hand_check=true)")
@@ -120,7 +125,8 @@ def main() -> int:
     if args.people_only:
         for people_set in people_sets:
             for split in splits:
-                table = side_by_side_table if args.side_by_side else people_table
+                table = (arrival_table if args.arrival else
+                         side_by_side_table if args.side_by_side else people_table)
                 table(detector, BodyTracker(body_options, args.models), people_set, split,
                       args.people_canvas, args.default_only)
         return 0
@@ -276,6 +282,52 @@ def side_by_side_table(detector, body, people_set: str, split: str,
     print("\ncounts, all cells: %s" % counts_line(total))
     print("\nwhy each hand not reported after 0.5 s was missed (evaluation.MISSES), all "
           "cells: " + ", ".join("%s %d" % (m, total.missed.get(m, 0)) for m in MISSES))
+
+
+def arrival_table(detector, body, people_set: str, split: str,
+                  canvases: Optional[Sequence[str]] = None,
+                  default_only: bool = True) -> None:
+    """Issue 9's newly arrived person: the composites of side_by_side_table, the middle
+    photo's share black until its first frame (evaluation.arrival: two frames after
+    the body stage's periodic search), then each of the newcomer's faces and hands
+    first found by ARRIVAL_MARKS frames of it; the default stages as photographed."""
+    canvases = [c for c in CANVASES if not canvases or c in canvases]
+    people = load_people(os.path.join(REPO, "test", "data", people_set), split)
+    images = len(people) // SIDE_BY_SIDE
+    if not images:
+        print("\ntest/data/%s has too few %s photos to set %d side by side"
+              % (people_set, split, SIDE_BY_SIDE))
+        return
+    print("\n%s, %s (test/data/%s: %d photos), someone arriving: %d side by side in each "
+          "of %d images, the middle one black for %d frames (1.1 s, the others read), "
+          "then there for %d; mirrored and not; default stages as photographed; hands = "
+          "every visible hand of the newcomer; found by frame N of the arrival\n"
+          % (PEOPLE_SETS[people_set], split, people_set, images * SIDE_BY_SIDE,
+             SIDE_BY_SIDE, images, ARRIVE_FRAME, ARRIVAL_FRAMES))
+    marks = " | ".join("by %d" % m for m in ARRIVAL_MARKS)
+    print("| canvas | distance | faces | %s | hands | %s |" % (marks, marks))
+    print("|---|---:|---:|%s---:|%s" % ("---:|" * len(ARRIVAL_MARKS),
+                                       "---:|" * len(ARRIVAL_MARKS)))
+
+    def print_row(canvas, distance, r):
+        share = lambda by, n: " | ".join(  # noqa: E731
+            "%.0f %%" % (100.0 * by.get(m, 0) / max(n, 1)) for m in ARRIVAL_MARKS)
+        print("| %s | %s | %d | %s | %d | %s |" % (canvas, distance, r.faces,
+                                                   share(r.faces_by, r.faces), r.hands,
+                                                   share(r.hands_by, r.hands)))
+
+    total = ArrivalRecall()
+    for canvas in canvases:
+        for distance in PEOPLE_DISTANCES:
+            r = evaluate_arrival(detector, body, people, canvas, distance)
+            total.add(r)
+            print_row(canvas, "%.1f m" % distance, r)
+    print_row("all", "", total)
+    print("\ncounts, all cells: faces %d (%s), hands %d (%s)" % (
+        total.faces, ", ".join("%d by %d" % (total.faces_by.get(m, 0), m)
+                               for m in ARRIVAL_MARKS),
+        total.hands, ", ".join("%d by %d" % (total.hands_by.get(m, 0), m)
+                               for m in ARRIVAL_MARKS)))
 
 
 def people_table(detector, body, people_set: str, split: str,

@@ -457,3 +457,79 @@ def test_the_twenty_held_out_hagrid_people():
     assert total.hands_found >= 71, total
     assert total.hands_quick >= 64, total
     assert total.false_hands <= 11, total
+
+
+def test_someone_arriving_is_the_middle_photo_black_until_their_first_frame():
+    """evaluation.arrival: the side-by-side composite with the middle photo's share
+    black for `arrive` frames, then the composite; the newcomer's boxes are that
+    share's."""
+    from pointing_gesture.detection.evaluation import arrival
+
+    tuning = load_people(PEOPLE, "tuning")
+    photos = [tuning[n] for n in sorted(tuning)[:3]]
+    frames, newcomer = arrival(photos, "640x480", 2.5, False, arrive=4, after=3)
+    image, truth = side_by_side(photos, "640x480", 2.5, False)
+    share = 640 // 3
+    assert len(frames) == 7
+    assert all(np.array_equal(f, image) for f in frames[4:])
+    for f in frames[:4]:
+        assert not f[:, share:2 * share].any()
+        assert np.array_equal(f[:, :share], image[:, :share])
+        assert np.array_equal(f[:, 2 * share:], image[:, 2 * share:])
+    for key in ("faces", "hands"):
+        assert newcomer[key] == [b for b in truth[key] if share <= b.cx < 2 * share]
+    assert newcomer["faces"]
+
+
+def test_evaluate_arrival_counts_from_the_newcomers_first_frame():
+    """A detector that sees the newcomer's face as soon as their share shows: through
+    the tracker (three hits before a track is reported) it is found on the 3rd frame
+    of the arrival, so by 6, 10, 15 and 30 frames, mirrored and not; no hand at all."""
+    from pointing_gesture.detection.evaluation import ARRIVAL_MARKS, arrival, evaluate_arrival
+
+    tuning = load_people(PEOPLE, "tuning")
+    people = {n: tuning[n] for n in sorted(tuning)[:3]}
+    shown = {}   # the composite once the newcomer is there -> the newcomer's faces
+    for mirror in (False, True):
+        frames, newcomer = arrival(list(people.values()), "640x360", 3.5, mirror)
+        shown[frames[-1].tobytes()] = newcomer
+
+    class SeesNewcomer(Detector):
+        def detect(self, image, hints=(), hands_known=False):
+            newcomer = shown.get(image.tobytes())
+            return [Detection(FACE, b) for b in newcomer["faces"]] if newcomer else []
+
+    r = evaluate_arrival(SeesNewcomer(), None, people, "640x360", 3.5, arrive=5, after=8)
+    faces = sum(len(n["faces"]) for n in shown.values())
+    assert faces >= 2 and r.faces == faces
+    assert r.hands == sum(len(n["hands"]) for n in shown.values())
+    assert r.faces_by == {m: faces for m in ARRIVAL_MARKS}
+    assert r.hands_by == {m: 0 for m in ARRIVAL_MARKS}
+    # Found on the arrival's 3rd frame: not by its 2nd.
+    short = evaluate_arrival(SeesNewcomer(), None, people, "640x360", 3.5, arrive=5, after=2)
+    assert short.faces_by == {m: 0 for m in ARRIVAL_MARKS}
+
+
+def test_the_bench_arrival_table_plays_each_cell_and_counts_by_each_mark(monkeypatch,
+                                                                          capsys):
+    import sys
+    sys.path.insert(0, os.path.join(REPO, "bench"))
+    import bench_detector
+    from pointing_gesture.detection.evaluation import ARRIVAL_MARKS, ArrivalRecall
+
+    played = []
+
+    def fake_evaluate(detector, body, people, canvas, distance):
+        played.append((canvas, distance))
+        return ArrivalRecall(faces=2, hands=4, faces_by={m: 2 for m in ARRIVAL_MARKS},
+                             hands_by={m: int(m >= 10) for m in ARRIVAL_MARKS})
+
+    monkeypatch.setattr(bench_detector, "evaluate_arrival", fake_evaluate)
+    three = {n: (None, {}) for n in ("a.jpg", "b.jpg", "c.jpg")}
+    monkeypatch.setattr(bench_detector, "load_people", lambda folder, split: three)
+    bench_detector.arrival_table(None, object(), "hagrid", "held-out", ["640x480"])
+    assert played == [("640x480", d) for d in PEOPLE_DISTANCES]
+    out = capsys.readouterr().out
+    assert "| all |  | 10 | 100 % | 100 % | 100 % | 100 % | 20 | 0 % | 25 % | 25 % | 25 % |" in out
+    assert ("counts, all cells: faces 10 (10 by 6, 10 by 10, 10 by 15, 10 by 30), hands 20 "
+            "(0 by 6, 5 by 10, 5 by 15, 5 by 30)") in out

@@ -454,6 +454,68 @@ def evaluate_side_by_side(detector: Detector, body: Optional[BodyTracker], peopl
                                    body.options if body is not None else None))
     return total
 
+# Someone arriving beside people already read (issue 9's "a newly arrived person"):
+# the side-by-side composite with its middle photo's share black until ARRIVE_FRAME,
+# two frames after the body stage's periodic search at 1 s (redetect_period), the
+# newcomer's worst moment to come, then ARRIVAL_FRAMES frames of everyone.
+ARRIVE_FRAME = 33
+ARRIVAL_FRAMES = 30
+ARRIVAL_MARKS = (6, 10, 15, 30)   # frames after the newcomer's first, counted by
+
+
+@dataclass
+class ArrivalRecall:
+    """The newcomers' faces and hands, and how many of each were first found by
+    ARRIVAL_MARKS frames of their arrival (1 = its first frame)."""
+    faces: int = 0
+    hands: int = 0
+    faces_by: Dict[int, int] = field(default_factory=dict)
+    hands_by: Dict[int, int] = field(default_factory=dict)
+
+    def add(self, other: "ArrivalRecall") -> None:
+        self.faces += other.faces
+        self.hands += other.hands
+        for mine, theirs in ((self.faces_by, other.faces_by), (self.hands_by, other.hands_by)):
+            for mark, count in theirs.items():
+                mine[mark] = mine.get(mark, 0) + count
+
+
+def arrival(photos, canvas: str, distance: float, mirror: bool,
+            arrive: int = ARRIVE_FRAME, after: int = ARRIVAL_FRAMES):
+    """The frames of someone arriving: `side_by_side` of `photos`, the middle one's
+    share black for the first `arrive` frames, then `after` frames of the composite;
+    and the newcomer's boxes (faces and hands of that share)."""
+    image, truth = side_by_side(photos, canvas, distance, mirror)
+    share = CANVASES[canvas][0] // len(photos)
+    left = (len(photos) // 2) * share
+    before = image.copy()
+    before[:, left:left + share] = 0
+    mine = {k: [b for b in truth[k] if left <= b.cx < left + share]
+            for k in ("faces", "hands")}
+    return [before] * arrive + [image] * after, mine
+
+
+def evaluate_arrival(detector: Detector, body: Optional[BodyTracker], people, canvas: str,
+                     distance: float, count: int = SIDE_BY_SIDE,
+                     arrive: int = ARRIVE_FRAME, after: int = ARRIVAL_FRAMES
+                     ) -> ArrivalRecall:
+    """`arrival` on each side-by-side composite of `people`, mirrored and not, from a
+    cold start: the newcomer's faces and hands first found by each ARRIVAL_MARKS
+    frame after their arrival."""
+    total = ArrivalRecall()
+    for photos in side_by_side_groups(people, count):
+        for mirror in (False, True):
+            frames, newcomer = arrival(photos, canvas, distance, mirror, arrive, after)
+            outputs = [out for out, _ in play_sequence(detector, frames, body)][arrive:]
+            r = ArrivalRecall(faces=len(newcomer["faces"]), hands=len(newcomer["hands"]))
+            for key, label, by in (("faces", FACE, r.faces_by), ("hands", HAND, r.hands_by)):
+                firsts = [first_found(b, outputs, label) for b in newcomer[key]]
+                for mark in ARRIVAL_MARKS:
+                    by[mark] = sum(within(f, mark) for f in firsts)
+            total.add(r)
+    return total
+
+
 # How a placed photo may look besides as photographed (issue 9's augmentations: the
 # same photos, not more people). Dim: a room with a third of the light, the camera's
 # gain raised threefold to make up for it (its read noise, 2 grey levels, and the
