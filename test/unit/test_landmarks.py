@@ -1196,3 +1196,49 @@ def test_new_face_search_looks_for_a_face_on_nobody_once_at_once():
     assert searches(unfound, True) == [(1, 2), (2, 2), (2, 2), (2, 2)]
     # Each redetect_period as before.
     assert searches([(0.0, [], 2), (1.0, faces, 3)], False) == [(1, 2), (2, 2)]
+
+
+def test_read_new_first_reads_the_person_a_search_found_in_that_run():
+    """With `read_new_first`, the first person a search finds beside two tracked ones
+    is read in that run, with the first tracked one (the other's landmarks of the run
+    before stand in); without it, the two tracked are read and the new one waits."""
+    from pointing_gesture.detection.body import BodyTracker
+
+    people = [RotatedSquare(x, 240.0, 200.0) for x in (100.0, 320.0, 540.0)]
+    faces = [Box(x, 180.0, 30.0, 30.0) for x in (100.0, 320.0, 540.0)]
+    findable = [2]
+
+    class Detector:
+        def detect(self, image, region=None):
+            return [(0.9, None, crop) for crop in people[:findable[0]]]
+
+        def crop_of(self, crop):
+            return crop
+
+    class Landmarker:
+        read = []
+
+        def landmarks(self, image, crop):
+            Landmarker.read.append(people.index(crop))
+            ones = np.ones(33)
+            return BodyLandmarks(np.zeros((33, 2)), np.zeros(33), ones, ones, 1.0,
+                                 crop=crop)
+
+    def reads(read_new_first):
+        tracker = BodyTracker.__new__(BodyTracker)   # no models
+        tracker.options = BodyOptions(**NO_PERSON_TILES, hand_check=False, upright=False,
+                                      body_people=2, body_people_kept=3,
+                                      new_face_search=True, read_new_first=read_new_first)
+        tracker.detector, tracker.landmarker = Detector(), Landmarker()
+        tracker.hand_check = None
+        tracker.reset()
+        out = []
+        for stamp, seen, count in [(0.0, [], 2), (0.1, faces, 3), (0.2, faces, 3)]:
+            findable[0] = count
+            Landmarker.read = []
+            bodies = tracker.update(np.zeros((480, 640, 3), np.uint8), stamp, seen)
+            out.append((Landmarker.read, sorted(people.index(b.crop) for b in bodies)))
+        return out
+
+    assert reads(True) == [([0, 1], [0, 1]), ([2, 0], [0, 1, 2]), ([1, 2], [0, 1, 2])]
+    assert reads(False) == [([0, 1], [0, 1]), ([0, 1], [0, 1]), ([2, 0], [0, 1, 2])]

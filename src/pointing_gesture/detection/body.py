@@ -59,6 +59,10 @@ class BodyOptions:
     # faces, so the squares of `person_tiles_from` too, rather than at
     # `redetect_period`: once per such face (README, "A search for each new face").
     new_face_search: bool = True
+    # The first person a search finds beside those tracked is read in that same run,
+    # before them (one of those tracked waits a run, its landmarks of the run before
+    # standing in), rather than in the next (README, "Someone arriving").
+    read_new_first: bool = False
     # With nobody read, an image that differs from the last one searched in vain by at
     # most `still_change` grey levels in every cell of a 1/20-scale thumbnail is not
     # searched again until `redetect_period` has passed: the person detector is
@@ -302,7 +306,11 @@ class BodyTracker:
             self.searched_faces = list(faces)
             found = self.people_in(image, faces=faces, known=crops)
             face_crops = unconfirmed(face_crops, found, o.crop_merge)
-            crops = merge_crops(crops, found, o.crop_merge)
+            merged = merge_crops(crops, found, o.crop_merge)
+            if o.read_new_first and crops:
+                fresh = merged[len(crops):]
+                merged = fresh[:1] + crops + fresh[1:]
+            crops = merged
         if o.search_regions and len(crops) < o.body_people:
             small = o.search_max_face * max(image.shape[:2])
             alone = [f for f in faces if max(f.width, f.height) < small
