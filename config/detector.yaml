@@ -47,7 +47,7 @@ body_people_kept: 3           # people kept from run to run, read body_people a 
 crop_merge: 0.25              # person crops nearer than this x their side: one person
 redetect_period: 1.0          # s: look for newcomers this often while tracking
 new_face_search: true         # a face on no body, new since the last search: search now
-read_new_first: false         # the first person a search finds beside those tracked: read at once
+read_new_first: true          # the first person a search finds beside those tracked: read at once
 still_change: 5.0             # grey levels: nobody read and the image as still, no new search
 wrist_visibility: 0.5         # least wrist visibility that gives a hand
 interleave_wrists: 2          # visible wrists a person's body needs for body_interleave

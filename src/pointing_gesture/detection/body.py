@@ -62,7 +62,7 @@ class BodyOptions:
     # The first person a search finds beside those tracked is read in that same run,
     # before them (one of those tracked waits a run, its landmarks of the run before
     # standing in), rather than in the next (README, "Someone arriving").
-    read_new_first: bool = False
+    read_new_first: bool = True
     # With nobody read, an image that differs from the last one searched in vain by at
     # most `still_change` grey levels in every cell of a 1/20-scale thumbnail is not
     # searched again until `redetect_period` has passed: the person detector is
