@@ -1175,7 +1175,8 @@ def test_new_face_search_looks_for_a_face_on_nobody_once_at_once():
         tracker = BodyTracker.__new__(BodyTracker)   # no models
         tracker.options = BodyOptions(**NO_PERSON_TILES, hand_check=False, upright=False,
                                       body_people=2, body_people_kept=3,
-                                      new_face_search=new_face_search)
+                                      new_face_search=new_face_search,
+                                      read_new_first=False)   # its own test below
         tracker.detector, tracker.landmarker = Detector(), Landmarker()
         tracker.hand_check = None
         tracker.reset()
