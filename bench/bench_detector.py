@@ -288,7 +288,7 @@ def arrival_table(detector, body, people_set: str, split: str,
                   canvases: Optional[Sequence[str]] = None,
                   default_only: bool = True) -> None:
     """Issue 9's newly arrived person: the composites of side_by_side_table, the middle
-    photo's share black until its first frame (evaluation.arrival: two frames after
+    photo's share black until its first frame (evaluation.arrival: three frames after
     the body stage's periodic search), then each of the newcomer's faces and hands
     first found by ARRIVAL_MARKS frames of it; the default stages as photographed."""
     canvases = [c for c in CANVASES if not canvases or c in canvases]

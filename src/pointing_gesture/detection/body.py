@@ -61,7 +61,8 @@ class BodyOptions:
     new_face_search: bool = True
     # The first person a search finds beside those tracked is read in that same run,
     # before them (one of those tracked waits a run, its landmarks of the run before
-    # standing in), rather than in the next (README, "Someone arriving").
+    # standing in), rather than in the next (README, "The newcomer read in the
+    # search's run").
     read_new_first: bool = True
     # With nobody read, an image that differs from the last one searched in vain by at
     # most `still_change` grey levels in every cell of a 1/20-scale thumbnail is not

@@ -454,10 +454,12 @@ def evaluate_side_by_side(detector: Detector, body: Optional[BodyTracker], peopl
                                    body.options if body is not None else None))
     return total
 
+
 # Someone arriving beside people already read (issue 9's "a newly arrived person"):
-# the side-by-side composite with its middle photo's share black until ARRIVE_FRAME,
-# two frames after the body stage's periodic search at 1 s (redetect_period), the
-# newcomer's worst moment to come, then ARRIVAL_FRAMES frames of everyone.
+# the side-by-side composite with its middle photo's share black until ARRIVE_FRAME
+# (0-based), three frames after the body stage's periodic search at 1 s
+# (redetect_period), the newcomer's worst moment to come, then ARRIVAL_FRAMES frames of
+# everyone.
 ARRIVE_FRAME = 33
 ARRIVAL_FRAMES = 30
 ARRIVAL_MARKS = (6, 10, 15, 30)   # frames after the newcomer's first, counted by
