@@ -241,6 +241,17 @@ def counts_line(r: PeopleRecall) -> str:
                 r.false_hands, r.false_faces, r.frames))
 
 
+def composite_people(people_set: str, split: str):
+    """One split of test/data/<people_set> and how many SIDE_BY_SIDE composites it
+    makes (0, said so, where too few photos)."""
+    people = load_people(os.path.join(REPO, "test", "data", people_set), split)
+    images = len(people) // SIDE_BY_SIDE
+    if not images:
+        print("\ntest/data/%s has too few %s photos to set %d side by side"
+              % (people_set, split, SIDE_BY_SIDE))
+    return people, images
+
+
 def side_by_side_table(detector, body, people_set: str, split: str,
                        canvases: Optional[Sequence[str]] = None,
                        default_only: bool = True) -> None:
@@ -249,11 +260,8 @@ def side_by_side_table(detector, body, people_set: str, split: str,
     mirrored and not, on three canvases (or `canvases`) at the face sizes of 1.5-5.5 m;
     the default stages as photographed (`default_only` is always so here)."""
     canvases = [c for c in CANVASES if not canvases or c in canvases]
-    people = load_people(os.path.join(REPO, "test", "data", people_set), split)
-    images = len(people) // SIDE_BY_SIDE
+    people, images = composite_people(people_set, split)
     if not images:
-        print("\ntest/data/%s has too few %s photos to set %d side by side"
-              % (people_set, split, SIDE_BY_SIDE))
         return
     print("\n%s, %s (test/data/%s: %d photos), %d side by side in each of %d images "
           "(a composite, each photo the middle of its own placing: augmentation, not "
@@ -292,11 +300,8 @@ def arrival_table(detector, body, people_set: str, split: str,
     the body stage's periodic search), then each of the newcomer's faces and hands
     first found by ARRIVAL_MARKS frames of it; the default stages as photographed."""
     canvases = [c for c in CANVASES if not canvases or c in canvases]
-    people = load_people(os.path.join(REPO, "test", "data", people_set), split)
-    images = len(people) // SIDE_BY_SIDE
+    people, images = composite_people(people_set, split)
     if not images:
-        print("\ntest/data/%s has too few %s photos to set %d side by side"
-              % (people_set, split, SIDE_BY_SIDE))
         return
     print("\n%s, %s (test/data/%s: %d photos), someone arriving: %d side by side in each "
           "of %d images, the middle one black for %d frames (1.1 s, the others read), "
