@@ -35,8 +35,8 @@ from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E4
 from pointing_gesture.detection.evaluation import (  # noqa: E402
     ARRIVAL_FRAMES, ARRIVAL_MARKS, ARRIVE_FRAME, CANVASES, LOOKS, MISSES, NEAR,
     PEOPLE_DISTANCES, PEOPLE_SETS, SEATED_DISTANCE, SIDE_BY_SIDE, SPLITS, ArrivalRecall,
-    PeopleRecall, evaluate, evaluate_arrival, evaluate_people, evaluate_side_by_side,
-    height_table, load_people, shrink)
+    PeopleRecall, arrival_cells, arrival_counts, evaluate, evaluate_arrival,
+    evaluate_people, evaluate_side_by_side, height_table, load_people, shrink)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
 from pointing_gesture.threads import limit_library_threads  # noqa: E402
@@ -315,11 +315,7 @@ def arrival_table(detector, body, people_set: str, split: str,
                                        "---:|" * len(ARRIVAL_MARKS)))
 
     def print_row(canvas, distance, r):
-        share = lambda by, n: " | ".join(  # noqa: E731
-            "%.0f %%" % (100.0 * by.get(m, 0) / max(n, 1)) for m in ARRIVAL_MARKS)
-        print("| %s | %s | %d | %s | %d | %s |" % (canvas, distance, r.faces,
-                                                   share(r.faces_by, r.faces), r.hands,
-                                                   share(r.hands_by, r.hands)))
+        print("| %s | %s | %s |" % (canvas, distance, arrival_cells(r)))
 
     total = ArrivalRecall()
     for canvas in canvases:
@@ -328,11 +324,7 @@ def arrival_table(detector, body, people_set: str, split: str,
             total.add(r)
             print_row(canvas, "%.1f m" % distance, r)
     print_row("all", "", total)
-    print("\ncounts, all cells: faces %d (%s), hands %d (%s)" % (
-        total.faces, ", ".join("%d by %d" % (total.faces_by.get(m, 0), m)
-                               for m in ARRIVAL_MARKS),
-        total.hands, ", ".join("%d by %d" % (total.hands_by.get(m, 0), m)
-                               for m in ARRIVAL_MARKS)))
+    print("\ncounts, all cells: " + arrival_counts(total))
 
 
 def people_table(detector, body, people_set: str, split: str,

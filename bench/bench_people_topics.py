@@ -16,8 +16,14 @@ in-process figures of the same streams beside these (unless --no-in-process), th
 share of hands first reported by each frame of a stream both ways, and the frame the
 first body stage run that read someone came of use on.
 
+With --arrival, someone arriving (evaluation.arrival): each side-by-side composite's
+middle photo black for 33 frames, then there for 30, and the newcomer's faces and
+hands first found by frame 6, 10, 15 and 30 of the arrival, as bench_detector.py
+--arrival counts them in-process.
+
 Run: make models, then bench/bench_people_topics.py [--people-set hagrid] [--split
-tuning]; ~1 s a stream (test/data/people held-out: 270 streams; hagrid: 600)."""
+tuning] [--side-by-side | --arrival]; ~1 s a stream (test/data/people held-out: 270
+streams; hagrid: 600), ~2.4 s an arrival (90 and 180)."""
 from __future__ import annotations
 
 import argparse
@@ -26,7 +32,8 @@ import os
 import sys
 import threading
 import time
-from typing import Dict, List, Tuple
+from dataclasses import dataclass
+from typing import Dict, Iterable, List, Optional, Tuple
 
 try:
     import pointing_gesture  # noqa: F401
@@ -38,9 +45,11 @@ import numpy as np  # noqa: E402
 from private_ros import (CpuMeter, LaunchFailed, host_reference_line,  # noqa: E402
                          host_reference_ms, launch_file, launched)
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, PEOPLE_DISTANCES, PEOPLE_SETS, SIDE_BY_SIDE, SPLITS, PeopleRecall,
-    acquisition_table, evaluate_people, evaluate_side_by_side, height_table, load_people,
-    place, score_stream, side_by_side, side_by_side_groups)
+    ARRIVAL_FRAMES, ARRIVAL_MARKS, ARRIVE_FRAME, CANVASES, PEOPLE_DISTANCES, PEOPLE_SETS,
+    SIDE_BY_SIDE, SPLITS, ArrivalRecall, PeopleRecall, acquisition_table, arrival_cells,
+    arrival_counts, arrival_streams, evaluate_arrival, evaluate_people,
+    evaluate_side_by_side, height_table, load_people, place, score_arrival, score_stream,
+    side_by_side, side_by_side_groups)
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 FRAMES = 15       # 0.5 s at 30 Hz, as in-process
@@ -175,19 +184,163 @@ class Camera:
         return header.stamp.to_nsec()
 
 
-def in_process(people, canvases, together: bool = False
-               ) -> Dict[Tuple[str, float], PeopleRecall]:
+@dataclass
+class Run:
+    """What came back from streaming through the nodes: each stream's frame stamps
+    (ns, in order), every /detections answer by its image's stamp, the lags (ms), the
+    body stage runs that read someone ((image stamp, arrival) ns, sorted), how many
+    frames the pointing node made gestures of, the cores the camera took and the host
+    reference before and after."""
+    stamps: List[List[int]]
+    answers: Dict[int, list]
+    detection_lag: np.ndarray
+    body_lag: np.ndarray
+    body_runs: List[Tuple[int, int]]
+    gesture_frames: int
+    cores: dict
+    host_before: float
+    host_after: float
+
+    def closing_lines(self) -> str:
+        return ("\npointing_node made gestures of %d frames (warm-up included); CPU while "
+                "streaming, %s\n%s" % (self.gesture_frames, CpuMeter.line(self.cores),
+                                       host_reference_line(self.host_before,
+                                                           self.host_after)))
+
+
+def through_nodes(detector_params: List[str], warm: Tuple[str, float, np.ndarray],
+                  played: Iterable[Tuple[str, float, List[np.ndarray]]]) -> Optional[Run]:
+    """pointing.launch with its defaults (but `detector_params`, NAME=VALUE) on a
+    private master, warmed on `warm` (canvas, distance, image) until detections come
+    and 3 s more, then each of `played` ((canvas, distance, frames)) after GAP black
+    frames, at 30 Hz; None, said why, where the launch or the detections fail."""
+    host_before = host_reference_ms(os.path.join(REPO, ".models"))
+    launch_path = launch_file("$(find pointing_gesture)/launch/pointing.launch",
+                              detector_params, prefix="bench_people_topics_")
+    stamps: List[List[int]] = []
+    try:
+        with launched([launch_path], "pointing_gesture_bench_people_topics.log") as log_path:
+            import rospy
+
+            rospy.init_node("bench_people_topics", disable_signals=True)
+            collector = Collector()
+            camera = Camera()
+            # Models loading: the first photo until detections come back, then 3 s more.
+            warm_canvas, warm_distance, warm_image = warm
+            deadline = time.monotonic() + 90
+            while not collector.by_stamp:
+                if time.monotonic() > deadline:
+                    print("no detections arrived: see %s" % log_path)
+                    return None
+                camera.publish(warm_image, warm_canvas, warm_distance)
+            for _ in range(90):
+                camera.publish(warm_image, warm_canvas, warm_distance)
+            cpu = CpuMeter("this bench (the camera)")
+            for canvas, distance, frames in played:
+                black = np.zeros_like(frames[0])
+                for _ in range(GAP):
+                    camera.publish(black, canvas, distance)
+                stamps.append([camera.publish(image, canvas, distance) for image in frames])
+            cores = cpu.cores()
+            time.sleep(1.0)
+            with collector.lock:
+                answers = dict(collector.by_stamp)
+                detection_lag = np.array(collector.detection_lag) * 1000.0
+                body_lag = np.array(collector.body_lag) * 1000.0
+                body_runs = sorted(collector.body_runs)
+                gesture_frames = len(collector.gesture_stamps)
+    except LaunchFailed as why:
+        print(why)
+        return None
+    finally:
+        os.remove(launch_path)
+    return Run(stamps, answers, detection_lag, body_lag, body_runs, gesture_frames, cores,
+               host_before, host_reference_ms(os.path.join(REPO, ".models")))
+
+
+def in_process_stages():
+    """The detector and body stage with their defaults, as bench_detector.py plays
+    them in-process."""
     from pointing_gesture.detection.body import BodyOptions, BodyTracker
     from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
     from pointing_gesture.threads import limit_library_threads
 
     limit_library_threads()
     models = os.path.join(REPO, ".models")
-    detector = MediapipeDetector(MediapipeOptions(models_dir=models))
-    body = BodyTracker(BodyOptions(), models)
+    return (MediapipeDetector(MediapipeOptions(models_dir=models)),
+            BodyTracker(BodyOptions(), models))
+
+
+def in_process(people, canvases, together: bool = False
+               ) -> Dict[Tuple[str, float], PeopleRecall]:
+    detector, body = in_process_stages()
     evaluate = evaluate_side_by_side if together else evaluate_people
     return {(c, d): evaluate(detector, body, people, c, d)
             for c in canvases for d in PEOPLE_DISTANCES}
+
+
+def arrival_through_nodes(args, people, canvases: List[str]) -> int:
+    """--arrival: each newcomer's faces and hands first found by each ARRIVAL_MARKS
+    frame of their arrival, through the nodes (a dropped frame: not found on it), and
+    in-process beside them (evaluation.evaluate_arrival, the same streams)."""
+    if not side_by_side_groups(people):
+        print("test/data/%s has too few %s photos to set %d side by side"
+              % (args.people_set, args.split, SIDE_BY_SIDE))
+        return 1
+    cells = [(c, d) for c in canvases for d in PEOPLE_DISTANCES]
+    newcomers: List[Tuple[str, float, dict]] = []
+
+    def played():
+        for canvas, distance in cells:
+            for frames, newcomer in arrival_streams(people, canvas, distance):
+                newcomers.append((canvas, distance, newcomer))
+                yield canvas, distance, frames
+
+    first_frames, _ = next(arrival_streams(people, *cells[0]))
+    run = through_nodes(args.detector, (cells[0][0], cells[0][1], first_frames[-1]),
+                        played())
+    if run is None:
+        return 1
+    topics: Dict[Tuple[str, float], ArrivalRecall] = {}
+    dropped = 0
+    for (canvas, distance, newcomer), frame_stamps in zip(newcomers, run.stamps):
+        outputs = [run.answers.get(s) for s in frame_stamps[ARRIVE_FRAME:]]
+        dropped += sum(o is None for o in outputs)
+        topics.setdefault((canvas, distance), ArrivalRecall()).add(
+            score_arrival(newcomer, [o if o is not None else [] for o in outputs]))
+    reference: Dict[Tuple[str, float], ArrivalRecall] = {}
+    if not args.no_in_process:
+        detector, body = in_process_stages()
+        reference = {(c, d): evaluate_arrival(detector, body, people, c, d)
+                     for c, d in cells}
+
+    print("\n%s, %s (test/data/%s: %d photos), someone arriving through the nodes' topics "
+          "(pointing.launch, %s) on %d CPU(s): %d side by side, the middle one black for %d "
+          "frames (the others read), then there for %d; %d streams, %d of the arrivals' "
+          "frames not answered (dropped)%s; found by frame N of the arrival\n"
+          % (args.people_set, args.split, args.people_set, len(people), "defaults"
+             if not args.detector else "defaults but " + ", ".join(args.detector),
+             os.cpu_count(), SIDE_BY_SIDE, ARRIVE_FRAME, ARRIVAL_FRAMES, len(newcomers),
+             dropped, "" if not reference else "; in brackets: in-process, the same streams"))
+    marks = " | ".join("by %d" % m for m in ARRIVAL_MARKS)
+    print("| canvas | distance | faces | %s | hands | %s |" % (marks, marks))
+    print("|---|---:|---:|%s---:|%s" % ("---:|" * len(ARRIVAL_MARKS),
+                                       "---:|" * len(ARRIVAL_MARKS)))
+    total, ref_total = ArrivalRecall(), ArrivalRecall()
+    for canvas, distance in cells:
+        total.add(topics[(canvas, distance)])
+        if reference:
+            ref_total.add(reference[(canvas, distance)])
+        print("| %s | %.1f m | %s |" % (canvas, distance, arrival_cells(
+            topics[(canvas, distance)], reference.get((canvas, distance)))))
+    print("| all | | %s |" % arrival_cells(total, ref_total if reference else None))
+    print("\ncounts, all cells, through the nodes: " + arrival_counts(total))
+    if reference:
+        print("counts, all cells, in-process: " + arrival_counts(ref_total))
+    print("\nimage to /detections %.0f / %.0f ms median / p95 (warm-up included)"
+          % (np.median(run.detection_lag), np.percentile(run.detection_lag, 95)))
+    print(run.closing_lines())
+    return 0
 
 
 def main() -> int:
@@ -204,6 +357,11 @@ def main() -> int:
     parser.add_argument("--side-by-side", action="store_true",
                         help="stream the photos %d side by side in one image (several "
                              "people at once; evaluation.side_by_side)" % SIDE_BY_SIDE)
+    parser.add_argument("--arrival", action="store_true",
+                        help="someone arriving: the side-by-side composites with the "
+                             "middle photo black until frame %d, then there for %d "
+                             "(evaluation.arrival, as bench_detector.py --arrival)"
+                             % (ARRIVE_FRAME + 1, ARRIVAL_FRAMES))
     parser.add_argument("--no-in-process", action="store_true",
                         help="skip the in-process figures of the same streams")
     args = parser.parse_args()
@@ -212,53 +370,21 @@ def main() -> int:
     if not people:
         print("test/data/%s has no %s photos" % (args.people_set, args.split))
         return 1
+    if args.arrival:
+        return arrival_through_nodes(args, people, canvases)
     played = streams(people, canvases, args.side_by_side)
     if not played:
         print("test/data/%s has too few %s photos to set %d side by side"
               % (args.people_set, args.split, SIDE_BY_SIDE))
         return 1
 
-    host_before = host_reference_ms(os.path.join(REPO, ".models"))
-    launch_path = launch_file("$(find pointing_gesture)/launch/pointing.launch",
-                              args.detector, prefix="bench_people_topics_")
-    stamps: List[List[int]] = []
-    try:
-        with launched([launch_path], "pointing_gesture_bench_people_topics.log") as log_path:
-            import rospy
-
-            rospy.init_node("bench_people_topics", disable_signals=True)
-            collector = Collector()
-            camera = Camera()
-            # Models loading: the first photo until detections come back, then 3 s more.
-            warm_canvas, warm_distance, warm, _ = played[0]
-            deadline = time.monotonic() + 90
-            while not collector.by_stamp:
-                if time.monotonic() > deadline:
-                    print("no detections arrived: see %s" % log_path)
-                    return 1
-                camera.publish(warm, warm_canvas, warm_distance)
-            for _ in range(90):
-                camera.publish(warm, warm_canvas, warm_distance)
-            cpu = CpuMeter("this bench (the camera)")
-            for canvas, distance, image, _ in played:
-                black = np.zeros_like(image)
-                for _ in range(GAP):
-                    camera.publish(black, canvas, distance)
-                stamps.append([camera.publish(image, canvas, distance) for _ in range(FRAMES)])
-            cores = cpu.cores()
-            time.sleep(1.0)
-            with collector.lock:
-                answers = dict(collector.by_stamp)
-                detection_lag = np.array(collector.detection_lag) * 1000.0
-                body_lag = np.array(collector.body_lag) * 1000.0
-                body_runs = sorted(collector.body_runs)
-                gesture_frames = len(collector.gesture_stamps)
-    except LaunchFailed as why:
-        print(why)
+    played_frames = ((canvas, distance, [image] * FRAMES)
+                     for canvas, distance, image, _ in played)
+    run = through_nodes(args.detector, played[0][:3], played_frames)
+    if run is None:
         return 1
-    finally:
-        os.remove(launch_path)
-    host_after = host_reference_ms(os.path.join(REPO, ".models"))
+    stamps, answers = run.stamps, run.answers
+    detection_lag, body_lag, body_runs = run.detection_lag, run.body_lag, run.body_runs
 
     topics: Dict[Tuple[str, float], PeopleRecall] = {}
     answered = dropped = 0
@@ -337,9 +463,7 @@ def main() -> int:
     for (canvas, _), r in topics.items():
         by_canvas.setdefault(canvas, PeopleRecall()).add(r)
     print("\n".join(height_table([(c, by_canvas[c]) for c in canvases] + [("all", totals)])))
-    print("\npointing_node made gestures of %d frames (warm-up included); CPU while "
-          "streaming, %s" % (gesture_frames, CpuMeter.line(cores)))
-    print(host_reference_line(host_before, host_after))
+    print(run.closing_lines())
     return 0
 
 

@@ -533,3 +533,78 @@ def test_the_bench_arrival_table_plays_each_cell_and_counts_by_each_mark(monkeyp
     assert "| all |  | 10 | 100 % | 100 % | 100 % | 100 % | 20 | 0 % | 25 % | 25 % | 25 % |" in out
     assert ("counts, all cells: faces 10 (10 by 6, 10 by 10, 10 by 15, 10 by 30), hands 20 "
             "(0 by 6, 5 by 10, 5 by 15, 5 by 30)") in out
+
+
+def test_score_arrival_counts_each_box_by_the_first_frame_that_finds_it():
+    from pointing_gesture.detection.evaluation import (ARRIVAL_MARKS, ArrivalRecall,
+                                                       arrival_cells, score_arrival)
+
+    face, hand = Box(50, 50, 20, 20), Box(100, 100, 10, 10)
+    newcomer = {"faces": [face], "hands": [hand, Box(300, 300, 10, 10)]}
+    outputs = [[] for _ in range(30)]
+    outputs[6] = [Detection(FACE, face)]                 # the 7th frame: after 6
+    for out in outputs[11:]:
+        out.append(Detection(HAND, hand))                # from the 12th: by 15
+    r = score_arrival(newcomer, outputs)
+    assert (r.faces, r.hands) == (1, 2)
+    assert r.faces_by == {6: 0, 10: 1, 15: 1, 30: 1}
+    assert r.hands_by == {6: 0, 10: 0, 15: 1, 30: 1}
+    assert set(r.faces_by) == set(ARRIVAL_MARKS)
+    half = ArrivalRecall(faces=2, hands=2, faces_by={m: 1 for m in ARRIVAL_MARKS},
+                         hands_by={m: 2 for m in ARRIVAL_MARKS})
+    assert arrival_cells(r) == "1 | 0 % | 100 % | 100 % | 100 % | 2 | 0 % | 0 % | 50 % | 50 %"
+    assert arrival_cells(r, half) == ("1 | 0 % (50 %) | 100 % (50 %) | 100 % (50 %) | "
+                                      "100 % (50 %) | 2 | 0 % (100 %) | 0 % (100 %) | "
+                                      "50 % (100 %) | 50 % (100 %)")
+
+
+def test_the_topics_bench_arrival_scores_the_answers_from_the_newcomers_first_frame(
+        monkeypatch, capsys):
+    """bench_people_topics.py --arrival: each stream's answers scored from frame
+    ARRIVE_FRAME + 1, a frame not answered counting as not found; the streams played
+    in evaluation.arrival_streams' order, cell by cell."""
+    import argparse
+    import sys
+    sys.path.insert(0, os.path.join(REPO, "bench"))
+    import bench_people_topics
+    from pointing_gesture.detection.evaluation import ARRIVAL_FRAMES, ARRIVE_FRAME
+
+    face, hand = Box(50, 50, 20, 20), Box(100, 100, 10, 10)
+    streamed = []
+
+    def fake_streams(people, canvas, distance):
+        for _mirror in (False, True):
+            before, after = np.zeros((4, 4, 3), np.uint8), np.ones((4, 4, 3), np.uint8)
+            yield ([before] * ARRIVE_FRAME + [after] * ARRIVAL_FRAMES,
+                   {"faces": [face], "hands": [hand]})
+
+    def fake_through_nodes(detector_params, warm, played):
+        assert detector_params == [] and warm[:2] == ("640x360", PEOPLE_DISTANCES[0])
+        stamps, answers = [], {}
+        for canvas, distance, frames in played:
+            streamed.append((canvas, distance))
+            first = len(stamps) * 1000
+            stamps.append([first + i for i in range(len(frames))])
+            for i in range(len(frames)):
+                k = i - ARRIVE_FRAME + 1          # frame of the arrival, 1 = its first
+                if k == 2:
+                    continue                      # dropped: the face is found on 3
+                answers[first + i] = ([Detection(FACE, face)] if k >= 2 else []) + (
+                    [Detection(HAND, hand)] if k >= 12 else [])
+        return bench_people_topics.Run(stamps, answers, np.array([20.0]), np.array([]), [],
+                                       0, {}, 10.0, 10.0)
+
+    monkeypatch.setattr(bench_people_topics, "arrival_streams", fake_streams)
+    monkeypatch.setattr(bench_people_topics, "through_nodes", fake_through_nodes)
+    args = argparse.Namespace(people_set="people", split="held-out", detector=[],
+                              no_in_process=True)
+    three = {n: (None, {}) for n in ("a.jpg", "b.jpg", "c.jpg")}
+    assert bench_people_topics.arrival_through_nodes(args, three, ["640x360"]) == 0
+    assert streamed == [("640x360", d) for d in PEOPLE_DISTANCES for _ in range(2)]
+    out = capsys.readouterr().out
+    assert "10 streams, 10 of the arrivals' frames not answered (dropped)" in out
+    assert "| all | | 10 | 100 % | 100 % | 100 % | 100 % | 10 | 0 % | 0 % | 100 % | 100 % |" in out
+    assert ("counts, all cells, through the nodes: faces 10 (10 by 6, 10 by 10, 10 by 15, "
+            "10 by 30), hands 10 (0 by 6, 0 by 10, 10 by 15, 10 by 30)") in out
+    assert bench_people_topics.arrival_through_nodes(args, dict(list(three.items())[:2]),
+                                                     ["640x360"]) == 1

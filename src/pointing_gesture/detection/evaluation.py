@@ -497,6 +497,56 @@ def arrival(photos, canvas: str, distance: float, mirror: bool,
     return [before] * arrive + [image] * after, mine
 
 
+def arrival_streams(people, canvas: str, distance: float, count: int = SIDE_BY_SIDE,
+                    arrive: int = ARRIVE_FRAME, after: int = ARRIVAL_FRAMES
+                    ) -> Iterator[Tuple[List[np.ndarray], Dict[str, List[Box]]]]:
+    """`arrival`'s (frames, newcomer's boxes) of each side-by-side composite of
+    `people` (side_by_side_groups), mirrored and not, in that order."""
+    for photos in side_by_side_groups(people, count):
+        for mirror in (False, True):
+            yield arrival(photos, canvas, distance, mirror, arrive, after)
+
+
+def score_arrival(newcomer: Dict[str, List[Box]], outputs: Sequence[List[Detection]]
+                  ) -> ArrivalRecall:
+    """The newcomer's faces and hands first found by each ARRIVAL_MARKS frame of
+    `outputs` (the detections of the arrival's frames, from its first)."""
+    r = ArrivalRecall(faces=len(newcomer["faces"]), hands=len(newcomer["hands"]))
+    for key, label, by in (("faces", FACE, r.faces_by), ("hands", HAND, r.hands_by)):
+        firsts = [first_found(b, outputs, label) for b in newcomer[key]]
+        for mark in ARRIVAL_MARKS:
+            by[mark] = sum(within(f, mark) for f in firsts)
+    return r
+
+
+def arrival_cells(r: ArrivalRecall, reference: Optional[ArrivalRecall] = None) -> str:
+    """Markdown cells of `r`: faces, the share found by each ARRIVAL_MARKS frame, hands,
+    the same; with `reference`'s shares in brackets after each."""
+    def shares(count: int, by: Dict[int, int], ref_by: Optional[Dict[int, int]],
+               ref_count: int) -> List[str]:
+        cells = []
+        for mark in ARRIVAL_MARKS:
+            cell = "%.0f %%" % (100.0 * by.get(mark, 0) / max(count, 1))
+            if ref_by is not None:
+                cell += " (%.0f %%)" % (100.0 * ref_by.get(mark, 0) / max(ref_count, 1))
+            cells.append(cell)
+        return cells
+
+    ref = reference
+    return " | ".join(
+        ["%d" % r.faces] + shares(r.faces, r.faces_by, ref and ref.faces_by,
+                                  ref.faces if ref else 0)
+        + ["%d" % r.hands] + shares(r.hands, r.hands_by, ref and ref.hands_by,
+                                    ref.hands if ref else 0))
+
+
+def arrival_counts(r: ArrivalRecall) -> str:
+    """`r`'s counts in words: faces and hands, and how many were found by each mark."""
+    return "faces %d (%s), hands %d (%s)" % (
+        r.faces, ", ".join("%d by %d" % (r.faces_by.get(m, 0), m) for m in ARRIVAL_MARKS),
+        r.hands, ", ".join("%d by %d" % (r.hands_by.get(m, 0), m) for m in ARRIVAL_MARKS))
+
+
 def evaluate_arrival(detector: Detector, body: Optional[BodyTracker], people, canvas: str,
                      distance: float, count: int = SIDE_BY_SIDE,
                      arrive: int = ARRIVE_FRAME, after: int = ARRIVAL_FRAMES
@@ -505,16 +555,9 @@ def evaluate_arrival(detector: Detector, body: Optional[BodyTracker], people, ca
     cold start: the newcomer's faces and hands first found by each ARRIVAL_MARKS
     frame after their arrival."""
     total = ArrivalRecall()
-    for photos in side_by_side_groups(people, count):
-        for mirror in (False, True):
-            frames, newcomer = arrival(photos, canvas, distance, mirror, arrive, after)
-            outputs = [out for out, _ in play_sequence(detector, frames, body)][arrive:]
-            r = ArrivalRecall(faces=len(newcomer["faces"]), hands=len(newcomer["hands"]))
-            for key, label, by in (("faces", FACE, r.faces_by), ("hands", HAND, r.hands_by)):
-                firsts = [first_found(b, outputs, label) for b in newcomer[key]]
-                for mark in ARRIVAL_MARKS:
-                    by[mark] = sum(within(f, mark) for f in firsts)
-            total.add(r)
+    for frames, newcomer in arrival_streams(people, canvas, distance, count, arrive, after):
+        outputs = [out for out, _ in play_sequence(detector, frames, body)][arrive:]
+        total.add(score_arrival(newcomer, outputs))
     return total
 
 
