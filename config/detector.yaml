@@ -25,8 +25,10 @@ drop: 1.8                     # and below it, in face sizes
 max_people: 4                 # tracked faces that get crops, biggest first
 face_looks: 2                 # face-model runs per frame while someone is tracked
 hand_looks: 1                 # palm-model runs per frame (each costs ~3 face runs)
+newcomer_face_look: false     # a face not yet confirmed beside a tracked one: a look every frame
 interleave: false             # true: face looks and hand look on alternate frames (faster, finds less)
 body_interleave: true         # the same while the body stage sees every tracked person's wrists
+body_face_looks: false        # one face look beside each palm look while body faces stand in
 palm_check: true              # before a hand track is born on a palm box, the hand landmark
 palm_check_model: hand_landmark_lite   # model looks at it: no hand seen (presence under
 palm_presence: 0.25           # palm_presence), no birth yet (knees, pouches, poles)

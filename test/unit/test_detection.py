@@ -269,6 +269,87 @@ def test_body_interleave_halves_hand_looks_only_while_the_body_stage_has_the_han
     assert counts(True) == [(2, 1)] * 4
 
 
+def test_body_face_looks_take_one_face_look_beside_each_palm_look():
+    """With `body_face_looks` and the body stage's faces on every tracked face, a
+    frame the palm model runs on takes one face look: the scan on even frames, the
+    tracked faces' crops in turn on odd ones; without either, `face_looks`."""
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    detector.options = MediapipeOptions()
+    faces = [Detection(FACE, Box(200.0, 200.0, 40.0, 40.0), 0.9, 1),
+             Detection(FACE, Box(450.0, 200.0, 40.0, 40.0), 0.9, 2)]
+    crops = [detector.person_regions(f.box)[0] for f in faces]
+
+    def played(hands_known, faces_known, **options):
+        detector.options = MediapipeOptions(**options)
+        detector.frame, detector.pending_streak = 0, 0
+        scans = detector.scan_regions(640, 480)
+        out = []
+        for _ in range(6):
+            face_regions, hands = detector.looks(640, 480, faces, hands_known=hands_known,
+                                                 faces_known=faces_known)
+            detector.frame += 1
+            out.append((["crop %d" % crops.index(r) if r in crops else "scan"
+                         for r in face_regions if r in crops or r in scans], len(hands)))
+        return out
+
+    # A wrist hidden (hands not known), the faces given: one face look a frame.
+    assert played(False, True, body_face_looks=True) == [
+        (["scan"], 1), (["crop 0"], 1), (["scan"], 1), (["crop 1"], 1), (["scan"], 1),
+        (["crop 0"], 1)]
+    assert all(len(f) == 2 and h == 1 for f, h in played(False, False, body_face_looks=True))
+    assert all(len(f) == 2 and h == 1 for f, h in played(False, True, body_face_looks=False))
+    # Hands known: body_interleave's frames, as without the option.
+    assert ([(len(f), h) for f, h in played(True, True, body_face_looks=True)]
+            == [(len(f), h) for f, h in played(True, True, body_face_looks=False)]
+            == [(2, 0), (1, 1)] * 3)
+
+
+def test_a_newcomers_face_beside_a_tracked_one_is_looked_at_every_frame():
+    """`newcomer_face_look`: a face not yet confirmed beside tracked ones has one of
+    the frame's two face looks every frame, the other going round the rest; without
+    it, or with nobody tracked yet, the looks go round all in turn."""
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    detector.options = MediapipeOptions()
+    tracked = [Detection(FACE, Box(150.0, 200.0, 40.0, 40.0), 0.9, 1),
+               Detection(FACE, Box(450.0, 200.0, 40.0, 40.0), 0.9, 2)]
+    newcomer = Detection(FACE, Box(300.0, 200.0, 40.0, 40.0), 0.8, 0)
+
+    def newcomer_looked(faces, **options):
+        detector.options = MediapipeOptions(**options)
+        detector.frame, detector.pending_streak = 0, 0
+        crop = detector.person_regions(newcomer.box)[0]
+        looked = []
+        for _ in range(6):
+            face_regions, _ = detector.looks(640, 480, faces)
+            detector.frame += 1
+            looked.append((crop in face_regions, len(face_regions)))
+        return looked
+
+    assert newcomer_looked(tracked + [newcomer], newcomer_face_look=True) == [(True, 2)] * 6
+    assert [seen for seen, _ in newcomer_looked(tracked + [newcomer])] == [
+        False, True, False, True, False, True]      # in turn: every other frame
+    # The other look still goes round the tracked faces and the scan.
+    detector.options = MediapipeOptions(newcomer_face_look=True)
+    detector.frame = 0
+    tracked_crops = [detector.person_regions(f.box)[0] for f in tracked]
+    others = set()
+    for _ in range(3):
+        face_regions, _ = detector.looks(640, 480, tracked + [newcomer])
+        detector.frame += 1
+        others |= {i for i, c in enumerate(tracked_crops) if c in face_regions}
+    assert others == {0, 1}
+    # Nobody confirmed yet: as before, in turn.
+    unconfirmed = [Detection(FACE, f.box, 0.8, 0) for f in tracked] + [newcomer]
+    assert (newcomer_looked(unconfirmed, newcomer_face_look=True)
+            == newcomer_looked(unconfirmed))
+
+
 def test_scan_tiles_follow_the_image_size():
     from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
 

@@ -182,7 +182,7 @@ class Seen(Detector):
     def __init__(self):
         self.images = []
 
-    def detect(self, image, hints=(), hands_known=False):
+    def detect(self, image, hints=(), hands_known=False, faces_known=False):
         self.images.append(image)
         return []
 
@@ -495,7 +495,7 @@ def test_evaluate_arrival_counts_from_the_newcomers_first_frame():
         shown[frames[-1].tobytes()] = newcomer
 
     class SeesNewcomer(Detector):
-        def detect(self, image, hints=(), hands_known=False):
+        def detect(self, image, hints=(), hands_known=False, faces_known=False):
             newcomer = shown.get(image.tobytes())
             return [Detection(FACE, b) for b in newcomer["faces"]] if newcomer else []
 

@@ -856,6 +856,34 @@ def test_pipeline_knows_the_hands_only_when_every_tracked_face_has_both_wrists()
     assert not pipeline.wrists_seen([seen])
 
 
+def test_pipeline_is_given_the_faces_only_when_a_body_face_lies_on_every_tracked_face():
+    """faces_given (MediapipeOptions.body_face_looks): every tracked face, born or
+    not, has a body's face box (nose and eyes visible) on it, and body_faces is on."""
+    from pointing_gesture.detection.body import FACE_POINTS
+    from pointing_gesture.detection.pipeline import DetectionPipeline
+
+    pipeline = DetectionPipeline.__new__(DetectionPipeline)   # no models needed
+    pipeline.body_options = BodyOptions()
+    face = Detection(FACE, Box(100.0, 50.0, 30.0, 30.0), 0.9, 1)
+    points = {name: (100.0 + 4 * i, 50.0) for i, name in enumerate(FACE_POINTS)}
+    given = body_at(points)
+    pipeline.hints = [face]
+    assert pipeline.faces_given([given])
+    assert not pipeline.faces_given([])
+    eye_hidden = body_at(points)
+    eye_hidden.visibility[LANDMARK["left_eye"]] = 0.1
+    assert not pipeline.faces_given([eye_hidden])
+    # A face not yet confirmed that no body is on: the detector must look at it.
+    pipeline.hints = [face, Detection(FACE, Box(400.0, 50.0, 30.0, 30.0), 0.8, 0)]
+    assert not pipeline.faces_given([given])
+    assert pipeline.faces_given([given, body_at({n: (400.0, 50.0) for n in FACE_POINTS})])
+    pipeline.hints = []
+    assert not pipeline.faces_given([given])
+    pipeline.hints = [face]
+    pipeline.body_options = BodyOptions(body_faces=False)
+    assert not pipeline.faces_given([given])
+
+
 def test_interleave_wrists_sets_how_many_visible_wrists_let_the_body_stand_in():
     """A tracked person with one wrist hidden (a seated man's, by the sofa): with
     `interleave_wrists` 2 (both) the palm model is still needed every frame; 1 lets
@@ -896,7 +924,7 @@ def test_pipeline_asks_the_palm_check_only_with_the_body_stage_and_off_the_wrist
         def __init__(self, boxes):
             self.boxes, self.asked = boxes, 0
 
-        def detect(self, image, hints=(), hands_known=False):
+        def detect(self, image, hints=(), hands_known=False, faces_known=False):
             return [Detection(HAND, b, 0.9) for b in self.boxes]
 
         def is_hand(self, detection):
@@ -944,7 +972,7 @@ def test_pipeline_asks_the_hand_check_of_landmark_hands_at_birth_only():
         def __init__(self, boxes):
             self.boxes = boxes
 
-        def detect(self, image, hints=(), hands_known=False):
+        def detect(self, image, hints=(), hands_known=False, faces_known=False):
             return [Detection(HAND, b, 0.9) for b in self.boxes]
 
     image = np.zeros((480, 640, 3), np.uint8)
@@ -981,7 +1009,7 @@ def test_with_quick_birth_a_landmark_hand_the_hand_check_saw_is_born_at_once():
         def __init__(self, boxes):
             self.boxes = boxes
 
-        def detect(self, image, hints=(), hands_known=False):
+        def detect(self, image, hints=(), hands_known=False, faces_known=False):
             return [Detection(HAND, b, 0.9) for b in self.boxes]
 
         def is_hand(self, detection):
@@ -1022,7 +1050,7 @@ def test_the_body_stage_is_given_each_face_from_its_first_frame():
         def __init__(self, found):
             self.found = found
 
-        def detect(self, image, hints=(), hands_known=False):
+        def detect(self, image, hints=(), hands_known=False, faces_known=False):
             return list(self.found)
 
     image = np.zeros((480, 640, 3), np.uint8)
@@ -1104,7 +1132,7 @@ def test_a_hand_born_on_its_arm_alone_ends_once_a_newer_run_has_the_arm_bent_and
     from pointing_gesture.tracking import TrackerBank
 
     class Nothing(Detector):
-        def detect(self, image, hints=(), hands_known=False):
+        def detect(self, image, hints=(), hands_known=False, faces_known=False):
             return []
 
     image = np.zeros((480, 640, 3), np.uint8)

@@ -21,10 +21,12 @@ class Detector:
     """Finds hands and faces in one BGR image. `hints` are the tracker's predicted
     boxes for this frame, which a backend may use to look closer (crops);
     `hands_known`: every tracked person's hands come from elsewhere this frame (the
-    body stage), so a backend may look for hands less often."""
+    body stage), so a backend may look for hands less often; `faces_known`: every
+    tracked face too (the body stage's face landmarks), so it may look at them less
+    often."""
 
     def detect(self, image: np.ndarray, hints: Sequence[Detection] = (),
-               hands_known: bool = False) -> List[Detection]:
+               hands_known: bool = False, faces_known: bool = False) -> List[Detection]:
         raise NotImplementedError
 
     def reset(self) -> None:

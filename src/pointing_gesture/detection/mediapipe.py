@@ -138,6 +138,13 @@ class MediapipeOptions:
     # Model runs per frame while someone is tracked (see MediapipeDetector.looks).
     face_looks: int = 2
     hand_looks: int = 1
+    # Beside someone tracked, a face not yet confirmed (a newcomer the scan found, a
+    # track before its `min_hits`th match) gets one of the frame's `face_looks` looks
+    # every frame (several in turn), the others going round as before: in turn with
+    # two tracked faces and the scan its crop was looked at every other frame, so it
+    # was confirmed about twice as late as it was found (README, "The newcomer's face
+    # looked at every frame").
+    newcomer_face_look: bool = False
     # While someone is tracked, give the hand look only every other frame, and those
     # frames one face look (a face not yet confirmed, else the scan): the frame's time
     # is then about the larger of the two. Off by default: on d435_pointing's varied
@@ -149,6 +156,15 @@ class MediapipeOptions:
     # person (its hands stand in for the palm model's on the frames between), so
     # the palm model still runs every frame for anyone the body stage does not see.
     body_interleave: bool = True
+    # While the body stage gives a face box for every tracked face (`faces_known`:
+    # body_faces, each face on a body's nose and eyes, which stand in between looks), a
+    # frame the palm model runs on that body_interleave leaves to face looks takes one
+    # face look, not `face_looks`: every other frame the scan (or a face not yet
+    # confirmed), on the others the tracked faces' crops in turn, as
+    # body_interleave's palm frames do. With a wrist hidden (the palm model every
+    # frame) two face looks and a palm look were the frames over 25 ms with two
+    # people in view (README, "One face look beside the palm look").
+    body_face_looks: bool = False
     # Before a hand track is born on a palm box (with the body stage on), the hand
     # landmark model looks at that box on mediapipe Hands' crop from the palm
     # (turned by its wrist and middle-finger keypoints); if it sees no hand there
@@ -258,8 +274,8 @@ class MediapipeDetector(Detector):
 
     # --- detection --------------------------------------------------------------------
     def looks(self, width: int, height: int, faces: Sequence[Detection],
-              hands: Sequence[Detection] = (), hands_known: bool = False
-              ) -> Tuple[List[Region], List[Region]]:
+              hands: Sequence[Detection] = (), hands_known: bool = False,
+              faces_known: bool = False) -> Tuple[List[Region], List[Region]]:
         """This frame's face and palm regions, within a fixed budget of model runs.
 
         With nobody tracked: the whole frame and the tiles (`scan_looks` a frame), for faces
@@ -269,11 +285,15 @@ class MediapipeDetector(Detector):
         face, except that a crop holding a hand the tracker has seen but not yet confirmed
         (`hands`, id 0) is looked at again on the next frames, so a raised hand is confirmed
         in `min_hits` frames rather than twice that (for at most `PENDING_LOOKS` frames in a
-        row, so a flickering false hand cannot starve the other crop). The palm model costs
+        row, so a flickering false hand cannot starve the other crop); with
+        `newcomer_face_look`, a face not yet confirmed beside a tracked one has one of the
+        face looks every frame. The palm model costs
         three times the face model, so this budget, not the number of tracks, sets the frame
         time; the tracker carries boxes between looks. With `interleave`, or
         `body_interleave` and `hands_known` (the body stage sees every tracked person's
-        wrists), the palm model runs only on every other frame."""
+        wrists), the palm model runs only on every other frame; with `body_face_looks`
+        and `faces_known` (it gives every tracked face too), a frame the palm model
+        runs on takes one face look."""
         o = self.options
         scans = self.scan_regions(width, height)
         if not faces:
@@ -287,7 +307,12 @@ class MediapipeDetector(Detector):
         pending = [crop for crop in hand_cycle
                    if any(h.track_id == 0 and abs(h.box.cx - crop.cx) <= crop.side / 2
                           and abs(h.box.cy - crop.cy) <= crop.side / 2 for h in hands)]
+        unborn = [region for f, (region, _) in zip(faces, regions) if not f.track_id]
         face_regions = self._in_turn(face_cycle, o.face_looks)
+        if o.newcomer_face_look and o.face_looks >= 2 and unborn and len(unborn) < len(faces):
+            first = unborn[self.frame % len(unborn)]
+            face_regions = [first] + self._in_turn([c for c in face_cycle if c is not first],
+                                                   o.face_looks - 1)
         settled = ((o.interleave or (o.body_interleave and hands_known))
                    and any(f.track_id for f in faces))
         if settled and self.frame % 2 == 0:
@@ -299,13 +324,16 @@ class MediapipeDetector(Detector):
         else:
             self.pending_streak = 0
             hand_regions = self._in_turn(hand_cycle, o.hand_looks)
-        if settled:
+        if settled or (o.body_face_looks and faces_known and self.frame % 2 == 0):
             # One face look on these frames too: a face not yet confirmed (a newcomer),
             # else the scan, so newcomers are found as often as without interleaving.
-            unborn = [region for f, (region, _) in zip(faces, regions) if not f.track_id]
             look = unborn[self.frame // 2 % len(unborn)] if unborn else \
                 scans[self.frame % len(scans)]
             return [look], hand_regions
+        if o.body_face_looks and faces_known:
+            # The palm model every frame (a wrist hidden): the tracked faces' crops in
+            # turn on the frames between, the body's face boxes standing in for them.
+            return [regions[self.frame // 2 % len(regions)][0]], hand_regions
         return face_regions, hand_regions
 
     def _in_turn(self, cycle: List[Region], count: int) -> List[Region]:
@@ -314,7 +342,7 @@ class MediapipeDetector(Detector):
         return [cycle[(start + i) % len(cycle)] for i in range(min(count, len(cycle)))]
 
     def detect(self, image: np.ndarray, hints: Sequence[Detection] = (),
-               hands_known: bool = False) -> List[Detection]:
+               hands_known: bool = False, faces_known: bool = False) -> List[Detection]:
         """Faces and hands, looking where `looks` says (hints: the tracker's boxes)."""
         o = self.options
         image = check_image(image)
@@ -323,7 +351,7 @@ class MediapipeDetector(Detector):
                        key=lambda d: (d.track_id == 0, -d.box.width))[:o.max_people]
         face_regions, hand_regions = self.looks(width, height, faces,
                                                 [h for h in hints if h.label == HAND],
-                                                hands_known)
+                                                hands_known, faces_known)
         self.frame += 1
         kept = {}
         crops = [self.person_regions(f.box)[0] for f in faces]

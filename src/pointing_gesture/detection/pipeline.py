@@ -8,8 +8,8 @@ import numpy as np
 from ..boxes import FACE, HAND, Box, Detection
 from ..tracking import TrackerBank, TrackerOptions
 from .base import Detector, ModelError
-from .body import (BodyOptions, HandCheck, arm_points, hands_under, on_crop,
-                   with_body_faces, with_body_hands)
+from .body import (BodyOptions, HandCheck, arm_points, faces_of, hands_under, on_crop,
+                   on_one_another, with_body_faces, with_body_hands)
 from .landmarks import BodyLandmarks
 from .mediapipe import MediapipeDetector, MediapipeOptions
 from .yolo import YoloDetector, YoloOptions
@@ -64,7 +64,8 @@ class DetectionPipeline:
         """This frame's detections: tracked (smoothed, with ids) when tracking.
         `bodies`: the body stage's newest landmarks (of this frame or a recent one),
         whose hands are added where the detector found none."""
-        found = self.detector.detect(image, self.hints, hands_known=self.wrists_seen(bodies))
+        found = self.detector.detect(image, self.hints, hands_known=self.wrists_seen(bodies),
+                                     faces_known=self.faces_given(bodies))
         own = list(found)   # the detector's boxes, before the body stage's are added
         if bodies:
             size = image.shape[1], image.shape[0]
@@ -160,6 +161,16 @@ class DetectionPipeline:
         too small for its whole-image search, from a newcomer's first frame (a face
         track is born on its third)."""
         return [h.box for h in self.hints if h.label == FACE]
+
+    def faces_given(self, bodies: Sequence[BodyLandmarks]) -> bool:
+        """With `body_faces`, the bodies give a face box (faces_of: nose and eyes
+        visible) on every tracked face, born or not: where the detector does not look
+        at one this frame, with_body_faces keeps its track where it is."""
+        if not self.body_options.body_faces or not bodies:
+            return False
+        given = [d.box for d in faces_of(bodies, self.body_options)]
+        faces = [h.box for h in self.hints if h.label == FACE]
+        return bool(faces) and all(any(on_one_another(f, g) for g in given) for f in faces)
 
     def wrists_seen(self, bodies: Sequence[BodyLandmarks]) -> bool:
         """The body stage gives every tracked person's hands: some body has
