@@ -308,9 +308,10 @@ def test_body_face_looks_take_one_face_look_beside_each_palm_look():
 
 
 def test_a_newcomers_face_beside_a_tracked_one_is_looked_at_every_frame():
-    """`newcomer_face_look`: a face not yet confirmed beside tracked ones has one of
-    the frame's two face looks every frame, the other going round the rest; without
-    it, or with nobody tracked yet, the looks go round all in turn."""
+    """`newcomer_face_look`: a face not yet confirmed beside tracked ones is looked at
+    every frame, taking a tracked face's look where the looks going round leave it
+    out, never the scan's; without it, or with nobody tracked yet, the looks go round
+    all in turn."""
     from pointing_gesture.boxes import Box, Detection
     from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
 
@@ -334,16 +335,24 @@ def test_a_newcomers_face_beside_a_tracked_one_is_looked_at_every_frame():
     assert newcomer_looked(tracked + [newcomer], newcomer_face_look=True) == [(True, 2)] * 6
     assert [seen for seen, _ in newcomer_looked(tracked + [newcomer])] == [
         False, True, False, True, False, True]      # in turn: every other frame
-    # The other look still goes round the tracked faces and the scan.
-    detector.options = MediapipeOptions(newcomer_face_look=True)
-    detector.frame = 0
+    # The scan keeps its looks; the tracked faces give theirs in turn.
     tracked_crops = [detector.person_regions(f.box)[0] for f in tracked]
-    others = set()
-    for _ in range(3):
-        face_regions, _ = detector.looks(640, 480, tracked + [newcomer])
-        detector.frame += 1
-        others |= {i for i, c in enumerate(tracked_crops) if c in face_regions}
-    assert others == {0, 1}
+    scans = detector.scan_regions(640, 480)
+
+    def who(**options):
+        detector.options = MediapipeOptions(**options)
+        detector.frame = 0
+        out = []
+        for _ in range(8):
+            face_regions, _ = detector.looks(640, 480, tracked + [newcomer])
+            detector.frame += 1
+            out.append(({i for i, c in enumerate(tracked_crops) if c in face_regions},
+                        any(r in scans for r in face_regions)))
+        return out
+
+    looked = who(newcomer_face_look=True)
+    assert [scan for _, scan in looked] == [scan for _, scan in who()]
+    assert set().union(*(faces for faces, _ in looked)) == {0, 1}
     # Nobody confirmed yet: as before, in turn.
     unconfirmed = [Detection(FACE, f.box, 0.8, 0) for f in tracked] + [newcomer]
     assert (newcomer_looked(unconfirmed, newcomer_face_look=True)

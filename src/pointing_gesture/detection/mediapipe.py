@@ -139,11 +139,11 @@ class MediapipeOptions:
     face_looks: int = 2
     hand_looks: int = 1
     # Beside someone tracked, a face not yet confirmed (a newcomer the scan found, a
-    # track before its `min_hits`th match) gets one of the frame's `face_looks` looks
-    # every frame (several in turn), the others going round as before: in turn with
-    # two tracked faces and the scan its crop was looked at every other frame, so it
-    # was confirmed about twice as late as it was found (README, "The newcomer's face
-    # looked at every frame").
+    # track before its `min_hits`th match) is looked at every frame (several in turn),
+    # on a frame whose looks going round leave it out taking a tracked face's look,
+    # never the scan's: in turn with two tracked faces and the scan its crop was
+    # looked at every other frame, so it was confirmed about twice as late as it was
+    # found (README, "The newcomer's face looked at every frame").
     newcomer_face_look: bool = False
     # While someone is tracked, give the hand look only every other frame, and those
     # frames one face look (a face not yet confirmed, else the scan): the frame's time
@@ -286,8 +286,8 @@ class MediapipeDetector(Detector):
         (`hands`, id 0) is looked at again on the next frames, so a raised hand is confirmed
         in `min_hits` frames rather than twice that (for at most `PENDING_LOOKS` frames in a
         row, so a flickering false hand cannot starve the other crop); with
-        `newcomer_face_look`, a face not yet confirmed beside a tracked one has one of the
-        face looks every frame. The palm model costs
+        `newcomer_face_look`, a face not yet confirmed beside a tracked one has a look
+        every frame, a tracked face's. The palm model costs
         three times the face model, so this budget, not the number of tracks, sets the frame
         time; the tracker carries boxes between looks. With `interleave`, or
         `body_interleave` and `hands_known` (the body stage sees every tracked person's
@@ -309,10 +309,12 @@ class MediapipeDetector(Detector):
                           and abs(h.box.cy - crop.cy) <= crop.side / 2 for h in hands)]
         unborn = [region for f, (region, _) in zip(faces, regions) if not f.track_id]
         face_regions = self._in_turn(face_cycle, o.face_looks)
-        if o.newcomer_face_look and o.face_looks >= 2 and unborn and len(unborn) < len(faces):
-            first = unborn[self.frame % len(unborn)]
-            face_regions = [first] + self._in_turn([c for c in face_cycle if c is not first],
-                                                   o.face_looks - 1)
+        if o.newcomer_face_look and unborn and not any(r in unborn for r in face_regions):
+            # The look of a tracked face, not the scan's: newcomers still found as often.
+            tracked = [i for i, r in enumerate(face_regions) if r is not face_cycle[-1]]
+            if tracked:   # each tracked face's turn to give its look, by frame pairs
+                face_regions[tracked[self.frame // 2 % len(tracked)]] = \
+                    unborn[self.frame % len(unborn)]
         settled = ((o.interleave or (o.body_interleave and hands_known))
                    and any(f.track_id for f in faces))
         if settled and self.frame % 2 == 0:
