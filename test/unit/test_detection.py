@@ -333,7 +333,8 @@ def test_a_newcomers_face_beside_a_tracked_one_is_looked_at_every_frame():
         return looked
 
     assert newcomer_looked(tracked + [newcomer], newcomer_face_look=True) == [(True, 2)] * 6
-    assert [seen for seen, _ in newcomer_looked(tracked + [newcomer])] == [
+    assert [seen for seen, _ in newcomer_looked(tracked + [newcomer],
+                                                newcomer_face_look=False)] == [
         False, True, False, True, False, True]      # in turn: every other frame
     # The scan keeps its looks; the tracked faces give theirs in turn.
     tracked_crops = [detector.person_regions(f.box)[0] for f in tracked]
@@ -351,12 +352,12 @@ def test_a_newcomers_face_beside_a_tracked_one_is_looked_at_every_frame():
         return out
 
     looked = who(newcomer_face_look=True)
-    assert [scan for _, scan in looked] == [scan for _, scan in who()]
+    assert [scan for _, scan in looked] == [scan for _, scan in who(newcomer_face_look=False)]
     assert set().union(*(faces for faces, _ in looked)) == {0, 1}
     # Nobody confirmed yet: as before, in turn.
     unconfirmed = [Detection(FACE, f.box, 0.8, 0) for f in tracked] + [newcomer]
     assert (newcomer_looked(unconfirmed, newcomer_face_look=True)
-            == newcomer_looked(unconfirmed))
+            == newcomer_looked(unconfirmed, newcomer_face_look=False))
 
 
 def test_scan_tiles_follow_the_image_size():
