@@ -74,7 +74,8 @@ class Collector:
         self.by_stamp: Dict[int, list] = {}
         self.detection_lag: List[float] = []
         self.body_lag: List[float] = []
-        self.body_runs: List[Tuple[int, int]] = []   # (image stamp, arrival) ns, someone read
+        # (image stamp, arrival) ns and how many bodies, of each run that read someone
+        self.body_runs: List[Tuple[int, int, int]] = []
         self.gesture_stamps: set = set()   # frames the pointing node made gestures of
         self.subs = [rospy.Subscriber("/pointing", PointingGesture, self.on_gesture,
                                       queue_size=200),
@@ -102,19 +103,40 @@ class Collector:
         with self.lock:
             self.body_lag.append(lag)
             if msg.bodies:
-                self.body_runs.append((msg.header.stamp.to_nsec(), now.to_nsec()))
+                self.body_runs.append((msg.header.stamp.to_nsec(), now.to_nsec(),
+                                       len(msg.bodies)))
 
 
-def first_body(body_runs: List[Tuple[int, int]], frame_stamps: List[int]):
+def first_body(body_runs: List[Tuple[int, int, int]], frame_stamps: List[int]):
     """(the frame, 1 = the stream's first, of the first image a body stage run read
     someone on, the first frame that could use its landmarks: the one after they
     came) in one stream (`frame_stamps`, rising), or None; `body_runs` sorted."""
     at = bisect.bisect_left(body_runs, (frame_stamps[0],))   # body_runs is sorted
     if at == len(body_runs) or body_runs[at][0] > frame_stamps[-1]:
         return None
-    image, out = body_runs[at]
+    image, out, _ = body_runs[at]
     return (bisect.bisect_left(frame_stamps, image) + 1,
             bisect.bisect_right(frame_stamps, out) + 1)
+
+
+def newcomer_read(body_runs: List[Tuple[int, int, int]], frame_stamps: List[int],
+                  arrive: int):
+    """In one arrival stream (`frame_stamps`, rising; the newcomer from index
+    `arrive`): (the frame of the arrival, 1 = its first, of the image of the first body
+    stage run there that gave more bodies than the last run before it, and the first
+    frame that could use its landmarks), or None; `body_runs` sorted."""
+    start, end = frame_stamps[arrive], frame_stamps[-1]
+    lo = bisect.bisect_left(body_runs, (frame_stamps[0],))
+    at = bisect.bisect_left(body_runs, (start,))
+    before = body_runs[lo:at][-1][2] if at > lo else 0
+    arrival = frame_stamps[arrive:]
+    for image, out, count in body_runs[at:]:
+        if image > end:
+            return None
+        if count > before:
+            return (bisect.bisect_left(arrival, image) + 1,
+                    bisect.bisect_right(arrival, out) + 1)
+    return None
 
 
 def streams(people, canvases, together: bool = False
@@ -195,7 +217,7 @@ class Run:
     answers: Dict[int, list]
     detection_lag: np.ndarray
     body_lag: np.ndarray
-    body_runs: List[Tuple[int, int]]
+    body_runs: List[Tuple[int, int, int]]
     gesture_frames: int
     cores: dict
     host_before: float
@@ -339,6 +361,17 @@ def arrival_through_nodes(args, people, canvases: List[str]) -> int:
         print("counts, all cells, in-process: " + arrival_counts(ref_total))
     print("\nimage to /detections %.0f / %.0f ms median / p95 (warm-up included)"
           % (np.median(run.detection_lag), np.percentile(run.detection_lag, 95)))
+    read = [r for r in (newcomer_read(run.body_runs, s, ARRIVE_FRAME) for s in run.stamps)
+            if r is not None]
+    if read:
+        image_frames, out_frames = np.array(read).T
+        print("the first body stage run giving a body more than before the arrival, in %d "
+              "of %d streams: its image arrival frame %.0f (median; p95 %.0f), of use from "
+              "frame %.0f (median; p95 %.0f; %d: after the stream); in-process a run is "
+              "used from the frame after its own" % (
+                  len(read), len(run.stamps), np.median(image_frames),
+                  np.percentile(image_frames, 95), np.median(out_frames),
+                  np.percentile(out_frames, 95), ARRIVAL_FRAMES + 1))
     print(run.closing_lines())
     return 0
 

@@ -608,3 +608,19 @@ def test_the_topics_bench_arrival_scores_the_answers_from_the_newcomers_first_fr
             "10 by 30), hands 10 (0 by 6, 0 by 10, 10 by 15, 10 by 30)") in out
     assert bench_people_topics.arrival_through_nodes(args, dict(list(three.items())[:2]),
                                                      ["640x360"]) == 1
+
+
+def test_the_topics_bench_finds_the_first_body_run_that_read_the_newcomer():
+    """bench_people_topics.newcomer_read: the first run from the arrival's first frame
+    giving more bodies than the last run before it, as arrival frames (1 = the first)
+    of its image and of the first frame after its landmarks came."""
+    import sys
+    sys.path.insert(0, os.path.join(REPO, "bench"))
+    import bench_people_topics
+
+    stamps = [1000 * i for i in range(10)]           # the newcomer from index 4 (4000)
+    runs = [(1000, 1500, 2), (5000, 6500, 2), (6000, 8200, 3), (12000, 12500, 3)]
+    assert bench_people_topics.newcomer_read(runs, stamps, 4) == (3, 6)
+    assert bench_people_topics.newcomer_read(runs[:2] + runs[3:], stamps, 4) is None
+    # No run before the arrival: any body is more than none.
+    assert bench_people_topics.newcomer_read(runs[1:], stamps, 4) == (2, 4)
