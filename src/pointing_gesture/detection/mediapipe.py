@@ -143,7 +143,8 @@ class MediapipeOptions:
     # on a frame whose looks going round leave it out taking a tracked face's look,
     # never the scan's: in turn with two tracked faces and the scan its crop was
     # looked at every other frame, so it was confirmed about twice as late as it was
-    # found (README, "The newcomer's face looked at every frame").
+    # found. Off: judged with body_face_looks and not kept, a held-out guard's false
+    # hand more (README, "One face look beside the palm look").
     newcomer_face_look: bool = False
     # While someone is tracked, give the hand look only every other frame, and those
     # frames one face look (a face not yet confirmed, else the scan): the frame's time
@@ -161,9 +162,11 @@ class MediapipeOptions:
     # frame the palm model runs on that body_interleave leaves to face looks takes one
     # face look, not `face_looks`: every other frame the scan (or a face not yet
     # confirmed), on the others the tracked faces' crops in turn, as
-    # body_interleave's palm frames do. With a wrist hidden (the palm model every
-    # frame) two face looks and a palm look were the frames over 25 ms with two
-    # people in view (README, "One face look beside the palm look").
+    # body_interleave's palm frames do: with a wrist hidden (the palm model every
+    # frame) two face looks and a palm look were 65 % of d435_two_people's frames.
+    # Off: judged with newcomer_face_look and not kept, a held-out guard's false hand
+    # more, and no p95 gain shown through the nodes (README, "One face look beside the
+    # palm look").
     body_face_looks: bool = False
     # Before a hand track is born on a palm box (with the body stage on), the hand
     # landmark model looks at that box on mediapipe Hands' crop from the palm
