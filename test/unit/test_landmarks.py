@@ -1253,11 +1253,12 @@ def test_read_new_first_reads_the_person_a_search_found_in_that_run():
             return BodyLandmarks(np.zeros((33, 2)), np.zeros(33), ones, ones, 1.0,
                                  crop=crop)
 
-    def reads(read_new_first):
+    def reads(read_new_first, newcomer_alone=False):
         tracker = BodyTracker.__new__(BodyTracker)   # no models
         tracker.options = BodyOptions(**NO_PERSON_TILES, hand_check=False, upright=False,
                                       body_people=2, body_people_kept=3,
-                                      new_face_search=True, read_new_first=read_new_first)
+                                      new_face_search=True, read_new_first=read_new_first,
+                                      newcomer_alone=newcomer_alone)
         tracker.detector, tracker.landmarker = Detector(), Landmarker()
         tracker.hand_check = None
         tracker.reset()
@@ -1271,3 +1272,6 @@ def test_read_new_first_reads_the_person_a_search_found_in_that_run():
 
     assert reads(True) == [([0, 1], [0, 1]), ([2, 0], [0, 1, 2]), ([1, 2], [0, 1, 2])]
     assert reads(False) == [([0, 1], [0, 1]), ([0, 1], [0, 1]), ([2, 0], [0, 1, 2])]
+    # `newcomer_alone`: that run reads the newcomer only, both tracked standing in,
+    # read in the next run; the first run's search (nobody tracked yet) reads two.
+    assert reads(True, True) == [([0, 1], [0, 1]), ([2], [0, 1, 2]), ([0, 1], [0, 1, 2])]

@@ -64,6 +64,13 @@ class BodyOptions:
     # standing in), rather than in the next (README, "The newcomer read in the
     # search's run").
     read_new_first: bool = True
+    # With it, a run whose search a new face started (`new_face_search`) and found
+    # someone beside those tracked reads only that person, those tracked waiting a run
+    # (their landmarks of the run before standing in): a run shorter by a landmark
+    # read and its hand checks, for the node, whose body thread gave a newcomer's
+    # landmarks five to six frames after their image (README, "Someone arriving,
+    # through the nodes' topics").
+    newcomer_alone: bool = False
     # With nobody read, an image that differs from the last one searched in vain by at
     # most `still_change` grey levels in every cell of a 1/20-scale thumbnail is not
     # searched again until `redetect_period` has passed: the person detector is
@@ -301,7 +308,9 @@ class BodyTracker:
             made = [body_crop_of(f, o) for f in faces if not any(on_crop(f, c) for c in crops)]
             face_crops += made
             crops = merge_crops(crops, made, o.crop_merge)
-        due = due or (o.new_face_search and bool(self.new_faces(faces, crops)))
+        by_new_face = (not due and o.new_face_search and bool(self.new_faces(faces, crops)))
+        due = due or by_new_face
+        reading = o.body_people   # crops read this run
         if not crops or (due and len(crops) < o.body_people_kept):
             self.last_detect = stamp
             self.searched_faces = list(faces)
@@ -311,6 +320,8 @@ class BodyTracker:
             if o.read_new_first and crops:
                 fresh = merged[len(crops):]
                 merged = fresh[:1] + crops + fresh[1:]
+                if o.newcomer_alone and by_new_face and fresh:
+                    reading = 1
             crops = merged
         if o.search_regions and len(crops) < o.body_people:
             small = o.search_max_face * max(image.shape[:2])
@@ -323,7 +334,7 @@ class BodyTracker:
                 crops = merge_crops(crops, found, o.crop_merge)
             self.searches += bool(alone)
         people = []
-        for crop in crops[:o.body_people]:
+        for crop in crops[:reading]:
             body = self.landmarker.landmarks(image, crop)
             if body.score >= o.pose_presence and (not o.upright or upright(body)):
                 body.from_face_crop = any(c is crop for c in face_crops)
@@ -331,8 +342,8 @@ class BodyTracker:
         read = merge_crops([], [b.crop for b in people], o.crop_merge)
         # The crops not read this run wait for the next, before those read now; where
         # one was read before, its newest landmarks stand for it while young enough.
-        waiting = merge_crops(read, crops[o.body_people:], o.crop_merge)[len(read):]
-        waiting = waiting[:o.body_people_kept - o.body_people]
+        waiting = merge_crops(read, crops[reading:], o.crop_merge)[len(read):]
+        waiting = waiting[:o.body_people_kept - reading]
         before = [(b, t) for b, t in self.read_before if any(b.crop is c for c in waiting)]
         standing_in = [b for b, t in before if 0 <= stamp - t <= o.body_max_age]
         self.crops = waiting + read
