@@ -68,7 +68,8 @@ class BodyOptions:
     # someone beside those tracked reads only that person, those tracked waiting a run
     # (their landmarks of the run before standing in): a run shorter by a landmark
     # read and its hand checks, for the node, whose body thread gave a newcomer's
-    # landmarks five to six frames after their image (README, "Someone arriving,
+    # landmarks five to six frames after their image. Off: one pair through the nodes
+    # on a tuning half, no gain beyond the runs' spread (README, "Someone arriving,
     # through the nodes' topics").
     newcomer_alone: bool = False
     # With nobody read, an image that differs from the last one searched in vain by at
