@@ -33,9 +33,9 @@ import cv2  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    ARRIVAL_FRAMES, ARRIVAL_MARKS, ARRIVE_FRAME, CANVASES, LOOKS, MISSES, NEAR,
+    ARRIVAL_FRAMES, ARRIVE_FRAME, CANVASES, LOOKS, MISSES, NEAR,
     PEOPLE_DISTANCES, PEOPLE_SETS, SEATED_DISTANCE, SIDE_BY_SIDE, SPLITS, ArrivalRecall,
-    PeopleRecall, arrival_cells, arrival_counts, evaluate, evaluate_arrival,
+    PeopleRecall, arrival_cells, arrival_counts, arrival_header, evaluate, evaluate_arrival,
     evaluate_people, evaluate_side_by_side, height_table, load_people, shrink)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
@@ -309,10 +309,7 @@ def arrival_table(detector, body, people_set: str, split: str,
           "every visible hand of the newcomer; found by frame N of the arrival\n"
           % (PEOPLE_SETS[people_set], split, people_set, images * SIDE_BY_SIDE,
              SIDE_BY_SIDE, images, ARRIVE_FRAME, ARRIVAL_FRAMES))
-    marks = " | ".join("by %d" % m for m in ARRIVAL_MARKS)
-    print("| canvas | distance | faces | %s | hands | %s |" % (marks, marks))
-    print("|---|---:|---:|%s---:|%s" % ("---:|" * len(ARRIVAL_MARKS),
-                                       "---:|" * len(ARRIVAL_MARKS)))
+    print("\n".join(arrival_header()))
 
     def print_row(canvas, distance, r):
         print("| %s | %s | %s |" % (canvas, distance, arrival_cells(r)))

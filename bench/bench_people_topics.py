@@ -45,9 +45,9 @@ import numpy as np  # noqa: E402
 from private_ros import (CpuMeter, LaunchFailed, host_reference_line,  # noqa: E402
                          host_reference_ms, launch_file, launched)
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    ARRIVAL_FRAMES, ARRIVAL_MARKS, ARRIVE_FRAME, CANVASES, PEOPLE_DISTANCES, PEOPLE_SETS,
+    ARRIVAL_FRAMES, ARRIVE_FRAME, CANVASES, PEOPLE_DISTANCES, PEOPLE_SETS,
     SIDE_BY_SIDE, SPLITS, ArrivalRecall, PeopleRecall, acquisition_table, arrival_cells,
-    arrival_counts, arrival_streams, evaluate_arrival, evaluate_people,
+    arrival_counts, arrival_header, arrival_streams, evaluate_arrival, evaluate_people,
     evaluate_side_by_side, height_table, load_people, place, score_arrival, score_stream,
     side_by_side, side_by_side_groups)
 
@@ -344,10 +344,7 @@ def arrival_through_nodes(args, people, canvases: List[str]) -> int:
              if not args.detector else "defaults but " + ", ".join(args.detector),
              os.cpu_count(), SIDE_BY_SIDE, ARRIVE_FRAME, ARRIVAL_FRAMES, len(newcomers),
              dropped, "" if not reference else "; in brackets: in-process, the same streams"))
-    marks = " | ".join("by %d" % m for m in ARRIVAL_MARKS)
-    print("| canvas | distance | faces | %s | hands | %s |" % (marks, marks))
-    print("|---|---:|---:|%s---:|%s" % ("---:|" * len(ARRIVAL_MARKS),
-                                       "---:|" * len(ARRIVAL_MARKS)))
+    print("\n".join(arrival_header()))
     total, ref_total = ArrivalRecall(), ArrivalRecall()
     for canvas, distance in cells:
         total.add(topics[(canvas, distance)])

@@ -307,6 +307,17 @@ def test_body_face_looks_take_one_face_look_beside_each_palm_look():
             == [(2, 0), (1, 1)] * 3)
 
 
+def test_only_a_backend_that_looks_by_it_asks_the_pipeline_for_faces_known():
+    from pointing_gesture.detection.base import Detector
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    assert not Detector().uses_faces_known
+    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    for on in (False, True):
+        detector.options = MediapipeOptions(body_face_looks=on)
+        assert detector.uses_faces_known is on
+
+
 def test_a_newcomers_face_beside_a_tracked_one_is_looked_at_every_frame():
     """`newcomer_face_look`: a face not yet confirmed beside tracked ones is looked at
     every frame, taking a tracked face's look where the looks going round leave it

@@ -29,6 +29,12 @@ class Detector:
                hands_known: bool = False, faces_known: bool = False) -> List[Detection]:
         raise NotImplementedError
 
+    @property
+    def uses_faces_known(self) -> bool:
+        """Whether `faces_known` changes where this backend looks (else the pipeline
+        need not work it out each frame)."""
+        return False
+
     def reset(self) -> None:
         """Forget per-stream state (a new camera stream starts)."""
 

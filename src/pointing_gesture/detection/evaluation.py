@@ -519,25 +519,30 @@ def score_arrival(newcomer: Dict[str, List[Box]], outputs: Sequence[List[Detecti
     return r
 
 
+def arrival_header() -> List[str]:
+    """The header lines of a markdown table whose rows end in `arrival_cells`, after a
+    canvas and a distance column."""
+    marks = " | ".join("by %d" % m for m in ARRIVAL_MARKS)
+    return ["| canvas | distance | faces | %s | hands | %s |" % (marks, marks),
+            "|---|---:|---:|%s---:|%s" % ("---:|" * len(ARRIVAL_MARKS),
+                                         "---:|" * len(ARRIVAL_MARKS))]
+
+
 def arrival_cells(r: ArrivalRecall, reference: Optional[ArrivalRecall] = None) -> str:
     """Markdown cells of `r`: faces, the share found by each ARRIVAL_MARKS frame, hands,
     the same; with `reference`'s shares in brackets after each."""
-    def shares(count: int, by: Dict[int, int], ref_by: Optional[Dict[int, int]],
-               ref_count: int) -> List[str]:
-        cells = []
-        for mark in ARRIVAL_MARKS:
-            cell = "%.0f %%" % (100.0 * by.get(mark, 0) / max(count, 1))
-            if ref_by is not None:
-                cell += " (%.0f %%)" % (100.0 * ref_by.get(mark, 0) / max(ref_count, 1))
-            cells.append(cell)
-        return cells
+    def share(x: ArrivalRecall, key: str, mark: int) -> float:
+        return 100.0 * getattr(x, key + "_by").get(mark, 0) / max(getattr(x, key), 1)
 
-    ref = reference
-    return " | ".join(
-        ["%d" % r.faces] + shares(r.faces, r.faces_by, ref and ref.faces_by,
-                                  ref.faces if ref else 0)
-        + ["%d" % r.hands] + shares(r.hands, r.hands_by, ref and ref.hands_by,
-                                    ref.hands if ref else 0))
+    cells = []
+    for key in ("faces", "hands"):
+        cells.append("%d" % getattr(r, key))
+        for mark in ARRIVAL_MARKS:
+            cell = "%.0f %%" % share(r, key, mark)
+            if reference is not None:
+                cell += " (%.0f %%)" % share(reference, key, mark)
+            cells.append(cell)
+    return " | ".join(cells)
 
 
 def arrival_counts(r: ArrivalRecall) -> str:

@@ -394,6 +394,10 @@ class MediapipeDetector(Detector):
                     self.palms[box] = row
         return out
 
+    @property
+    def uses_faces_known(self) -> bool:
+        return self.options.body_face_looks
+
     def is_hand(self, detection: Detection) -> bool:
         """With `palm_check`, a palm box of the last frame must have the hand landmark
         model see a hand in it; every other detection is taken as it is."""

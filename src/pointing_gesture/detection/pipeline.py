@@ -64,8 +64,9 @@ class DetectionPipeline:
         """This frame's detections: tracked (smoothed, with ids) when tracking.
         `bodies`: the body stage's newest landmarks (of this frame or a recent one),
         whose hands are added where the detector found none."""
+        faces_known = self.detector.uses_faces_known and self.faces_given(bodies)
         found = self.detector.detect(image, self.hints, hands_known=self.wrists_seen(bodies),
-                                     faces_known=self.faces_given(bodies))
+                                     faces_known=faces_known)
         own = list(found)   # the detector's boxes, before the body stage's are added
         if bodies:
             size = image.shape[1], image.shape[0]
