@@ -516,6 +516,65 @@ def test_the_crop_around_a_tracked_face_goes_to_face_crop_model_and_the_scan_to_
     assert detector.face_crop.regions == [] and detector.face.regions == scans
 
 
+class _ThreadLog(_FixedModel):
+    """A stand-in SSD model that keeps the thread each of its runs ran on."""
+
+    def __init__(self, boxes):
+        super().__init__(boxes)
+        self.threads = []
+
+    def run(self, image, region, threshold):
+        import threading
+
+        self.threads.append(threading.current_thread().name)
+        return super().run(image, region, threshold)
+
+
+def test_parallel_looks_run_the_palm_look_beside_the_face_looks_for_the_same_boxes():
+    """With `parallel_looks` the frame's palm-model look runs in the detector's second
+    thread while its face looks run in the caller's, and a frame without a palm look
+    sends every other face look there; the boxes are those of the looks in turn."""
+    import threading
+
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
+    image = np.zeros((480, 640, 3), np.uint8)
+    found = {}
+    for parallel in (False, True):
+        options = MediapipeOptions(body_interleave=False, parallel_looks=parallel)
+        detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+        detector.options, detector.palm_checker = options, None
+        detector.frame, detector.pending_streak = 0, 0
+        if parallel:
+            from concurrent.futures import ThreadPoolExecutor
+            detector.pool = ThreadPoolExecutor(1, thread_name_prefix="looks")
+        detector.face = detector.face_crop = _ThreadLog([[320.0, 150.0, 40.0, 40.0]])
+        detector.palm = _ThreadLog([[420.0, 200.0, 24.0, 24.0]])
+        found[parallel] = [detector.detect(image, [face]) for _ in range(3)]
+        here = threading.current_thread().name
+        assert len(detector.palm.threads) == 3 and len(detector.face.threads) == 6
+        if parallel:
+            assert all(t.startswith("looks") for t in detector.palm.threads)
+            assert detector.face.threads == [here] * 6
+            # No palm look (nobody tracked: the scan's face looks): every other one there.
+            detector.face.threads = []
+            detector.detect(image, [])
+            looks = len(detector.face.threads)
+            beside = sum(t.startswith("looks") for t in detector.face.threads)
+            assert looks >= 4 and beside == looks // 2
+            assert detector.face.threads.count(here) == looks - beside
+            detector.close()   # a node shutting down: later frames look in turn
+            detector.palm.threads = []
+            detector.detect(image, [face])
+            assert detector.pool is None and detector.palm.threads in ([], [here])
+        else:
+            assert set(detector.palm.threads) == set(detector.face.threads) == {here}
+    assert found[True] == found[False] and any(
+        d.label == HAND for frame in found[True] for d in frame)
+
+
 class _FixedChecker:
     """A stand-in hand landmark model: the same presence wherever it looks; counts its
     runs."""

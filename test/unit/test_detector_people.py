@@ -459,6 +459,41 @@ def test_the_twenty_held_out_hagrid_people():
     assert total.false_hands <= 11, total
 
 
+@pytest.mark.skipif(not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),
+                    reason="no converted models: run `make models`")
+def test_parallel_looks_give_the_same_tracks_on_the_shipped_models():
+    """`parallel_looks` runs the palm look in a second thread, not other looks: on
+    someone arriving beside two people (tuning photos, 1280x720 at 2.5 m: scan, face
+    and palm looks), the pipeline's tracks are those of the looks one after another,
+    frame by frame."""
+    from pointing_gesture.detection.evaluation import arrival
+    from pointing_gesture.detection.pipeline import DetectionPipeline
+    from pointing_gesture.tracking import TrackerBank, TrackerOptions
+
+    tuning = load_people(PEOPLE, "tuning")
+    frames, _ = arrival([tuning[n] for n in sorted(tuning)[:3]], "1280x720", 2.5, False,
+                        arrive=4, after=8)
+    body = BodyTracker(BodyOptions(), MODELS)
+    tracks = {}
+    for parallel in (False, True):
+        detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS,
+                                                      parallel_looks=parallel))
+        assert (detector.pool is not None) is parallel
+        body.reset()
+        pipeline = DetectionPipeline(detector, TrackerBank(TrackerOptions()), body.options,
+                                     body.hand_check)
+        bodies, tracks[parallel] = [], []
+        for i, image in enumerate(frames):
+            found = pipeline.process(image, i / 30.0, bodies)
+            tracks[parallel].append(found)
+            if i % 3 == 0:
+                bodies = body.update(image, i / 30.0, pipeline.faces_seen(),
+                                     [d.box for d in found if d.label == HAND])
+        detector.close()
+    assert tracks[True] == tracks[False]
+    assert sum(d.label == FACE for d in tracks[True][-1]) >= 2
+
+
 def test_someone_arriving_is_the_middle_photo_black_until_their_first_frame():
     """evaluation.arrival: the side-by-side composite with the middle photo's share
     black for `arrive` frames, then the composite; the newcomer's boxes are that

@@ -38,6 +38,9 @@ class Detector:
     def reset(self) -> None:
         """Forget per-stream state (a new camera stream starts)."""
 
+    def close(self) -> None:
+        """End any thread of the backend's own (a node shutting down)."""
+
     def is_hand(self, detection: Detection) -> bool:
         """A second opinion on a hand of the last frame's detections, asked only where
         it matters (before a hand track is born): True unless the backend has a closer

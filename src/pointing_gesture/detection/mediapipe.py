@@ -12,8 +12,9 @@ from __future__ import annotations
 import json
 import math
 import os
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
-from typing import Dict, List, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -180,6 +181,11 @@ class MediapipeOptions:
     palm_check: bool = True
     palm_check_model: str = "hand_landmark_lite"
     palm_presence: float = 0.25
+    # The frame's palm-model look runs in a thread of its own beside its face looks
+    # (on a frame without one, every other face look does), onnxruntime letting go of
+    # Python's lock while a model runs: the frame costs about the longer of the two,
+    # not their sum. The same runs on the same crops, so the same boxes.
+    parallel_looks: bool = False
 
     def __post_init__(self):
         if self.face_looks < 1 or self.hand_looks < 1 or self.max_people < 1:
@@ -210,6 +216,8 @@ class MediapipeOptions:
 
 
 class MediapipeDetector(Detector):
+    pool: Optional[ThreadPoolExecutor] = None   # the looks' second thread (parallel_looks)
+
     def __init__(self, options: MediapipeOptions):
         self.options = options
         manifest_path = os.path.join(options.models_dir, "manifest.json")
@@ -241,6 +249,8 @@ class MediapipeDetector(Detector):
         self.palm_checker = (HandLandmarker(os.path.join(
             options.models_dir, options.palm_check_model + ".onnx"), options.face_threads)
             if options.palm_check else None)
+        self.pool = (ThreadPoolExecutor(1, thread_name_prefix="looks")
+                     if options.parallel_looks else None)
         self.frame = 0
         self.pending_streak = 0   # frames in a row spent confirming a new hand
         self.image = None         # the last frame, and its palm boxes (hand box: the
@@ -360,11 +370,13 @@ class MediapipeDetector(Detector):
         self.frame += 1
         kept = {}
         crops = [self.person_regions(f.box)[0] for f in faces]
-        for label, threshold, regions in ((FACE, o.face_threshold, face_regions),
-                                          (HAND, o.palm_threshold, hand_regions)):
-            found = [(self.palm if label == HAND else
-                      self.face_crop if region in crops else self.face
-                      ).run(image, region, threshold) for region in regions]
+        looks = [(self.face_crop if region in crops else self.face, region, o.face_threshold)
+                 for region in face_regions]
+        looks += [(self.palm, region, o.palm_threshold) for region in hand_regions]
+        found_in = self.run_looks(image, looks)
+        for label, regions in ((FACE, face_regions), (HAND, hand_regions)):
+            found = found_in[:len(regions)]
+            found_in = found_in[len(regions):]
             if found:
                 kept[label] = nms(np.concatenate([b for b, _ in found]),
                                   np.concatenate([s for _, s in found]), o.nms_iou,
@@ -393,6 +405,38 @@ class MediapipeDetector(Detector):
                 if label == HAND:
                     self.palms[box] = row
         return out
+
+    def run_looks(self, image: np.ndarray, looks: Sequence[Tuple[SsdModel, Region, float]]
+                  ) -> List[Tuple[np.ndarray, np.ndarray]]:
+        """Each look's (model, region, threshold) boxes and scores, in order; with
+        `parallel_looks`, the palm model's in the pool's thread beside the face
+        model's (with no palm look, every other face look there)."""
+        def run(some: Sequence[Tuple[SsdModel, Region, float]]):
+            return [model.run(image, region, threshold) for model, region, threshold in some]
+
+        beside = [i for i, (model, _, _) in enumerate(looks) if model is self.palm]
+        if len(beside) in (0, len(looks)):
+            beside = list(range(1, len(looks), 2))
+        pool = self.pool
+        if pool is None or not beside:
+            return run(looks)
+        try:
+            later: Future = pool.submit(run, [looks[i] for i in beside])
+        except RuntimeError:   # closed: a node shutting down finishes its frame alone
+            return run(looks)
+        here = [i for i in range(len(looks)) if i not in beside]
+        found: List[Optional[Tuple[np.ndarray, np.ndarray]]] = [None] * len(looks)
+        for i, result in zip(here, run([looks[i] for i in here])):
+            found[i] = result
+        for i, result in zip(beside, later.result()):
+            found[i] = result
+        return found  # type: ignore[return-value]
+
+    def close(self) -> None:
+        """Ends the looks' thread (`parallel_looks`); later frames look in turn."""
+        pool, self.pool = self.pool, None
+        if pool is not None:
+            pool.shutdown(wait=False)
 
     @property
     def uses_faces_known(self) -> bool:

@@ -160,6 +160,7 @@ class DetectorNode:
     def shutdown(self):
         self.sub.unregister()
         self.worker.close()
+        self.pipeline.detector.close()
         if self.body is not None:
             self.body.close()
 
