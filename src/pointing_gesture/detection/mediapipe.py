@@ -103,7 +103,10 @@ class MediapipeOptions:
     face_threshold: float = 0.5
     palm_threshold: float = 0.35
     nms_iou: float = 0.3
-    threads: int = 2                    # onnxruntime threads for the palm model
+    # onnxruntime threads for the palm model (`threads` until 2026-12-23, which stays
+    # the yolo backend's): one, beside the face looks' (`parallel_looks`), so two
+    # cores hold two model threads, not three.
+    palm_threads: int = 1
     # The face model is small: one thread runs it faster than two (3.0 against 3.4 ms).
     face_threads: int = 1
     hand_scale: float = 1.3             # palm box to hand box
@@ -184,8 +187,9 @@ class MediapipeOptions:
     # The frame's palm-model look runs in a thread of its own beside its face looks
     # (on a frame without one, every other face look does), onnxruntime letting go of
     # Python's lock while a model runs: the frame costs about the longer of the two,
-    # not their sum. The same runs on the same crops, so the same boxes.
-    parallel_looks: bool = False
+    # not their sum. The same runs on the same crops, so the same boxes (README, "The
+    # palm look beside the face looks").
+    parallel_looks: bool = True
 
     def __post_init__(self):
         if self.face_looks < 1 or self.hand_looks < 1 or self.max_people < 1:
@@ -232,7 +236,7 @@ class MediapipeDetector(Detector):
                  "palm_detection_lite": PALM, "palm_detection_full": PALM}
         models = {}
         for name, threads in ((options.face_model, options.face_threads),
-                              (options.palm_model, options.threads),
+                              (options.palm_model, options.palm_threads),
                               (options.face_crop_model, options.face_threads)):
             if not name or name in models:
                 continue   # no crop model of its own, or the face model again
