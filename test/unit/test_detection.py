@@ -283,7 +283,7 @@ def test_body_face_looks_take_one_face_look_beside_each_palm_look():
     crops = [detector.person_regions(f.box)[0] for f in faces]
 
     def played(hands_known, faces_known, **options):
-        detector.options = MediapipeOptions(**options)
+        detector.options = MediapipeOptions(face_looks=2, **options)   # two looks, as judged
         detector.frame, detector.pending_streak = 0, 0
         scans = detector.scan_regions(640, 480)
         out = []
@@ -333,7 +333,7 @@ def test_a_newcomers_face_beside_a_tracked_one_is_looked_at_every_frame():
     newcomer = Detection(FACE, Box(300.0, 200.0, 40.0, 40.0), 0.8, 0)
 
     def newcomer_looked(faces, **options):
-        detector.options = MediapipeOptions(**options)
+        detector.options = MediapipeOptions(face_looks=2, **options)   # two looks, as judged
         detector.frame, detector.pending_streak = 0, 0
         crop = detector.person_regions(newcomer.box)[0]
         looked = []
@@ -453,7 +453,7 @@ def test_a_tracked_face_looked_at_and_not_found_does_not_drop_a_palm_box():
     from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
 
     detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-    detector.options = MediapipeOptions(body_interleave=False)
+    detector.options = MediapipeOptions(body_interleave=False, face_looks=2)
     detector.frame, detector.pending_streak, detector.palm_checker = 0, 0, None
     face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
     fist_face = Detection(FACE, Box(420.0, 200.0, 30.0, 30.0), 0.6, 2)   # a fist
@@ -514,6 +514,41 @@ def test_the_crop_around_a_tracked_face_goes_to_face_crop_model_and_the_scan_to_
     detector.face.regions, detector.face_crop.regions = [], []
     detector.detect(image, [])
     assert detector.face_crop.regions == [] and detector.face.regions == scans
+
+
+def test_three_face_looks_give_two_tracked_faces_and_the_scan_a_look_every_frame():
+    """The default `face_looks` 3: with two faces tracked, both crops and the scan's
+    next region each frame (the scan going round its regions); with one, its crop
+    and the scan (two to go round); with two looks, a frame in three leaves each out."""
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    assert MediapipeOptions().face_looks == 3
+    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    detector.options = MediapipeOptions()
+    faces = [Detection(FACE, Box(200.0, 200.0, 40.0, 40.0), 0.9, 1),
+             Detection(FACE, Box(450.0, 200.0, 40.0, 40.0), 0.9, 2)]
+    crops = [detector.person_regions(f.box)[0] for f in faces]
+
+    def looked(faces, **options):
+        detector.options = MediapipeOptions(body_interleave=False, **options)
+        detector.frame, detector.pending_streak = 0, 0
+        scans = detector.scan_regions(640, 480)
+        out = []
+        for _ in range(6):
+            regions, _ = detector.looks(640, 480, faces)
+            detector.frame += 1
+            out.append((sum(c in regions for c in crops), [scans.index(r) for r in regions
+                                                           if r in scans]))
+        return out
+
+    three = looked(faces)
+    assert [n for n, _ in three] == [2] * 6 and all(len(s) == 1 for _, s in three)
+    # The scan going round its regions (640x480: the whole frame and 2x2 tiles).
+    assert {s[0] for _, s in three} == set(range(len(detector.scan_regions(640, 480))))
+    assert [n for n, _ in looked(faces[:1])] == [1] * 6
+    two = looked(faces, face_looks=2)
+    assert sorted(n for n, _ in two) == [1, 1, 1, 1, 2, 2]
 
 
 class _ThreadLog(_FixedModel):
