@@ -517,13 +517,13 @@ def test_the_crop_around_a_tracked_face_goes_to_face_crop_model_and_the_scan_to_
 
 
 def test_three_face_looks_give_two_tracked_faces_and_the_scan_a_look_every_frame():
-    """The default `face_looks` 3: with two faces tracked, both crops and the scan's
-    next region each frame (the scan going round its regions); with one, its crop
-    and the scan (two to go round); with two looks, a frame in three leaves each out."""
+    """`face_looks` 3: with two faces tracked, both crops and the scan's next region
+    each frame (the scan going round its regions); with one, its crop and the scan
+    (two to go round); with two looks (the default), a frame in three leaves each out."""
     from pointing_gesture.boxes import Box, Detection
     from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
 
-    assert MediapipeOptions().face_looks == 3
+    assert MediapipeOptions().face_looks == 2
     detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
     detector.options = MediapipeOptions()
     faces = [Detection(FACE, Box(200.0, 200.0, 40.0, 40.0), 0.9, 1),
@@ -542,12 +542,12 @@ def test_three_face_looks_give_two_tracked_faces_and_the_scan_a_look_every_frame
                                                            if r in scans]))
         return out
 
-    three = looked(faces)
+    three = looked(faces, face_looks=3)
     assert [n for n, _ in three] == [2] * 6 and all(len(s) == 1 for _, s in three)
     # The scan going round its regions (640x480: the whole frame and 2x2 tiles).
     assert {s[0] for _, s in three} == set(range(len(detector.scan_regions(640, 480))))
-    assert [n for n, _ in looked(faces[:1])] == [1] * 6
-    two = looked(faces, face_looks=2)
+    assert [n for n, _ in looked(faces[:1], face_looks=3)] == [1] * 6
+    two = looked(faces)
     assert sorted(n for n, _ in two) == [1, 1, 1, 1, 2, 2]
 
 
