@@ -63,3 +63,13 @@ def test_accepted_options_are_not_reported():
     r = ParamReader({"min_hits": 2})
     r.accept(TrackerOptions)
     assert r.unused() == []
+
+
+def test_a_bad_value_of_an_accepted_option_is_still_refused():
+    """The yolo backend's `threads` while the mediapipe backend runs: not read, but a
+    value that could never be used stops the node as a read one would."""
+    from pointing_gesture.detection.yolo import YoloOptions
+    r = ParamReader({"threads": "two", "layout": "v8"})
+    with pytest.raises(ParamError, match="~threads: must be an integer"):
+        r.accept(YoloOptions)
+    ParamReader({"threads": 1, "layout": "v8", "class_labels": ["hand"]}).accept(YoloOptions)

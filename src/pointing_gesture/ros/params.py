@@ -112,8 +112,12 @@ class ParamReader:
 
     def accept(self, cls) -> None:
         """Counts `cls`'s fields as this node's even where it does not read them
-        now (the options of another detector backend, say)."""
-        self.used.update(f.name for f in dataclasses.fields(cls))
+        now (the options of another detector backend, say); a value set for one must
+        still be of its type, so a bad one stops the node whichever backend runs."""
+        for f in dataclasses.fields(cls):
+            self.used.add(f.name)
+            if f.name in self.values and f.default is not dataclasses.MISSING:
+                coerce(f.name, self.values[f.name], f.default)
 
     def unused(self) -> List[str]:
         return sorted(set(self.values) - self.used)
