@@ -48,10 +48,10 @@ REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 MEDIAPIPE_PYTHON = os.path.join(REPO, ".bench-venv", "bin", "python")
 
 
-def varied_stream(testdata: str):
-    """Every d435_pointing frame in order and back (a person moving from pose to pose),
-    not one frame repeated."""
-    folder = os.path.join(testdata, "d435_pointing", "color")
+def varied_stream(testdata: str, recording: str = "d435_pointing"):
+    """Every frame of a recording in order and back (a person moving from pose to
+    pose), not one frame repeated."""
+    folder = os.path.join(testdata, recording, "color")
     paths = sorted(os.path.join(folder, n) for n in os.listdir(folder) if n.endswith(".png"))
     return paths + paths[-2:0:-1]
 

@@ -37,7 +37,7 @@ from pointing_gesture.tracking import TrackerBank, TrackerOptions  # noqa: E402
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 sys.path.insert(0, os.path.join(REPO, "bench"))
-from bench_detector import overrides  # noqa: E402
+from bench_detector import overrides, varied_stream  # noqa: E402
 from private_ros import host_reference_ms  # noqa: E402
 
 FRAME = "whole frame"   # the part that is the pipeline's whole frame
@@ -113,8 +113,7 @@ def main() -> int:
     if not os.path.isdir(folder):
         print("no frames under %s" % folder)
         return 1
-    paths = sorted(os.path.join(folder, n) for n in os.listdir(folder) if n.endswith(".png"))
-    images = [cv2.imread(p) for p in paths]
+    images = [cv2.imread(p) for p in varied_stream(args.testdata, args.recording)]
     if not images or any(i is None for i in images):
         print("cannot read the frames under %s" % folder)
         return 1
@@ -138,7 +137,7 @@ def main() -> int:
     timer.wrap(pipeline.tracker, "update", "tracker bank")
     timer.wrap(detector, "detect", "detect, all")
     schedule = RunSchedule(body.options.body_rate)
-    stream = (images + images[-2:0:-1]) * args.laps
+    stream = images * args.laps   # forth and back, each lap
     result = (None, [])
     host_before = host_reference_ms(args.models)
     for i, image in enumerate(stream):

@@ -384,9 +384,8 @@ class MediapipeDetector(Detector):
                  for region in face_regions]
         looks += [(self.palm, region, o.palm_threshold) for region in hand_regions]
         found_in = self.run_looks(image, looks)
-        for label, regions in ((FACE, face_regions), (HAND, hand_regions)):
-            found = found_in[:len(regions)]
-            found_in = found_in[len(regions):]
+        faces_found = len(face_regions)
+        for label, found in ((FACE, found_in[:faces_found]), (HAND, found_in[faces_found:])):
             if found:
                 kept[label] = nms(np.concatenate([b for b, _ in found]),
                                   np.concatenate([s for _, s in found]), o.nms_iou,
@@ -435,12 +434,9 @@ class MediapipeDetector(Detector):
         except RuntimeError:   # closed: a node shutting down finishes its frame alone
             return run(looks)
         here = [i for i in range(len(looks)) if i not in beside]
-        found: List[Optional[Tuple[np.ndarray, np.ndarray]]] = [None] * len(looks)
-        for i, result in zip(here, run([looks[i] for i in here])):
-            found[i] = result
-        for i, result in zip(beside, later.result()):
-            found[i] = result
-        return found  # type: ignore[return-value]
+        found = dict(zip(here, run([looks[i] for i in here])))
+        found.update(zip(beside, later.result()))
+        return [found[i] for i in range(len(looks))]
 
     def close(self) -> None:
         """Ends the looks' thread (`parallel_looks`); later frames look in turn."""
