@@ -1275,3 +1275,66 @@ def test_read_new_first_reads_the_person_a_search_found_in_that_run():
     # `newcomer_alone`: that run reads the newcomer only, both tracked standing in,
     # read in the next run; the first run's search (nobody tracked yet) reads two.
     assert reads(True, True) == [([0, 1], [0, 1]), ([2], [0, 1, 2]), ([0, 1], [0, 1, 2])]
+
+
+def test_new_face_square_searches_only_the_square_nearest_a_new_face():
+    """With `new_face_square`, the search a new face starts beside people read runs
+    the person detector once, on the person square whose centre is nearest that
+    face, and finds the newcomer there; the periodic search (`redetect_period`) keeps
+    its clock. Without it, the new face's search is the whole image and, the face on
+    nobody, every square, and the periodic clock starts again from it."""
+    from pointing_gesture.detection.body import BodyTracker, person_regions
+
+    people = [RotatedSquare(x, 360.0, 300.0) for x in (200.0, 640.0, 1080.0)]
+    faces = [Box(x, 250.0, 40.0, 40.0) for x in (200.0, 640.0, 1080.0)]
+    options = BodyOptions(person_tiles_from=1000, person_tiles_overlap=0.5,
+                          hand_check=False, upright=False, body_people=2,
+                          body_people_kept=3, new_face_search=True)
+    _, *squares = person_regions(1280, 720, options.person_tiles_from,
+                                 options.person_tiles_aspect, options.person_tiles_overlap)
+    assert len(squares) == 3
+
+    class Detector:
+        regions = []
+
+        def detect(self, image, region=None):
+            Detector.regions.append(region)
+            if region is None:   # the whole image: only the two at the sides
+                return [(0.9, None, people[0]), (0.9, None, people[2])]
+            return [(0.9, None, p) for p in people
+                    if abs(p.cx - region.cx) <= region.side / 2]
+
+        def crop_of(self, crop):
+            return crop
+
+    class Landmarker:
+        def landmarks(self, image, crop):
+            ones = np.ones(33)
+            return BodyLandmarks(np.zeros((33, 2)), np.zeros(33), ones, ones, 1.0,
+                                 crop=crop)
+
+    def runs(new_face_square):
+        """The regions the person detector saw in each run and who was read or
+        standing in after it; and the stamp of the last periodic-clock search."""
+        tracker = BodyTracker.__new__(BodyTracker)   # no models
+        tracker.options = replace(options, new_face_square=new_face_square)
+        tracker.detector, tracker.landmarker = Detector(), Landmarker()
+        tracker.hand_check = None
+        tracker.reset()
+        out = []
+        for stamp, seen in [(0.0, [faces[0], faces[2]]), (0.1, faces), (0.2, faces)]:
+            Detector.regions = []
+            bodies = tracker.update(np.zeros((720, 1280, 3), np.uint8), stamp, seen)
+            out.append((list(Detector.regions), sorted(people.index(b.crop) for b in bodies)))
+        return out, tracker.last_detect
+
+    middle = min(squares, key=lambda s: abs(s.cx - 640.0))
+    assert isinstance(middle, Region) and abs(middle.cx - 640.0) < 1.0
+    (first, arrival, after), clock = runs(True)
+    assert first == ([None], [0, 2])
+    assert arrival == ([middle], [0, 1, 2])   # one run, on the middle square: found
+    assert after == ([], [0, 1, 2])            # nothing new: no search
+    assert clock == 0.0
+    # Without it: the whole image, then (the newcomer on nobody) all three squares.
+    (first, arrival, after), clock = runs(False)
+    assert arrival == ([None] + squares, [0, 1, 2]) and clock == 0.1

@@ -72,6 +72,14 @@ class BodyOptions:
     # on a tuning half, no gain beyond the runs' spread (README, "Someone arriving,
     # through the nodes' topics").
     newcomer_alone: bool = False
+    # A search a new face started (`new_face_search`) while others are read looks
+    # only in the person square (`person_tiles_from`) whose centre is nearest each new
+    # face, not the whole image and every square: one person-detector run, not four
+    # on 1280x720 (62-94 of a 95-160 ms run in-process, whose landmarks the node then
+    # used six frames after their image, so a newcomer's hands came late). Where the
+    # image has no squares, the whole image. The periodic search (`redetect_period`)
+    # still looks everywhere, its clock not reset by these.
+    new_face_square: bool = False
     # With nobody read, an image that differs from the last one searched in vain by at
     # most `still_change` grey levels in every cell of a 1/20-scale thumbnail is not
     # searched again until `redetect_period` has passed: the person detector is
@@ -313,9 +321,14 @@ class BodyTracker:
         due = due or by_new_face
         reading = o.body_people   # crops read this run
         if not crops or (due and len(crops) < o.body_people_kept):
-            self.last_detect = stamp
+            near = (self.new_faces(faces, crops)
+                    if o.new_face_square and by_new_face and crops else [])
+            if near:
+                found = self.people_near(image, near)
+            else:
+                self.last_detect = stamp
+                found = self.people_in(image, faces=faces, known=crops)
             self.searched_faces = list(faces)
-            found = self.people_in(image, faces=faces, known=crops)
             face_crops = unconfirmed(face_crops, found, o.crop_merge)
             merged = merge_crops(crops, found, o.crop_merge)
             if o.read_new_first and crops:
@@ -394,6 +407,28 @@ class BodyTracker:
             return crops   # everyone seen is on someone: the tiles are not needed
         for tile in tiles:
             crops = merge_crops(crops, found_in(tile), self.options.crop_merge)
+        return crops
+
+
+    def people_near(self, image: np.ndarray, faces: Sequence[Box]) -> List[RotatedSquare]:
+        """A landmark crop for each person the detector finds in the person square
+        whose centre is nearest each of `faces` (the whole image where it has none)."""
+        whole, *tiles = person_regions(image.shape[1], image.shape[0],
+                                       self.options.person_tiles_from,
+                                       self.options.person_tiles_aspect,
+                                       self.options.person_tiles_overlap)
+        if not tiles:
+            regions: List[Optional[Region]] = [whole]
+        else:
+            regions = []
+            for face in faces:
+                tile = min(tiles, key=lambda t: (t.cx - face.cx) ** 2 + (t.cy - face.cy) ** 2)
+                if not any(tile is r for r in regions):
+                    regions.append(tile)
+        crops: List[RotatedSquare] = []
+        for region in regions:
+            found = [self.detector.crop_of(k) for _, _, k in self.detector.detect(image, region)]
+            crops = merge_crops(crops, found, self.options.crop_merge)
         return crops
 
 
