@@ -79,7 +79,7 @@ class BodyOptions:
     # used six frames after their image, so a newcomer's hands came late). Where the
     # image has no squares, the whole image. The periodic search (`redetect_period`)
     # still looks everywhere, its clock not reset by these.
-    new_face_square: bool = False
+    new_face_square: bool = True
     # With nobody read, an image that differs from the last one searched in vain by at
     # most `still_change` grey levels in every cell of a 1/20-scale thumbnail is not
     # searched again until `redetect_period` has passed: the person detector is
