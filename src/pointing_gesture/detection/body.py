@@ -78,8 +78,12 @@ class BodyOptions:
     # on 1280x720 (62-94 of a 95-160 ms run in-process, whose landmarks the node then
     # used six frames after their image, so a newcomer's hands came late). Where the
     # image has no squares, the whole image. The periodic search (`redetect_period`)
-    # still looks everywhere, its clock not reset by these.
-    new_face_square: bool = True
+    # still looks everywhere, its clock not reset by these. Off: judged and not kept,
+    # held-out in-process as before or better (newcomers' hands by frame 6 161 -> 172
+    # of 326), through the nodes more newcomers by frame 10 but more arrival frames
+    # dropped in one of its runs, a slow phase (README, "The newcomer's search in one
+    # person square").
+    new_face_square: bool = False
     # With nobody read, an image that differs from the last one searched in vain by at
     # most `still_change` grey levels in every cell of a 1/20-scale thumbnail is not
     # searched again until `redetect_period` has passed: the person detector is
