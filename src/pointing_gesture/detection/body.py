@@ -395,32 +395,23 @@ class BodyTracker:
         `person_tiles_aspect` times as wide as tall, and,
         unless `person_tiles_always`, the whole image leaves nobody found or one of
         `faces` on no crop, found or `known`)."""
-        def found_in(r: Optional[Region]) -> List[RotatedSquare]:
-            return [self.detector.crop_of(k) for _, _, k in self.detector.detect(image, r)]
-
         if region is not None:
-            return merge_crops([], found_in(region), self.options.crop_merge)
-        whole, *tiles = person_regions(image.shape[1], image.shape[0],
-                                       self.options.person_tiles_from,
-                                       self.options.person_tiles_aspect,
-                                       self.options.person_tiles_overlap)
-        crops = merge_crops([], found_in(whole), self.options.crop_merge)
+            return merge_crops([], self.found_in(image, region), self.options.crop_merge)
+        whole, *tiles = self.person_regions_of(image)
+        crops = merge_crops([], self.found_in(image, whole), self.options.crop_merge)
         on_someone = list(known) + crops
         if tiles and not self.options.person_tiles_always and on_someone and all(
                 any(on_crop(f, c) for c in on_someone) for f in faces):
             return crops   # everyone seen is on someone: the tiles are not needed
         for tile in tiles:
-            crops = merge_crops(crops, found_in(tile), self.options.crop_merge)
+            crops = merge_crops(crops, self.found_in(image, tile), self.options.crop_merge)
         return crops
 
 
     def people_near(self, image: np.ndarray, faces: Sequence[Box]) -> List[RotatedSquare]:
         """A landmark crop for each person the detector finds in the person square
         whose centre is nearest each of `faces` (the whole image where it has none)."""
-        whole, *tiles = person_regions(image.shape[1], image.shape[0],
-                                       self.options.person_tiles_from,
-                                       self.options.person_tiles_aspect,
-                                       self.options.person_tiles_overlap)
+        whole, *tiles = self.person_regions_of(image)
         if not tiles:
             regions: List[Optional[Region]] = [whole]
         else:
@@ -431,9 +422,19 @@ class BodyTracker:
                     regions.append(tile)
         crops: List[RotatedSquare] = []
         for region in regions:
-            found = [self.detector.crop_of(k) for _, _, k in self.detector.detect(image, region)]
-            crops = merge_crops(crops, found, self.options.crop_merge)
+            crops = merge_crops(crops, self.found_in(image, region), self.options.crop_merge)
         return crops
+
+    def person_regions_of(self, image: np.ndarray) -> List[Optional[Region]]:
+        """The whole image (None) and its person squares (`person_regions`)."""
+        return person_regions(image.shape[1], image.shape[0], self.options.person_tiles_from,
+                              self.options.person_tiles_aspect,
+                              self.options.person_tiles_overlap)
+
+    def found_in(self, image: np.ndarray, region: Optional[Region]) -> List[RotatedSquare]:
+        """A landmark crop for each person the detector finds in `region` (None: the
+        whole image)."""
+        return [self.detector.crop_of(k) for _, _, k in self.detector.detect(image, region)]
 
 
 class RunSchedule:
