@@ -407,7 +407,6 @@ class BodyTracker:
             crops = merge_crops(crops, self.found_in(image, tile), self.options.crop_merge)
         return crops
 
-
     def people_near(self, image: np.ndarray, faces: Sequence[Box]) -> List[RotatedSquare]:
         """A landmark crop for each person the detector finds in the person square
         whose centre is nearest each of `faces` (the whole image where it has none)."""
