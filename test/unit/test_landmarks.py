@@ -29,6 +29,32 @@ BOXES = os.path.join(REPO, "test", "fixtures", "d435_boxes.yaml")
 NO_PERSON_TILES = {"person_tiles_from": 0, "person_tiles_aspect": 0.0}
 
 
+def body_on(crop):
+    """A body read on `crop`, every landmark visible (its next crop: where it was)."""
+    ones = np.ones(33)
+    return BodyLandmarks(np.zeros((33, 2)), np.zeros(33), ones, ones, 1.0, crop=crop)
+
+
+class BodyEverywhere:
+    """The landmark model's stand-in: a body on every crop it is given."""
+
+    def landmarks(self, image, crop):
+        return body_on(crop)
+
+
+def tracker_without_models(options, detector, landmarker):
+    """A BodyTracker on stand-ins for the person detector and the landmark model, no
+    hand check."""
+    from pointing_gesture.detection.body import BodyTracker
+
+    tracker = BodyTracker.__new__(BodyTracker)   # no models
+    tracker.options = options
+    tracker.detector, tracker.landmarker = detector, landmarker
+    tracker.hand_check = None
+    tracker.reset()
+    return tracker
+
+
 def test_rotated_square_maps_crop_corners_and_turns_with_its_up():
     upright = RotatedSquare(100.0, 50.0, 40.0)
     corners = upright.to_image(np.array([[0.0, 0.0], [256.0, 0.0], [0.0, 256.0]]), 256)
@@ -356,7 +382,6 @@ def test_people_past_body_people_are_read_in_turn_their_last_landmarks_standing_
     third one's crop and reads two a run, the one left unread longest first; an unread
     person's landmarks of the run before stand for them while at most `body_max_age`
     old. With `body_people_kept` 2, the third is never read while two are."""
-    from pointing_gesture.detection.body import BodyTracker
 
     people = [RotatedSquare(x, 240.0, 200.0) for x in (100.0, 320.0, 540.0)]
 
@@ -373,17 +398,12 @@ def test_people_past_body_people_are_read_in_turn_their_last_landmarks_standing_
 
         def landmarks(self, image, crop):
             self.read.append(people.index(crop))
-            ones = np.ones(33)
-            return BodyLandmarks(np.zeros((33, 2)), np.zeros(33), ones, ones, 1.0,
-                                 crop=crop)   # the next crop: where it was
+            return body_on(crop)
 
     def runs(stamps, kept):
-        tracker = BodyTracker.__new__(BodyTracker)   # no models
-        tracker.options = BodyOptions(**NO_PERSON_TILES, hand_check=False, upright=False,
-                                      body_people=2, body_people_kept=kept)
-        tracker.detector, tracker.landmarker = Detector(), Landmarker()
-        tracker.hand_check = None
-        tracker.reset()
+        tracker = tracker_without_models(
+            BodyOptions(**NO_PERSON_TILES, hand_check=False, upright=False,
+                        body_people=2, body_people_kept=kept), Detector(), Landmarker())
         out = []
         for stamp in stamps:
             tracker.landmarker.read = []
@@ -1175,7 +1195,6 @@ def test_new_face_search_looks_for_a_face_on_nobody_once_at_once():
     did not have starts a search at the next run, not `redetect_period` later; the
     same face still on nobody after that search does not start another. Without it,
     the search waits for `redetect_period`."""
-    from pointing_gesture.detection.body import BodyTracker
 
     people = [RotatedSquare(x, 240.0, 200.0) for x in (100.0, 320.0, 540.0)]
     faces = [Box(x, 180.0, 30.0, 30.0) for x in (100.0, 320.0, 540.0)]
@@ -1191,23 +1210,14 @@ def test_new_face_search_looks_for_a_face_on_nobody_once_at_once():
         def crop_of(self, crop):
             return crop
 
-    class Landmarker:
-        def landmarks(self, image, crop):
-            ones = np.ones(33)
-            return BodyLandmarks(np.zeros((33, 2)), np.zeros(33), ones, ones, 1.0,
-                                 crop=crop)
-
     def searches(steps, new_face_search):
         """(searches so far, people read or standing in) after each (stamp, faces,
         people findable) step."""
-        tracker = BodyTracker.__new__(BodyTracker)   # no models
-        tracker.options = BodyOptions(**NO_PERSON_TILES, hand_check=False, upright=False,
-                                      body_people=2, body_people_kept=3,
-                                      new_face_search=new_face_search,
-                                      read_new_first=False)   # its own test below
-        tracker.detector, tracker.landmarker = Detector(), Landmarker()
-        tracker.hand_check = None
-        tracker.reset()
+        tracker = tracker_without_models(
+            BodyOptions(**NO_PERSON_TILES, hand_check=False, upright=False, body_people=2,
+                        body_people_kept=3, new_face_search=new_face_search,
+                        read_new_first=False),   # its own test below
+            Detector(), BodyEverywhere())
         Detector.runs = 0
         out = []
         for stamp, seen, count in steps:
@@ -1231,7 +1241,6 @@ def test_read_new_first_reads_the_person_a_search_found_in_that_run():
     """With `read_new_first`, the first person a search finds beside two tracked ones
     is read in that run, with the first tracked one (the other's landmarks of the run
     before stand in); without it, the two tracked are read and the new one waits."""
-    from pointing_gesture.detection.body import BodyTracker
 
     people = [RotatedSquare(x, 240.0, 200.0) for x in (100.0, 320.0, 540.0)]
     faces = [Box(x, 180.0, 30.0, 30.0) for x in (100.0, 320.0, 540.0)]
@@ -1249,19 +1258,14 @@ def test_read_new_first_reads_the_person_a_search_found_in_that_run():
 
         def landmarks(self, image, crop):
             Landmarker.read.append(people.index(crop))
-            ones = np.ones(33)
-            return BodyLandmarks(np.zeros((33, 2)), np.zeros(33), ones, ones, 1.0,
-                                 crop=crop)
+            return body_on(crop)
 
     def reads(read_new_first, newcomer_alone=False):
-        tracker = BodyTracker.__new__(BodyTracker)   # no models
-        tracker.options = BodyOptions(**NO_PERSON_TILES, hand_check=False, upright=False,
-                                      body_people=2, body_people_kept=3,
-                                      new_face_search=True, read_new_first=read_new_first,
-                                      newcomer_alone=newcomer_alone)
-        tracker.detector, tracker.landmarker = Detector(), Landmarker()
-        tracker.hand_check = None
-        tracker.reset()
+        tracker = tracker_without_models(
+            BodyOptions(**NO_PERSON_TILES, hand_check=False, upright=False, body_people=2,
+                        body_people_kept=3, new_face_search=True,
+                        read_new_first=read_new_first, newcomer_alone=newcomer_alone),
+            Detector(), Landmarker())
         out = []
         for stamp, seen, count in [(0.0, [], 2), (0.1, faces, 3), (0.2, faces, 3)]:
             findable[0] = count
@@ -1283,7 +1287,7 @@ def test_new_face_square_searches_only_the_square_nearest_a_new_face():
     face, and finds the newcomer there; the periodic search (`redetect_period`) keeps
     its clock. Without it, the new face's search is the whole image and, the face on
     nobody, every square, and the periodic clock starts again from it."""
-    from pointing_gesture.detection.body import BodyTracker, person_regions
+    from pointing_gesture.detection.body import person_regions
 
     people = [RotatedSquare(x, 360.0, 300.0) for x in (200.0, 640.0, 1080.0)]
     faces = [Box(x, 250.0, 40.0, 40.0) for x in (200.0, 640.0, 1080.0)]
@@ -1307,20 +1311,11 @@ def test_new_face_square_searches_only_the_square_nearest_a_new_face():
         def crop_of(self, crop):
             return crop
 
-    class Landmarker:
-        def landmarks(self, image, crop):
-            ones = np.ones(33)
-            return BodyLandmarks(np.zeros((33, 2)), np.zeros(33), ones, ones, 1.0,
-                                 crop=crop)
-
     def runs(new_face_square):
         """The regions the person detector saw in each run and who was read or
         standing in after it; and the stamp of the last periodic-clock search."""
-        tracker = BodyTracker.__new__(BodyTracker)   # no models
-        tracker.options = replace(options, new_face_square=new_face_square)
-        tracker.detector, tracker.landmarker = Detector(), Landmarker()
-        tracker.hand_check = None
-        tracker.reset()
+        tracker = tracker_without_models(replace(options, new_face_square=new_face_square),
+                                         Detector(), BodyEverywhere())
         out = []
         for stamp, seen in [(0.0, [faces[0], faces[2]]), (0.1, faces), (0.2, faces)]:
             Detector.regions = []
