@@ -1281,6 +1281,71 @@ def test_read_new_first_reads_the_person_a_search_found_in_that_run():
     assert reads(True, True) == [([0, 1], [0, 1]), ([2], [0, 1, 2]), ([0, 1], [0, 1, 2])]
 
 
+def test_newcomer_landmarks_are_handed_out_before_the_runs_other_reads():
+    """Given `newcomer`, a run whose first read is of someone not read before hands
+    out that person's landmarks, hand-checked, with the landmarks of the earlier run
+    of those still to be read or waiting (young enough to stand in), before reading
+    the others; the run's result is the same as without it."""
+    people = [RotatedSquare(x, 240.0, 200.0) for x in (100.0, 320.0, 540.0)]
+    faces = [Box(x, 180.0, 30.0, 30.0) for x in (100.0, 320.0, 540.0)]
+    findable = [2]
+    events = []
+
+    class Detector:
+        def detect(self, image, region=None):
+            return [(0.9, None, crop) for crop in people[:findable[0]]]
+
+        def crop_of(self, crop):
+            return crop
+
+    class Landmarker:
+        def landmarks(self, image, crop):
+            events.append("read %d" % people.index(crop))
+            return body_on(crop)
+
+    class Check:
+        def presence(self, image, body, arm):
+            events.append("check %d %s" % (people.index(body.crop), arm))
+            return 0.9
+
+    def runs(early):
+        tracker = tracker_without_models(
+            BodyOptions(**NO_PERSON_TILES, upright=False, body_people=2, body_people_kept=3,
+                        new_face_search=True, read_new_first=True),
+            Detector(), Landmarker())
+        tracker.hand_check = Check()
+        out = []
+        for stamp, seen, count in [(0.0, [], 2), (0.1, faces, 3), (0.2, faces, 3)]:
+            findable[0] = count
+            events.clear()
+
+            def handed_out(bodies):
+                events.append("out %s" % sorted(people.index(b.crop) for b in bodies))
+                assert all(b.hand_presence for b in bodies)   # checked, or earlier
+            bodies = tracker.update(np.zeros((480, 640, 3), np.uint8), stamp, seen, (),
+                                    handed_out if early else None)
+            out.append((list(events), sorted(people.index(b.crop) for b in bodies),
+                        [sorted(b.hand_presence.items()) for b in bodies]))
+        return out
+
+    checks = lambda i: ["check %d left" % i, "check %d right" % i]  # noqa: E731
+    first, arrival, after = runs(True)
+    # Nobody read before: the first person found is handed out alone, then the second.
+    assert first[0] == ["read 0"] + checks(0) + ["out [0]", "read 1"] + checks(1)
+    # The newcomer (2), read first, handed out with both tracked (0 to be read, 1
+    # waiting) as the run before read them; then 0 is read and checked.
+    assert arrival[0] == ["read 2"] + checks(2) + ["out [0, 1, 2]", "read 0"] + checks(0)
+    assert arrival[1] == [0, 1, 2]
+    # Nobody new: nothing handed out.
+    assert after[0] == ["read 1", "read 2"] + checks(1) + checks(2)
+    # The same reads, checks and result without it, in the order the run made them.
+    plain = runs(False)
+    assert [sorted(e) for e, _, _ in plain] == [
+        sorted(e for e in events_ if not e.startswith("out"))
+        for events_, _, _ in (first, arrival, after)]
+    assert [(b, p) for _, b, p in plain] == [(b, p) for _, b, p in (first, arrival, after)]
+
+
 def test_new_face_square_searches_only_the_square_nearest_a_new_face():
     """With `new_face_square`, the search a new face starts beside people read runs
     the person detector once, on the person square whose centre is nearest that

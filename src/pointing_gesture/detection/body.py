@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass, replace
-from typing import List, Optional, Sequence, Tuple
+from typing import Callable, List, Optional, Sequence, Tuple
 
 import cv2
 import numpy as np
@@ -84,6 +84,14 @@ class BodyOptions:
     # dropped in one of its runs, a slow phase (README, "The newcomer's search in one
     # person square").
     new_face_square: bool = False
+    # In the node, the body stage hands the detector a newcomer's landmarks (with
+    # their hand checks) as soon as they are read, with the other people's landmarks
+    # of earlier runs standing in, before the run reads the others (update's
+    # `newcomer`): through the nodes a run's landmarks were of use six to seven frames
+    # after its image, a landmark read and two hand checks of it after the
+    # newcomer's. In-process a run is used from the next frame either way
+    # (README, "The newcomer's landmarks before the run's other reads").
+    early_newcomer: bool = True
     # With nobody read, an image that differs from the last one searched in vain by at
     # most `still_change` grey levels in every cell of a 1/20-scale thumbnail is not
     # searched again until `redetect_period` has passed: the person detector is
@@ -298,10 +306,15 @@ class BodyTracker:
         self.empty_view = None
 
     def update(self, image: np.ndarray, stamp: float, faces: Sequence[Box] = (),
-               hands: Sequence[Box] = ()) -> List[BodyLandmarks]:
+               hands: Sequence[Box] = (),
+               newcomer: Optional[Callable[[List[BodyLandmarks]], None]] = None
+               ) -> List[BodyLandmarks]:
         """Landmarks of each person in this image; `faces`: the detector's tracked
         faces, where a person too small for the whole-image search may be; `hands`:
-        its tracked hands, whose wrists the hand check need not look at."""
+        its tracked hands, whose wrists the hand check need not look at. Where the
+        run's first read is of someone not read before and others are read after,
+        `newcomer` (if given) is called with that person's landmarks, hand-checked,
+        and the others' of earlier runs young enough to stand in, before those reads."""
         o = self.options
         crops = list(self.crops)
         due = (self.last_detect is None or stamp - self.last_detect >= o.redetect_period
@@ -351,12 +364,21 @@ class BodyTracker:
                 face_crops = unconfirmed(face_crops, found, o.crop_merge)
                 crops = merge_crops(crops, found, o.crop_merge)
             self.searches += bool(alone)
-        people = []
-        for crop in crops[:reading]:
+        people: List[BodyLandmarks] = []
+        checked = 0   # of people, those whose hands were checked for `newcomer`
+        to_read = crops[:reading]
+        for i, crop in enumerate(to_read):
             body = self.landmarker.landmarks(image, crop)
             if body.score >= o.pose_presence and (not o.upright or upright(body)):
                 body.from_face_crop = any(c is crop for c in face_crops)
                 people.append(body)
+                if (newcomer is not None and i == 0 and len(to_read) > 1
+                        and not any(crop is c for c in self.crops)):
+                    self.check_hands(image, people, hands)
+                    checked = len(people)
+                    newcomer(people + [b for b, t in self.read_before
+                                       if 0 <= stamp - t <= o.body_max_age
+                                       and any(b.crop is c for c in crops[1:])])
         read = merge_crops([], [b.crop for b in people], o.crop_merge)
         # The crops not read this run wait for the next, before those read now; where
         # one was read before, its newest landmarks stand for it while young enough.
@@ -370,15 +392,21 @@ class BodyTracker:
         self.face_crops = [c for c in waiting if any(c is f for f in face_crops)] + [
             b.crop for b in people if b.from_face_crop]
         self.empty_view = view if not people and not waiting else None
-        if self.hand_check is not None:
-            # Here, in the body stage's thread, rather than at the birth in the
-            # detector's: a look costs 5 ms, and a hand it does not see is asked again
-            # at every match (a third of the frames of d435_pointing's varied stream).
-            for body, arm in visible_hands(people, o):
-                box = hand_box(body, arm, o).box
-                if not any(on_one_another(h, box) for h in hands):
-                    body.hand_presence[arm] = self.hand_check.presence(image, body, arm)
+        self.check_hands(image, people[checked:], hands)
         return people + standing_in
+
+    def check_hands(self, image: np.ndarray, bodies: Sequence[BodyLandmarks],
+                    hands: Sequence[Box]) -> None:
+        """The hand check's presence at each visible wrist of `bodies` no tracked hand
+        of `hands` is on. Here, in the body stage's thread, rather than at the birth
+        in the detector's: a look costs 5 ms, and a hand it does not see is asked
+        again at every match (a third of the frames of d435_pointing's varied stream)."""
+        if self.hand_check is None:
+            return
+        for body, arm in visible_hands(bodies, self.options):
+            box = hand_box(body, arm, self.options).box
+            if not any(on_one_another(h, box) for h in hands):
+                body.hand_presence[arm] = self.hand_check.presence(image, body, arm)
 
     def new_faces(self, faces: Sequence[Box], crops: Sequence[RotatedSquare]) -> List[Box]:
         """The faces on no crop that no face of the last search lies on (widened to

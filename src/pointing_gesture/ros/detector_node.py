@@ -183,7 +183,9 @@ class BodyStage:
         self.result = (None, [])       # (stamp, bodies) of the newest run
         self.schedule = RunSchedule(options.body_rate)
         self.reset_wanted = False
-        # Landmarks of each run, for the pointing node (torso cue) and for rviz users.
+        # The landmarks the detector takes (each run's, and with `early_newcomer` a
+        # newcomer's before the run's other reads), for the pointing node's torso cue
+        # and for rviz users.
         self.pub = rospy.Publisher("body_landmarks", BodyLandmarksArray, queue_size=2)
         self.worker = LatestWorker(self.read, lambda: None, "body")
 
@@ -221,12 +223,20 @@ class BodyStage:
             if self.reset_wanted:
                 self.reset_wanted = False
                 self.tracker.reset()
-            bodies = self.tracker.update(image, stamp, faces, hands)
+            early = (lambda bodies: self.use(bodies, header)) \
+                if self.options.early_newcomer else None
+            bodies = self.tracker.update(image, stamp, faces, hands, early)
         except Exception as why:  # noqa: BLE001 - the detector goes on without it
             self.log.error("body stage skipped a frame:\n%s" % traceback.format_exc())
             self.health.dropped_frame("error: %s" % why)
             return
         self.health.processed_frame(time.perf_counter() - start)
+        self.use(bodies, header)
+
+    def use(self, bodies, header) -> None:
+        """Makes `bodies`, of the image of `header`, the detector's newest landmarks
+        and publishes them, unless a reset came in the run."""
+        stamp = header.stamp.to_sec()
         with self.lock:
             if self.reset_wanted:
                 return
