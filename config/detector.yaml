@@ -54,7 +54,7 @@ new_face_search: true         # a face on no body, new since the last search: se
 read_new_first: true          # the first person a search finds beside those tracked: read at once
 newcomer_alone: false         # and alone, in the run a new face started
 new_face_square: false        # such a search only in the person square nearest the face
-early_newcomer: true          # the node's detector gets a newcomer's landmarks before the run's other reads
+early_newcomer: false         # the node's detector gets a newcomer's landmarks before the run's other reads
 still_change: 5.0             # grey levels: nobody read and the image as still, no new search
 wrist_visibility: 0.5         # least wrist visibility that gives a hand
 interleave_wrists: 2          # visible wrists a person's body needs for body_interleave

@@ -89,9 +89,11 @@ class BodyOptions:
     # of earlier runs standing in, before the run reads the others (update's
     # `newcomer`): through the nodes a run's landmarks were of use six to seven frames
     # after its image, a landmark read and two hand checks of it after the
-    # newcomer's. In-process a run is used from the next frame either way
+    # newcomer's. In-process a run is used from the next frame either way. Off:
+    # judged and not kept, through the nodes more newcomers' hands by frame 6 but
+    # fewer faces and hands by frame 10 and more frames dropped over three runs each
     # (README, "The newcomer's landmarks before the run's other reads").
-    early_newcomer: bool = True
+    early_newcomer: bool = False
     # With nobody read, an image that differs from the last one searched in vain by at
     # most `still_change` grey levels in every cell of a 1/20-scale thumbnail is not
     # searched again until `redetect_period` has passed: the person detector is
