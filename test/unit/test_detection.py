@@ -675,3 +675,31 @@ def test_tracker_asks_vet_before_a_birth_and_again_while_it_says_no():
     bank.update([hand], 7 / 30.0, vet)
     assert len(asked) == 6
     assert TrackerBank().update([knee], 0.0, vet) == []
+
+
+def test_unborn_face_crop_widens_only_the_crop_of_a_face_not_yet_confirmed():
+    """With `unborn_face_crop`, the face model's crop of a face not yet confirmed (the
+    scan's first box of a newcomer, often half the face) is that many face sizes wide,
+    a confirmed face's `face_crop`; 0, the default, is `face_crop` for both."""
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    detector.frame, detector.pending_streak = 0, 0
+    born = Detection(FACE, Box(320.0, 200.0, 40.0, 40.0), 0.9, 1)
+    newcomer = Detection(FACE, Box(100.0, 200.0, 20.0, 20.0), 0.9, 0)
+
+    def face_sides(options):
+        detector.options, detector.frame = options, 0
+        sides = set()
+        for _ in range(6):   # the face looks go round both crops and the scan
+            faces, _ = detector.looks(640, 480, [born, newcomer])
+            detector.frame += 1
+            sides |= {(r.cx, r.side) for r in faces if r.cx in (100.0, 320.0)}
+        return sorted(sides)
+
+    assert face_sides(MediapipeOptions(unborn_face_crop=6.0)) == [(100.0, 120.0), (320.0, 160.0)]
+    assert face_sides(MediapipeOptions()) == [(100.0, 80.0), (320.0, 160.0)]
+    # The hand crops are the face size's, whatever the face crop.
+    assert detector.person_regions(newcomer.box, True)[1] == \
+        detector.person_regions(newcomer.box)[1]

@@ -135,6 +135,13 @@ class MediapipeOptions:
     # Tuning photos of test/data/people and hagrid: hands 832 -> 884 of 1200, within 6
     # frames 736 -> 798, false hands 102 -> 78 in 780 frames (README "Benchmark").
     face_crop: float = 4.0              # face crop side, in face sizes
+    # The crop of a face not yet confirmed (track_id 0), in face sizes; 0: face_crop.
+    # The scan's first box of a newcomer is often half the face, too small a face for
+    # the full-range model on a crop four such boxes wide. Off: 6 on the tuning halves
+    # gained test/data/people's newcomers' faces by frame 10 (42 -> 50 of 60), lost
+    # hagrid's (159 -> 156 of 180) and added false hands to both (README, "A wider
+    # crop for a face not yet confirmed").
+    unborn_face_crop: float = 0.0
     reach_crop: float = 4.2             # hand crop side, in face sizes
     reach: float = 1.9                  # hand crop centre beside the face, in face sizes
     drop: float = 1.8                   # and below it, in face sizes
@@ -205,6 +212,8 @@ class MediapipeOptions:
         if self.scan_looks < 0 or self.scan_looks == 1:
             raise ValueError("scan_looks must be 0 (the whole scan) or at least 2 (the "
                              "whole frame and a tile)")
+        if not self.unborn_face_crop >= 0:
+            raise ValueError("unborn_face_crop must be 0 (face_crop) or a side in face sizes")
         if self.tiles < -1 or self.max_tile < 64 or not 0.0 <= self.tile_overlap < 1.0:
             raise ValueError("tiles must be -1 (auto), 0 or more, max_tile at least 64 and "
                              "tile_overlap in [0, 1)")
@@ -285,12 +294,14 @@ class MediapipeDetector(Detector):
                     regions.append(Region(cx, cy, side))
         return regions
 
-    def person_regions(self, face: Box) -> Tuple[Region, List[Region]]:
-        """A crop for the face, and two crops at arm's reach, one on either side of
-        the face and reaching below it, for the hands."""
+    def person_regions(self, face: Box, unborn: bool = False) -> Tuple[Region, List[Region]]:
+        """A crop for the face (`unborn_face_crop` for a face not yet confirmed), and
+        two crops at arm's reach, one on either side of the face and reaching below
+        it, for the hands."""
         o = self.options
         size = max(face.width, face.height)
-        face_region = Region(face.cx, face.cy, o.face_crop * size)
+        side = o.unborn_face_crop if unborn and o.unborn_face_crop > 0 else o.face_crop
+        face_region = Region(face.cx, face.cy, side * size)
         hands = [Region(face.cx + side * o.reach * size, face.cy + o.drop * size,
                         o.reach_crop * size) for side in (-1.0, 1.0)]
         return face_region, hands
@@ -323,7 +334,7 @@ class MediapipeDetector(Detector):
             if not o.scan_looks or len(scans) <= o.scan_looks:
                 return scans, []
             return scans[:1] + self._in_turn(scans[1:], o.scan_looks - 1), []
-        regions = [self.person_regions(f.box) for f in faces]
+        regions = [self.person_regions(f.box, not f.track_id) for f in faces]
         face_cycle = [face for face, _ in regions] + [scans[self.frame % len(scans)]]
         born = [r for f, r in zip(faces, regions) if f.track_id] or regions
         hand_cycle = [crop for _, crops in born for crop in crops]
@@ -379,7 +390,7 @@ class MediapipeDetector(Detector):
                                                 hands_known, faces_known)
         self.frame += 1
         kept = {}
-        crops = [self.person_regions(f.box)[0] for f in faces]
+        crops = [self.person_regions(f.box, not f.track_id)[0] for f in faces]
         looks = [(self.face_crop if region in crops else self.face, region, o.face_threshold)
                  for region in face_regions]
         looks += [(self.palm, region, o.palm_threshold) for region in hand_regions]
