@@ -300,8 +300,8 @@ class MediapipeDetector(Detector):
         it, for the hands."""
         o = self.options
         size = max(face.width, face.height)
-        side = o.unborn_face_crop if unborn and o.unborn_face_crop > 0 else o.face_crop
-        face_region = Region(face.cx, face.cy, side * size)
+        crop = o.unborn_face_crop if unborn and o.unborn_face_crop > 0 else o.face_crop
+        face_region = Region(face.cx, face.cy, crop * size)
         hands = [Region(face.cx + side * o.reach * size, face.cy + o.drop * size,
                         o.reach_crop * size) for side in (-1.0, 1.0)]
         return face_region, hands
