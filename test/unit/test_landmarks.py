@@ -42,6 +42,21 @@ class BodyEverywhere:
         return body_on(crop)
 
 
+class FirstPeople:
+    """The person detector's stand-in: it finds the first `findable` of `people`
+    wherever it looks, and counts its runs."""
+
+    def __init__(self, people, findable=2):
+        self.people, self.findable, self.runs = people, findable, 0
+
+    def detect(self, image, region=None):
+        self.runs += 1
+        return [(0.9, None, crop) for crop in self.people[:self.findable]]
+
+    def crop_of(self, crop):
+        return crop
+
+
 def tracker_without_models(options, detector, landmarker):
     """A BodyTracker on stand-ins for the person detector and the landmark model, no
     hand check."""
@@ -1198,32 +1213,21 @@ def test_new_face_search_looks_for_a_face_on_nobody_once_at_once():
 
     people = [RotatedSquare(x, 240.0, 200.0) for x in (100.0, 320.0, 540.0)]
     faces = [Box(x, 180.0, 30.0, 30.0) for x in (100.0, 320.0, 540.0)]
-    findable = [2]     # how many of `people` the person detector finds now
-
-    class Detector:
-        runs = 0
-
-        def detect(self, image, region=None):
-            Detector.runs += 1
-            return [(0.9, None, crop) for crop in people[:findable[0]]]
-
-        def crop_of(self, crop):
-            return crop
 
     def searches(steps, new_face_search):
         """(searches so far, people read or standing in) after each (stamp, faces,
         people findable) step."""
+        detector = FirstPeople(people)
         tracker = tracker_without_models(
             BodyOptions(**NO_PERSON_TILES, hand_check=False, upright=False, body_people=2,
                         body_people_kept=3, new_face_search=new_face_search,
                         read_new_first=False),   # its own test below
-            Detector(), BodyEverywhere())
-        Detector.runs = 0
+            detector, BodyEverywhere())
         out = []
         for stamp, seen, count in steps:
-            findable[0] = count
+            detector.findable = count   # how many of `people` it finds now
             bodies = tracker.update(np.zeros((480, 640, 3), np.uint8), stamp, seen)
-            out.append((Detector.runs, len(bodies)))
+            out.append((detector.runs, len(bodies)))
         return out
 
     # The first search, before any face is tracked, finds two; the third face comes.
@@ -1244,14 +1248,7 @@ def test_read_new_first_reads_the_person_a_search_found_in_that_run():
 
     people = [RotatedSquare(x, 240.0, 200.0) for x in (100.0, 320.0, 540.0)]
     faces = [Box(x, 180.0, 30.0, 30.0) for x in (100.0, 320.0, 540.0)]
-    findable = [2]
-
-    class Detector:
-        def detect(self, image, region=None):
-            return [(0.9, None, crop) for crop in people[:findable[0]]]
-
-        def crop_of(self, crop):
-            return crop
+    detector = FirstPeople(people)
 
     class Landmarker:
         read = []
@@ -1265,10 +1262,10 @@ def test_read_new_first_reads_the_person_a_search_found_in_that_run():
             BodyOptions(**NO_PERSON_TILES, hand_check=False, upright=False, body_people=2,
                         body_people_kept=3, new_face_search=True,
                         read_new_first=read_new_first, newcomer_alone=newcomer_alone),
-            Detector(), Landmarker())
+            detector, Landmarker())
         out = []
         for stamp, seen, count in [(0.0, [], 2), (0.1, faces, 3), (0.2, faces, 3)]:
-            findable[0] = count
+            detector.findable = count
             Landmarker.read = []
             bodies = tracker.update(np.zeros((480, 640, 3), np.uint8), stamp, seen)
             out.append((Landmarker.read, sorted(people.index(b.crop) for b in bodies)))
@@ -1288,15 +1285,8 @@ def test_newcomer_landmarks_are_handed_out_before_the_runs_other_reads():
     the others; the run's result is the same as without it."""
     people = [RotatedSquare(x, 240.0, 200.0) for x in (100.0, 320.0, 540.0)]
     faces = [Box(x, 180.0, 30.0, 30.0) for x in (100.0, 320.0, 540.0)]
-    findable = [2]
+    detector = FirstPeople(people)
     events = []
-
-    class Detector:
-        def detect(self, image, region=None):
-            return [(0.9, None, crop) for crop in people[:findable[0]]]
-
-        def crop_of(self, crop):
-            return crop
 
     class Landmarker:
         def landmarks(self, image, crop):
@@ -1312,11 +1302,11 @@ def test_newcomer_landmarks_are_handed_out_before_the_runs_other_reads():
         tracker = tracker_without_models(
             BodyOptions(**NO_PERSON_TILES, upright=False, body_people=2, body_people_kept=3,
                         new_face_search=True, read_new_first=True),
-            Detector(), Landmarker())
+            detector, Landmarker())
         tracker.hand_check = Check()
         out = []
         for stamp, seen, count in [(0.0, [], 2), (0.1, faces, 3), (0.2, faces, 3)]:
-            findable[0] = count
+            detector.findable = count
             events.clear()
 
             def handed_out(bodies):

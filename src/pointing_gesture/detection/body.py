@@ -336,12 +336,12 @@ class BodyTracker:
             made = [body_crop_of(f, o) for f in faces if not any(on_crop(f, c) for c in crops)]
             face_crops += made
             crops = merge_crops(crops, made, o.crop_merge)
-        by_new_face = (not due and o.new_face_search and bool(self.new_faces(faces, crops)))
+        arrivals = self.new_faces(faces, crops) if not due and o.new_face_search else []
+        by_new_face = bool(arrivals)
         due = due or by_new_face
         reading = o.body_people   # crops read this run
         if not crops or (due and len(crops) < o.body_people_kept):
-            near = (self.new_faces(faces, crops)
-                    if o.new_face_square and by_new_face and crops else [])
+            near = arrivals if o.new_face_square and crops else []
             if near:
                 found = self.people_near(image, near)
             else:
