@@ -1,7 +1,7 @@
 # detector_node parameters (private: ~name). Loaded by launch/pointing.launch.
 backend: mediapipe            # mediapipe (shipped face + palm models) | yolo (your own model)
 threads: 2                    # onnxruntime threads of the yolo backend's model
-palm_threads: 1               # and of the palm model (2 with parallel_looks false)
+palm_threads: 2               # and of the palm model (1 with parallel_looks)
 face_threads: 1               # and for the face model (small: one thread is faster)
 max_age: 0.25                 # seconds: older images are dropped, not processed
 
@@ -34,7 +34,7 @@ body_face_looks: false        # one face look beside each palm look while body f
 palm_check: true              # before a hand track is born on a palm box, the hand landmark
 palm_check_model: hand_landmark_lite   # model looks at it: no hand seen (presence under
 palm_presence: 0.25           # palm_presence), no birth yet (knees, pouches, poles)
-parallel_looks: true          # the palm look in a second thread beside the face looks
+parallel_looks: false         # the palm look in a second thread beside the face looks
 
 # Body stage (BlazePose, models from `make models`): in a thread of its own, it gives
 # the hands the palm model misses (every pointing hand of d435_pointing on the first

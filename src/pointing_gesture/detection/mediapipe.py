@@ -104,9 +104,9 @@ class MediapipeOptions:
     palm_threshold: float = 0.35
     nms_iou: float = 0.3
     # onnxruntime threads for the palm model (`threads` until 2026-12-23, which stays
-    # the yolo backend's): one, beside the face looks' (`parallel_looks`), so two
-    # cores hold two model threads, not three; two if the looks run in turn.
-    palm_threads: int = 1
+    # the yolo backend's); with `parallel_looks` one, beside the face looks', so two
+    # cores hold two model threads, not three.
+    palm_threads: int = 2
     # The face model is small: one thread runs it faster than two (3.0 against 3.4 ms).
     face_threads: int = 1
     hand_scale: float = 1.3             # palm box to hand box
@@ -198,10 +198,11 @@ class MediapipeOptions:
     # The frame's palm-model look runs in a thread of its own beside its face looks
     # (on a frame without one, every other face look does), onnxruntime letting go of
     # Python's lock while a model runs: the frame costs about the longer of the two,
-    # not their sum. The same runs on the same crops, so the same boxes. With
-    # `palm_threads` 1; judged twice (README, "The palm look beside the face looks"
-    # and "..., judged again").
-    parallel_looks: bool = True
+    # not their sum. The same runs on the same crops, so the same boxes. Off: judged
+    # with `palm_threads` 1 and not kept, the two-people p95 lower in three of the four
+    # old / new comparisons of its judge, not all (README, "The palm look beside the
+    # face looks"); an option for whoever wants the time.
+    parallel_looks: bool = False
 
     def __post_init__(self):
         if self.face_looks < 1 or self.hand_looks < 1 or self.max_people < 1:
