@@ -199,9 +199,10 @@ class MediapipeOptions:
     # (on a frame without one, every other face look does), onnxruntime letting go of
     # Python's lock while a model runs: the frame costs about the longer of the two,
     # not their sum. The same runs on the same crops, so the same boxes. Off: judged
-    # with `palm_threads` 1 and not kept, the two-people p95 lower in three of the four
-    # old / new comparisons of its judge, not all (README, "The palm look beside the
-    # face looks"); an option for whoever wants the time.
+    # twice with `palm_threads` 1 and not kept: through the nodes the two cores are
+    # full with the body stage and the pointing node beside it, and the two-people p95
+    # was not lower (README, "The palm look beside the face looks" and "..., judged
+    # again"); an option for whoever wants the time in-process.
     parallel_looks: bool = False
 
     def __post_init__(self):
