@@ -88,6 +88,7 @@ arm_toward_camera: 5.0        # widths in front of the shoulder (a fist seen end
 hand_crop_side: 3.5           # the hand model's crop there, in palm lengths (wrist to
 hand_crop_centre: 0.7         # knuckles): its side, and its centre from the wrist fingerward
 quick_birth: true             # a landmark hand the hand check saw is born on its first match
+quick_face_birth: false       # a face box on a body's landmark face: born on its first match
 pose_recheck: true            # one born on its arm's pose alone ends once a newer body run has
                               # the arm out of pointing and the hand model sees no hand
 

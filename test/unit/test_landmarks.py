@@ -1073,6 +1073,43 @@ def test_with_quick_birth_a_landmark_hand_the_hand_check_saw_is_born_at_once():
     assert first_frame_reported(None, boxes=[Box(300, 300, 30, 30)]) == 2   # palm box
 
 
+def test_with_quick_face_birth_a_face_box_on_a_landmark_face_is_born_at_once():
+    """quick_face_birth: the face model's box on a body's landmark face is born on its
+    first match; without the option, without a body, off every landmark face, or a
+    landmark face alone, a face waits for its matches (min_hits 3: the third frame)."""
+    from pointing_gesture.detection.base import Detector
+    from pointing_gesture.detection.pipeline import DetectionPipeline
+    from pointing_gesture.tracking import TrackerBank
+
+    class Faces(Detector):
+        def __init__(self, boxes):
+            self.boxes = boxes
+
+        def detect(self, image, hints=(), hands_known=False, faces_known=False):
+            return [Detection(FACE, b, 0.9) for b in self.boxes]
+
+    image = np.zeros((480, 640, 3), np.uint8)
+    body = body_at(dict(TORSO, nose=(120, 70), left_eye=(126, 64), right_eye=(114, 64)))
+    landmark_face = faces_of([body], BodyOptions())[0].box
+    on_it = Box(landmark_face.cx + 3, landmark_face.cy - 2, 1.2 * landmark_face.width,
+                1.2 * landmark_face.height)
+
+    def first_frame_reported(boxes, quick=True, bodies=(body,)):
+        pipeline = DetectionPipeline(Faces(list(boxes)), TrackerBank(TrackerOptions()),
+                                     BodyOptions(quick_face_birth=quick))
+        for i in range(5):
+            if any(d.label == FACE for d in pipeline.process(image, i / 30.0, bodies)):
+                return i
+        return None
+
+    assert first_frame_reported([on_it]) == 0
+    assert first_frame_reported([on_it], quick=False) == 2
+    assert first_frame_reported([on_it], bodies=()) == 2
+    assert first_frame_reported([Box(400, 300, 30, 30)], bodies=()) == 2
+    assert first_frame_reported([Box(400, 300, 30, 30)]) == 2   # off it (and it alone)
+    assert first_frame_reported([]) == 2                         # the landmark face alone
+
+
 def test_the_body_stage_is_given_each_face_from_its_first_frame():
     """faces_seen: every face track, born or not yet, so the body stage's search
     around faces (`search_regions`) can find a newcomer too small for its whole-image

@@ -218,6 +218,10 @@ class BodyOptions:
     # frames until the next run, so their later matches are the same reading again,
     # and two models have seen a hand there.
     quick_birth: bool = True
+    # A face model's face box on a body's landmark face (nose and eyes visible) is born
+    # on its first match: two models saw a face there (BlazePose's person detector is
+    # a face detector too). Off: screened (README, "A face two models saw, born at once").
+    quick_face_birth: bool = False
     hand_presence: float = 0.25        # as the palm check's (README)
     # The check's crop, in palm lengths (wrist to BlazePose's knuckles): its side and
     # its centre's distance from the wrist toward the fingers (BodyLandmarks.hand_crop).

@@ -96,11 +96,19 @@ class DetectionPipeline:
                 return not arms or self.hand_check is None or any(
                     self.hand_check.sees(image, *arm) for arm in arms)
         quick = None
-        if self.body_options.quick_birth and self.hand_check is not None:
+        o = self.body_options
+        quick_hands = o.quick_birth and self.hand_check is not None
+        landmark_faces = faces_of(bodies, o) if o.quick_face_birth else []
+        if quick_hands or landmark_faces:
             def quick(d: Detection) -> bool:
-                return d.label == HAND and not any(d is f for f in own) and any(
-                    self.hand_check.saw(body, arm)
-                    for body, arm in hands_under(d.box, bodies, self.body_options))
+                if d.label == FACE:
+                    # The face model's box on a body's landmark face: two models saw
+                    # a face there (a landmark face alone waits for its matches).
+                    return any(d is f for f in own) and any(
+                        on_one_another(d.box, b.box) for b in landmark_faces)
+                return quick_hands and d.label == HAND and not any(d is f for f in own) \
+                    and any(self.hand_check.saw(body, arm)
+                            for body, arm in hands_under(d.box, bodies, o))
         if self.tracker is None:
             return [d for d in found if vet is None or vet(d)]
         tracks = self.tracker.update(found, stamp, vet=vet, quick=quick)
