@@ -11,6 +11,7 @@ nodes running, see bench/bench_system.py. Run: make bench (needs `make models` a
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import subprocess
@@ -35,8 +36,9 @@ from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E4
 from pointing_gesture.detection.evaluation import (  # noqa: E402
     ARRIVAL_FRAMES, ARRIVE_FRAME, CANVASES, LOOKS, MISSES, NEAR,
     PEOPLE_DISTANCES, PEOPLE_SETS, SEATED_DISTANCE, SIDE_BY_SIDE, SPLITS, ArrivalRecall,
-    PeopleRecall, arrival_cells, arrival_counts, arrival_header, evaluate, evaluate_arrival,
-    evaluate_people, evaluate_side_by_side, height_table, load_people, shrink)
+    NodeTiming, PeopleRecall, arrival_cells, arrival_counts, arrival_header, evaluate,
+    evaluate_arrival, evaluate_people, evaluate_side_by_side, height_table, load_people,
+    shrink)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
 from pointing_gesture.threads import limit_library_threads  # noqa: E402
@@ -109,6 +111,11 @@ def main() -> int:
                         help="of the other people, only the table of someone arriving: "
                              "the middle of %d photos side by side comes in on frame %d "
                              "(evaluation.arrival)" % (SIDE_BY_SIDE, ARRIVE_FRAME + 1))
+    parser.add_argument("--node-timing", action="store_true",
+                        help="with --arrival: the body stage's runs as the detector node "
+                             "schedules them, each of use as late as its model calls take "
+                             "through the nodes (evaluation.NodeTiming, a model of the "
+                             "nodes' delays without their noise)")
     parser.add_argument("--body", action="append", default=[], metavar="NAME=VALUE",
                         help="a body stage option other than its default, as in "
                              "config/detector.yaml (e.g. hand_check=true)")
@@ -125,10 +132,14 @@ def main() -> int:
     if args.people_only:
         for people_set in people_sets:
             for split in splits:
-                table = (arrival_table if args.arrival else
-                         side_by_side_table if args.side_by_side else people_table)
-                table(detector, BodyTracker(body_options, args.models), people_set, split,
-                      args.people_canvas, args.default_only)
+                tracker = BodyTracker(body_options, args.models)
+                if args.arrival:
+                    arrival_table(detector, tracker, people_set, split, args.people_canvas,
+                                  timing=NodeTiming() if args.node_timing else None)
+                    continue
+                table = side_by_side_table if args.side_by_side else people_table
+                table(detector, tracker, people_set, split, args.people_canvas,
+                      args.default_only)
         return 0
     paths = varied_stream(args.testdata)
     images = [cv2.imread(p) for p in paths]
@@ -294,11 +305,12 @@ def side_by_side_table(detector, body, people_set: str, split: str,
 
 def arrival_table(detector, body, people_set: str, split: str,
                   canvases: Optional[Sequence[str]] = None,
-                  default_only: bool = True) -> None:
+                  timing: Optional[NodeTiming] = None) -> None:
     """Issue 9's newly arrived person: the composites of side_by_side_table, the middle
     photo's share black until its first frame (evaluation.arrival: three frames after
     the body stage's periodic search), then each of the newcomer's faces and hands
-    first found by ARRIVAL_MARKS frames of it; the default stages as photographed."""
+    first found by ARRIVAL_MARKS frames of it; the default stages as photographed;
+    `timing`: the body stage on the node's clock (evaluation.NodeTiming)."""
     canvases = [c for c in CANVASES if not canvases or c in canvases]
     people, images = composite_people(people_set, split)
     if not images:
@@ -309,6 +321,10 @@ def arrival_table(detector, body, people_set: str, split: str,
           "every visible hand of the newcomer; found by frame N of the arrival\n"
           % (PEOPLE_SETS[people_set], split, people_set, images * SIDE_BY_SIDE,
              SIDE_BY_SIDE, images, ARRIVE_FRAME, ARRIVAL_FRAMES))
+    if timing is not None:
+        print("the body stage on the detector node's clock (evaluation.NodeTiming: %s)\n"
+              % ", ".join("%s %.0f" % (f.name, getattr(timing, f.name))
+                          for f in dataclasses.fields(timing)))
     print("\n".join(arrival_header()))
 
     def print_row(canvas, distance, r):
@@ -317,7 +333,7 @@ def arrival_table(detector, body, people_set: str, split: str,
     total = ArrivalRecall()
     for canvas in canvases:
         for distance in PEOPLE_DISTANCES:
-            r = evaluate_arrival(detector, body, people, canvas, distance)
+            r = evaluate_arrival(detector, body, people, canvas, distance, timing=timing)
             total.add(r)
             print_row(canvas, "%.1f m" % distance, r)
     print_row("all", "", total)

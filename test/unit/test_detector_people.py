@@ -295,7 +295,7 @@ def test_the_bench_side_by_side_table_plays_each_cell_or_says_too_few(monkeypatc
 
     played = []
 
-    def fake_evaluate(detector, body, people, canvas, distance):
+    def fake_evaluate(detector, body, people, canvas, distance, timing=None):
         played.append((canvas, distance))
         return PeopleRecall(faces=3, faces_found=3, hands=4, hands_found=3, frames=2)
 
@@ -554,7 +554,7 @@ def test_the_bench_arrival_table_plays_each_cell_and_counts_by_each_mark(monkeyp
 
     played = []
 
-    def fake_evaluate(detector, body, people, canvas, distance):
+    def fake_evaluate(detector, body, people, canvas, distance, timing=None):
         played.append((canvas, distance))
         return ArrivalRecall(faces=2, hands=4, faces_by={m: 2 for m in ARRIVAL_MARKS},
                              hands_by={m: int(m >= 10) for m in ARRIVAL_MARKS})
@@ -568,6 +568,80 @@ def test_the_bench_arrival_table_plays_each_cell_and_counts_by_each_mark(monkeyp
     assert "| all |  | 10 | 100 % | 100 % | 100 % | 100 % | 20 | 0 % | 25 % | 25 % | 25 % |" in out
     assert ("counts, all cells: faces 10 (10 by 6, 10 by 10, 10 by 15, 10 by 30), hands 20 "
             "(0 by 6, 5 by 10, 5 by 15, 5 by 30)") in out
+
+
+def test_node_timing_uses_each_body_run_as_late_as_its_model_calls_take():
+    """play_sequence with NodeTiming: runs as RunSchedule asks (each frame, at
+    body_rate), one at a time, each on the newest image it was due on; its landmarks
+    used from the frame its model calls' time says (2 person-detector runs and a read
+    at 35 and 25 ms, 30 + 70 + 25 ms: 4 frames on), not once older than body_max_age;
+    the models' methods put back after."""
+    from pointing_gesture.detection.base import Detector
+    from pointing_gesture.detection.body import BodyOptions
+    from pointing_gesture.detection.evaluation import NodeTiming, play_sequence
+    from pointing_gesture.detection.landmarks import BodyLandmarks, RotatedSquare
+
+    class Nothing(Detector):
+        def detect(self, image, hints=(), hands_known=False, faces_known=False):
+            return []
+
+    class Model:
+        def detect(self, *args):
+            return []
+
+        def landmarks(self, *args):
+            return None
+
+    class Stage:            # a body stage whose runs call the models as a search does
+        def __init__(self):
+            self.options = BodyOptions()
+            self.detector, self.landmarker, self.hand_check = Model(), Model(), None
+            self.runs = []
+
+        def reset(self):
+            self.runs = []
+
+        def update(self, image, stamp, faces=(), hands=(), newcomer=None):
+            self.detector.detect(image)
+            self.detector.detect(image)
+            self.landmarker.landmarks(image, None)
+            self.runs.append(round(stamp * 30))
+            # Nothing visible; the crop's centre tells which image it read.
+            return [BodyLandmarks(np.zeros((33, 2)), np.zeros(33), np.zeros(33), np.ones(33),
+                                  1.0, RotatedSquare(stamp * 30, 0.0, 100.0))]
+
+    assert NodeTiming().frames({}) == 1 and NodeTiming().frames({"person": 1}) == 2
+    assert NodeTiming().frames({"person": 2, "landmarks": 1}) == 3
+    slow = NodeTiming(person_ms=35.0, landmarks_ms=25.0)      # 4 frames on
+    stage = Stage()
+    images = [np.zeros((48, 64, 3), np.uint8)] * 16
+    used = [round(bodies[0].crop.cx) if bodies else None
+            for _, bodies in play_sequence(Nothing(), images, stage, slow)]
+    assert used == [None] * 4 + [0] * 4 + [3] * 3 + [None] + [6] * 2 + [None] * 2
+    assert stage.runs == [0, 3, 6, 10]      # 9 / 30 - 6 / 30 falls a hair short of 0.1 s
+    assert "detect" not in vars(stage.detector) and "landmarks" not in vars(stage.landmarker)
+    untimed = [round(bodies[0].crop.cx) if bodies else None
+               for _, bodies in play_sequence(Nothing(), images[:7], stage)]
+    assert untimed == [None, 0, 0, 0, 3, 3, 3]      # without it: from the next frame
+
+    class Early(Stage):     # a newcomer handed out after one search and one read
+        def __init__(self):
+            super().__init__()
+            self.options = BodyOptions(early_newcomer=True)
+
+        def update(self, image, stamp, faces=(), hands=(), newcomer=None):
+            self.detector.detect(image)
+            self.landmarker.landmarks(image, None)
+            crop = RotatedSquare(-1.0, 0.0, 100.0)
+            newcomer([BodyLandmarks(np.zeros((33, 2)), np.zeros(33), np.zeros(33),
+                                    np.ones(33), 1.0, crop)])
+            self.landmarker.landmarks(image, None)
+            return [BodyLandmarks(np.zeros((33, 2)), np.zeros(33), np.zeros(33), np.ones(33),
+                                  1.0, RotatedSquare(stamp * 30, 0.0, 100.0))]
+
+    early = [round(bodies[0].crop.cx) if bodies else None
+             for _, bodies in play_sequence(Nothing(), images[:5], Early(), slow)]
+    assert early == [None, None, None, -1, 0]     # 30 + 35 + 25 ms, then + 25 more
 
 
 def test_score_arrival_counts_each_box_by_the_first_frame_that_finds_it():

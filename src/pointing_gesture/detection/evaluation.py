@@ -18,7 +18,7 @@ import yaml
 from ..boxes import FACE, HAND, Box, Detection
 from ..datasets import D435_STREAMS, paste_centred
 from .base import Detector
-from .body import BodyOptions, BodyTracker, hands_of
+from .body import BodyOptions, BodyTracker, RunSchedule, hands_of
 from .landmarks import BodyLandmarks
 from .pipeline import DetectionPipeline
 from ..tracking import TrackerBank
@@ -63,14 +63,67 @@ def play(detector: Detector, image: np.ndarray, frames: int,
     return play_sequence(detector, itertools.repeat(image, frames), body)
 
 
+@dataclass(frozen=True)
+class NodeTiming:
+    """The detector node's body stage in time, for `play_sequence`: a run costs each
+    of its model calls' time on the two shared cores and `start_ms` from its image to
+    its start; its landmarks are of use from the first frame after that, and the next
+    run starts no sooner (RunSchedule asks at each frame, as the node does, and a run
+    starts on the newest image it asked for). The times: through the nodes, traced on
+    2026-12-23 with everything running (test/data/people's tuning arrivals), a
+    person-detector run took 20-60 ms, a landmark read 15-40, a hand check 6-20, a
+    newcomer's run 100-250 ms in all. A model of the nodes' delays without their
+    noise, each call's time the same from run to run: not a measurement of them."""
+    person_ms: float = 25.0
+    landmarks_ms: float = 20.0
+    hand_ms: float = 10.0
+    start_ms: float = 30.0
+    frame_ms: float = 1000.0 / 30.0
+
+    def frames(self, calls: Dict[str, int]) -> int:
+        """Frames from a run's image to the first frame its landmarks are of use."""
+        spent = (self.start_ms + self.person_ms * calls.get("person", 0)
+                 + self.landmarks_ms * calls.get("landmarks", 0)
+                 + self.hand_ms * calls.get("hand", 0))
+        return max(1, int(np.ceil(spent / self.frame_ms - 1e-9)))
+
+
+class ModelCalls:
+    """Counts a body stage's model calls (its person detector's, landmark model's and
+    hand check's) while it is in use; `stop` puts the models back as they were."""
+
+    def __init__(self, body: BodyTracker):
+        self.counts: Dict[str, int] = {}
+        self.patched = []
+        models = [(body.detector, "detect", "person"), (body.landmarker, "landmarks", "landmarks")]
+        if body.hand_check is not None:
+            models.append((body.hand_check.model, "landmarks", "hand"))
+        for model, method, name in models:
+            self.patched.append((model, method))
+            setattr(model, method, self.counted(getattr(model, method), name))
+
+    def counted(self, call, name):
+        def counting(*args, **kwargs):
+            self.counts[name] = self.counts.get(name, 0) + 1
+            return call(*args, **kwargs)
+        return counting
+
+    def stop(self) -> None:
+        for model, method in self.patched:
+            delattr(model, method)   # the class's method again
+        self.patched = []
+
+
 def play_sequence(detector: Detector, images: Iterable[np.ndarray],
-                  body: Optional[BodyTracker] = None
+                  body: Optional[BodyTracker] = None, timing: Optional[NodeTiming] = None
                   ) -> Iterator[Tuple[List[Detection], list]]:
     """(detections, body landmarks the frame used) for each of `images` at 30 Hz, from
     a cold start. With a body stage, as the detector node runs it: at its rate from the
     first frame, each result used from the frame after the one it was read from (the
     node starts it once that frame's detections are out, in the gap before the next
-    frame; where a run outlasts the gap, the node uses it a frame later than this)."""
+    frame; where a run outlasts the gap, the node uses it a frame later than this).
+    With `timing`, as the node schedules it (RunSchedule) and each run's landmarks
+    used as late as `timing` says its model calls take (NodeTiming)."""
     detector.reset()
     if body is not None:
         body.reset()
@@ -79,12 +132,58 @@ def play_sequence(detector: Detector, images: Iterable[np.ndarray],
                                  body.hand_check if body is not None else None)
     every = max(1, int(round(30.0 / options.body_rate)))
     bodies: list = []
+    if body is not None and timing is not None:
+        yield from play_timed(pipeline, images, body, timing)
+        return
     for i, image in enumerate(images):
         detections = pipeline.process(image, i / 30.0, bodies)
         yield detections, bodies
         if body is not None and i % every == 0:
             bodies = body.update(image, i / 30.0, pipeline.faces_seen(),
                                  [d.box for d in detections if d.label == HAND])
+
+
+def play_timed(pipeline: DetectionPipeline, images: Iterable[np.ndarray],
+               body: BodyTracker, timing: NodeTiming
+               ) -> Iterator[Tuple[List[Detection], list]]:
+    """play_sequence's frames with the body stage on NodeTiming's clock: a run due
+    (RunSchedule) waits for the one before to be of use, then reads the newest image
+    it was due on; its landmarks (and with `early_newcomer` a newcomer's before the
+    run's other reads) are of use as late as their model calls say, and, as in the
+    node, not once older than `body_max_age`."""
+    o = body.options
+    schedule = RunSchedule(o.body_rate)
+    calls = ModelCalls(body)
+    try:
+        newest: Tuple[int, list] = (0, [])        # (its image's frame, landmarks)
+        ready: List[Tuple[int, int, list]] = []   # (first frame of use, image's, landmarks)
+        wanted = None                             # the newest image a run was due on
+        free_from = 0                             # the frame the running run ends on
+        for i, image in enumerate(images):
+            while ready and ready[0][0] <= i:
+                newest = ready.pop(0)[1:]
+            young = (i - newest[0]) / 30.0 <= o.body_max_age
+            bodies = newest[1] if young else []
+            detections = pipeline.process(image, i / 30.0, bodies)
+            yield detections, bodies
+            faces = pipeline.faces_seen()
+            if schedule.due(i / 30.0, faces, newest[1]):
+                wanted = (image, i, faces, [d.box for d in detections if d.label == HAND])
+            if wanted is None or i < free_from:
+                continue
+            run_image, j, run_faces, run_hands = wanted
+            wanted, calls.counts = None, {}
+            early: List[Tuple[int, int, list]] = []
+
+            def newcomer(landmarks, i=i, j=j, early=early):
+                early.append((i + timing.frames(calls.counts), j, landmarks))
+
+            result = body.update(run_image, j / 30.0, run_faces, run_hands,
+                                 newcomer if o.early_newcomer else None)
+            free_from = i + timing.frames(calls.counts)
+            ready = sorted(ready + early + [(free_from, j, result)], key=lambda r: r[0])
+    finally:
+        calls.stop()
 
 
 def stream(detector: Detector, image: np.ndarray, frames: int,
@@ -554,14 +653,14 @@ def arrival_counts(r: ArrivalRecall) -> str:
 
 def evaluate_arrival(detector: Detector, body: Optional[BodyTracker], people, canvas: str,
                      distance: float, count: int = SIDE_BY_SIDE,
-                     arrive: int = ARRIVE_FRAME, after: int = ARRIVAL_FRAMES
-                     ) -> ArrivalRecall:
+                     arrive: int = ARRIVE_FRAME, after: int = ARRIVAL_FRAMES,
+                     timing: Optional[NodeTiming] = None) -> ArrivalRecall:
     """`arrival` on each side-by-side composite of `people`, mirrored and not, from a
     cold start: the newcomer's faces and hands first found by each ARRIVAL_MARKS
-    frame after their arrival."""
+    frame after their arrival (`timing`: play_sequence's)."""
     total = ArrivalRecall()
     for frames, newcomer in arrival_streams(people, canvas, distance, count, arrive, after):
-        outputs = [out for out, _ in play_sequence(detector, frames, body)][arrive:]
+        outputs = [out for out, _ in play_sequence(detector, frames, body, timing)][arrive:]
         total.add(score_arrival(newcomer, outputs))
     return total
 
