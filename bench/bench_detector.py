@@ -123,6 +123,9 @@ def main() -> int:
                         help="a mediapipe backend option other than its default (e.g. "
                              "palm_check=false)")
     args = parser.parse_args()
+    if args.node_timing and not (args.people_only and args.arrival):
+        parser.error("--node-timing times the arrival streams: give it with --people-only "
+                     "--arrival")
     body_options = BodyOptions(**overrides(args.body, BodyOptions, "--body"))
     detector_options = overrides(args.detector, MediapipeOptions, "--detector")
     limit_library_threads()  # as the nodes do

@@ -295,7 +295,7 @@ def test_the_bench_side_by_side_table_plays_each_cell_or_says_too_few(monkeypatc
 
     played = []
 
-    def fake_evaluate(detector, body, people, canvas, distance, timing=None):
+    def fake_evaluate(detector, body, people, canvas, distance):
         played.append((canvas, distance))
         return PeopleRecall(faces=3, faces_found=3, hands=4, hands_found=3, frames=2)
 
