@@ -54,7 +54,7 @@ redetect_period: 1.0          # s: look for newcomers this often while tracking
 new_face_search: true         # a face on no body, new since the last search: search now
 read_new_first: true          # the first person a search finds beside those tracked: read at once
 newcomer_alone: false         # and alone, in the run a new face started
-new_face_square: false        # such a search only in the person square nearest the face
+new_face_square: true         # such a search only in the person square nearest the face
 early_newcomer: false         # the node's detector gets a newcomer's landmarks before the run's other reads
 still_change: 5.0             # grey levels: nobody read and the image as still, no new search
 wrist_visibility: 0.5         # least wrist visibility that gives a hand

@@ -78,12 +78,11 @@ class BodyOptions:
     # on 1280x720 (62-94 of a 95-160 ms run in-process, whose landmarks the node then
     # used six frames after their image, so a newcomer's hands came late). Where the
     # image has no squares, the whole image. The periodic search (`redetect_period`)
-    # still looks everywhere, its clock not reset by these. Off: judged and not kept,
-    # held-out in-process as before or better (newcomers' hands by frame 6 161 -> 172
-    # of 326), through the nodes more newcomers by frame 10 but more arrival frames
-    # dropped in one of its runs, a slow phase (README, "The newcomer's search in one
-    # person square").
-    new_face_square: bool = False
+    # still looks everywhere, its clock not reset by these. Default since 2026-12-24,
+    # judged twice (README, "The newcomer's search in one person square" and "...,
+    # judged again"): held-out newcomers' hands by frame 6 161 -> 172 of 326
+    # in-process, by frame 10 152 -> 186 on the node's clock.
+    new_face_square: bool = True
     # In the node, the body stage hands the detector a newcomer's landmarks (with
     # their hand checks) as soon as they are read, with the other people's landmarks
     # of earlier runs standing in, before the run reads the others (update's
