@@ -12,7 +12,7 @@ from conftest import REPO, TESTDATA
 
 cv2 = pytest.importorskip("cv2")
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
-from pointing_gesture.detection.base import Region  # noqa: E402
+from pointing_gesture.detection.base import Detector, Region  # noqa: E402
 from pointing_gesture.detection.body import (  # noqa: E402
     BodyOptions, HandCheck, arm_points, body_crop_of, faces_of, hand_box, hands_of,
     hands_under, merge_crops, on_crop, person_regions, search_region, upright,
@@ -40,6 +40,22 @@ class BodyEverywhere:
 
     def landmarks(self, image, crop):
         return body_on(crop)
+
+
+class Boxes(Detector):
+    """The face and palm models' stand-in for the pipeline tests: the same `boxes` of
+    one label every frame, and a second look at a hand (`is_hand`) that says `hand`
+    and counts how often it was asked."""
+
+    def __init__(self, boxes=(), label=HAND, hand=True):
+        self.boxes, self.label, self.hand, self.asked = list(boxes), label, hand, 0
+
+    def detect(self, image, hints=(), hands_known=False, faces_known=False):
+        return [Detection(self.label, b, 0.9) for b in self.boxes]
+
+    def is_hand(self, detection):
+        self.asked += 1
+        return self.hand
 
 
 class FirstPeople:
@@ -951,20 +967,8 @@ def test_pipeline_asks_the_palm_check_only_with_the_body_stage_and_off_the_wrist
     """A palm box the detector's second look rejects is not born, unless it lies on a
     landmark hand (it stands for that hand, which the palm box kept out); without the
     body stage nothing is asked."""
-    from pointing_gesture.detection.base import Detector
     from pointing_gesture.detection.pipeline import DetectionPipeline
     from pointing_gesture.tracking import TrackerBank
-
-    class Palms(Detector):
-        def __init__(self, boxes):
-            self.boxes, self.asked = boxes, 0
-
-        def detect(self, image, hints=(), hands_known=False, faces_known=False):
-            return [Detection(HAND, b, 0.9) for b in self.boxes]
-
-        def is_hand(self, detection):
-            self.asked += 1
-            return False
 
     image = np.zeros((480, 640, 3), np.uint8)
     body = body_at({"right_wrist": (50, 100), "right_index": (56, 100),
@@ -973,7 +977,7 @@ def test_pipeline_asks_the_palm_check_only_with_the_body_stage_and_off_the_wrist
     on_wrist, off_body = Box(53, 102, 30, 30), Box(500, 400, 30, 30)
 
     def born(options, bodies, boxes=(on_wrist, off_body), check=None):
-        palms = Palms(list(boxes))
+        palms = Boxes(boxes, hand=False)
         pipeline = DetectionPipeline(palms, TrackerBank(THIRD_FRAME), options, check)
         for i in range(5):
             out = pipeline.process(image, i / 30.0, bodies)
@@ -999,16 +1003,8 @@ def test_pipeline_asks_the_hand_check_of_landmark_hands_at_birth_only():
     """A landmark hand the hand check does not see waits unborn, asked again at each
     match; one it sees is born and not asked again; a palm box on the wrist is not
     asked (two sources saw it)."""
-    from pointing_gesture.detection.base import Detector
     from pointing_gesture.detection.pipeline import DetectionPipeline
     from pointing_gesture.tracking import TrackerBank
-
-    class Boxes(Detector):
-        def __init__(self, boxes):
-            self.boxes = boxes
-
-        def detect(self, image, hints=(), hands_known=False, faces_known=False):
-            return [Detection(HAND, b, 0.9) for b in self.boxes]
 
     image = np.zeros((480, 640, 3), np.uint8)
     body = body_at(dict(TORSO, right_elbow=(100, 150), right_wrist=(100, 200),
@@ -1017,7 +1013,7 @@ def test_pipeline_asks_the_hand_check_of_landmark_hands_at_birth_only():
 
     def born(presence, boxes=()):
         check = hand_check(presence)
-        pipeline = DetectionPipeline(Boxes(list(boxes)), TrackerBank(THIRD_FRAME),
+        pipeline = DetectionPipeline(Boxes(boxes), TrackerBank(THIRD_FRAME),
                                      BodyOptions(), check)
         for i in range(6):
             out = pipeline.process(image, i / 30.0, [body])
@@ -1036,19 +1032,8 @@ def test_with_quick_birth_a_landmark_hand_the_hand_check_saw_is_born_at_once():
     """quick_birth: a landmark hand whose hand check (the body stage's run) saw a
     hand is born on its first match; one it saw no hand at, or not yet looked at,
     and the palm model's own boxes wait for their matches as before."""
-    from pointing_gesture.detection.base import Detector
     from pointing_gesture.detection.pipeline import DetectionPipeline
     from pointing_gesture.tracking import TrackerBank
-
-    class Boxes(Detector):
-        def __init__(self, boxes):
-            self.boxes = boxes
-
-        def detect(self, image, hints=(), hands_known=False, faces_known=False):
-            return [Detection(HAND, b, 0.9) for b in self.boxes]
-
-        def is_hand(self, detection):
-            return True
 
     image = np.zeros((480, 640, 3), np.uint8)
 
@@ -1058,7 +1043,7 @@ def test_with_quick_birth_a_landmark_hand_the_hand_check_saw_is_born_at_once():
         body.visibility[LANDMARK["left_wrist"]] = 0.0
         if presence is not None:
             body.hand_presence["right"] = presence
-        pipeline = DetectionPipeline(Boxes(list(boxes)), TrackerBank(THIRD_FRAME),
+        pipeline = DetectionPipeline(Boxes(boxes), TrackerBank(THIRD_FRAME),
                                      BodyOptions(quick_birth=quick), hand_check(0.9))
         for i in range(5):
             out = pipeline.process(image, i / 30.0, [body] if not boxes else [])
@@ -1077,16 +1062,8 @@ def test_with_quick_face_birth_a_face_box_on_a_landmark_face_is_born_at_once():
     """quick_face_birth: the face model's box on a body's landmark face is born on its
     first match; without the option, without a body, off every landmark face, or a
     landmark face alone, a face waits for its matches (min_hits 3: the third frame)."""
-    from pointing_gesture.detection.base import Detector
     from pointing_gesture.detection.pipeline import DetectionPipeline
     from pointing_gesture.tracking import TrackerBank
-
-    class Faces(Detector):
-        def __init__(self, boxes):
-            self.boxes = boxes
-
-        def detect(self, image, hints=(), hands_known=False, faces_known=False):
-            return [Detection(FACE, b, 0.9) for b in self.boxes]
 
     image = np.zeros((480, 640, 3), np.uint8)
     body = body_at(dict(TORSO, nose=(120, 70), left_eye=(126, 64), right_eye=(114, 64)))
@@ -1095,7 +1072,7 @@ def test_with_quick_face_birth_a_face_box_on_a_landmark_face_is_born_at_once():
                 1.2 * landmark_face.height)
 
     def first_frame_reported(boxes, quick=True, bodies=(body,)):
-        pipeline = DetectionPipeline(Faces(list(boxes)), TrackerBank(TrackerOptions()),
+        pipeline = DetectionPipeline(Boxes(boxes, FACE), TrackerBank(TrackerOptions()),
                                      BodyOptions(quick_face_birth=quick))
         for i in range(5):
             if any(d.label == FACE for d in pipeline.process(image, i / 30.0, bodies)):
@@ -1114,7 +1091,6 @@ def test_the_body_stage_is_given_each_face_from_its_first_frame():
     """faces_seen: every face track, born or not yet, so the body stage's search
     around faces (`search_regions`) can find a newcomer too small for its whole-image
     search on the face's first frame rather than after its birth on the third."""
-    from pointing_gesture.detection.base import Detector
     from pointing_gesture.detection.pipeline import DetectionPipeline
     from pointing_gesture.tracking import TrackerBank
 
@@ -1199,13 +1175,8 @@ def test_a_hand_born_on_its_arm_alone_ends_once_a_newer_run_has_the_arm_bent_and
     no hand) is looked at again at each newer body run, and its track ends once that
     run has the arm out of pointing and the hand model still sees no hand; the arm
     still pointing, or the hand model seeing a hand, keeps it."""
-    from pointing_gesture.detection.base import Detector
     from pointing_gesture.detection.pipeline import DetectionPipeline
     from pointing_gesture.tracking import TrackerBank
-
-    class Nothing(Detector):
-        def detect(self, image, hints=(), hands_known=False, faces_known=False):
-            return []
 
     image = np.zeros((480, 640, 3), np.uint8)
     hand = dict(right_wrist=(20, 120), right_index=(12, 121), right_pinky=(12, 126))
@@ -1223,7 +1194,7 @@ def test_a_hand_born_on_its_arm_alone_ends_once_a_newer_run_has_the_arm_bent_and
         """Hands reported on each frame: three of a pointing body (one run), then
         three of `later` (a newer run)."""
         check = hand_check(presence)
-        pipeline = DetectionPipeline(Nothing(), TrackerBank(THIRD_FRAME),
+        pipeline = DetectionPipeline(Boxes(), TrackerBank(THIRD_FRAME),
                                      BodyOptions(pose_recheck=recheck), check)
         first, second = pointing(), later()
         for body in (first, second):
