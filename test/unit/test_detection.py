@@ -269,6 +269,51 @@ def test_body_interleave_halves_hand_looks_only_while_the_body_stage_has_the_han
     assert counts(True) == [(2, 1)] * 4
 
 
+def test_rounds_by_looks_reach_every_crop_and_scan_region_on_alternate_frames():
+    """With body_interleave's alternate frames (face looks on even frames, the palm
+    look on odd ones), two tracked people and a newcomer: by the looks made, the face
+    frames reach the newcomer's crop and the scan, the palm looks all four hand crops,
+    and the scan every one of 1280x720's regions; by frame number they did not."""
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    detector.options = MediapipeOptions()
+    tracked = [Detection(FACE, Box(200.0, 300.0, 60.0, 60.0), 0.9, 1),
+               Detection(FACE, Box(1080.0, 300.0, 60.0, 60.0), 0.9, 2)]
+    newcomer = Detection(FACE, Box(640.0, 300.0, 60.0, 60.0), 0.8, 0)
+    newcomer_crop = detector.person_regions(newcomer.box, unborn=True)[0]
+    hand_crops = [c for f in tracked for c in detector.person_regions(f.box)[1]]
+    scans = detector.scan_regions(1280, 720)
+
+    def played(faces, frames, **options):
+        detector.options = MediapipeOptions(**options)
+        detector.reset()
+        out = []
+        for _ in range(frames):
+            out.append(detector.looks(1280, 720, faces, hands_known=True))
+            detector.frame += 1
+        return out
+
+    for by_looks in (True, False):
+        looks = played(tracked + [newcomer], 16, rounds_by_looks=by_looks)
+        face_frames = [faces for faces, hands in looks[0::2]]
+        assert all(hands == [] for _, hands in looks[0::2])
+        reached = (any(newcomer_crop in f for f in face_frames)
+                   and any(r in scans for f in face_frames for r in f))
+        palms = {r for _, hands in looks[1::2] for r in hands}
+        assert reached is by_looks
+        assert (palms == set(hand_crops)) is by_looks
+        assert all(len(faces) == 2 for faces in face_frames)   # no more looks a frame
+        assert all(len(faces) == 1 and len(hands) == 1 for faces, hands in looks[1::2])
+        # Three people tracked: the scan's looks reach every region within two rounds.
+        third = Detection(FACE, Box(640.0, 300.0, 60.0, 60.0), 0.9, 3)
+        scanned = {r for faces, _ in played(tracked + [third], 4 * len(scans),
+                                            rounds_by_looks=by_looks)
+                   for r in faces if r in scans}
+        assert (scanned == set(scans)) is by_looks
+
+
 def test_body_face_looks_take_one_face_look_beside_each_palm_look():
     """With `body_face_looks` and the body stage's faces on every tracked face, a
     frame the palm model runs on takes one face look: the scan on even frames, the

@@ -172,6 +172,17 @@ class MediapipeOptions:
     # person (its hands stand in for the palm model's on the frames between), so
     # the palm model still runs every frame for anyone the body stage does not see.
     body_interleave: bool = True
+    # Each round of looks beside tracked faces (the face crops and the scan, the hand
+    # crops, the scan's regions) goes on by the looks it was given, not by the frame
+    # number. By frame number, with `body_interleave`'s face looks on even frames and
+    # palm looks on odd ones, a round of even length stood still: two tracked people
+    # and a newcomer (four face looks going round two a frame) had only the first
+    # two, so the scan and the newcomer's crop were never looked at on face frames,
+    # and one hand crop of four ever got the palm model; and the scan's regions,
+    # taken by frame number on the frames the round reached the scan, kept to one
+    # parity (1280x720's whole-frame look and four of its nine tiles never, beside
+    # three tracked faces).
+    rounds_by_looks: bool = False
     # While the body stage gives a face box for every tracked face (`faces_known`:
     # body_faces, each face on a body's nose and eyes, which stand in between looks), a
     # frame the palm model runs on that body_interleave leaves to face looks takes one
@@ -237,6 +248,9 @@ class MediapipeOptions:
 
 class MediapipeDetector(Detector):
     pool: Optional[ThreadPoolExecutor] = None   # the looks' second thread (parallel_looks)
+    # Rounds made beside tracked faces, with rounds_by_looks: of the face crops and
+    # scan, of the hand crops, of the scan's regions.
+    face_turn = hand_turn = scan_turn = 0
 
     def __init__(self, options: MediapipeOptions):
         self.options = options
@@ -278,6 +292,7 @@ class MediapipeDetector(Detector):
 
     def reset(self) -> None:
         self.frame = 0  # the round-robin of crops and scans starts again
+        self.face_turn = self.hand_turn = self.scan_turn = 0
         self.pending_streak = 0
         self.image, self.palms = None, {}
 
@@ -334,16 +349,19 @@ class MediapipeDetector(Detector):
         if not faces:
             if not o.scan_looks or len(scans) <= o.scan_looks:
                 return scans, []
-            return scans[:1] + self._in_turn(scans[1:], o.scan_looks - 1), []
+            return scans[:1] + self._in_turn(scans[1:], o.scan_looks - 1, self.frame), []
+        by_looks = o.rounds_by_looks
+        scan = scans[(self.scan_turn if by_looks else self.frame) % len(scans)]
         regions = [self.person_regions(f.box, not f.track_id) for f in faces]
-        face_cycle = [face for face, _ in regions] + [scans[self.frame % len(scans)]]
+        face_cycle = [face for face, _ in regions] + [scan]
         born = [r for f, r in zip(faces, regions) if f.track_id] or regions
         hand_cycle = [crop for _, crops in born for crop in crops]
         pending = [crop for crop in hand_cycle
                    if any(h.track_id == 0 and abs(h.box.cx - crop.cx) <= crop.side / 2
                           and abs(h.box.cy - crop.cy) <= crop.side / 2 for h in hands)]
         unborn = [region for f, (region, _) in zip(faces, regions) if not f.track_id]
-        face_regions = self._in_turn(face_cycle, o.face_looks)
+        face_regions = self._in_turn(face_cycle, o.face_looks,
+                                     self.face_turn if by_looks else self.frame)
         if o.newcomer_face_look and unborn and not any(r in unborn for r in face_regions):
             # The look of a tracked face, not the scan's: newcomers still found as often.
             tracked = [i for i, r in enumerate(face_regions) if r is not face_cycle[-1]]
@@ -354,28 +372,37 @@ class MediapipeDetector(Detector):
                    and any(f.track_id for f in faces))
         if settled and self.frame % 2 == 0:
             # Someone tracked: faces on even frames, hands on odd ones.
-            return face_regions, []
+            self.face_turn += 1
+            return self._scanned(face_regions, scan), []
         if pending and self.pending_streak < PENDING_LOOKS:
             self.pending_streak += 1
             hand_regions = pending[:o.hand_looks]
         else:
             self.pending_streak = 0
-            hand_regions = self._in_turn(hand_cycle, o.hand_looks)
+            hand_regions = self._in_turn(hand_cycle, o.hand_looks,
+                                         self.hand_turn if by_looks else self.frame)
+            self.hand_turn += 1
         if settled or (o.body_face_looks and faces_known and self.frame % 2 == 0):
             # One face look on these frames too: a face not yet confirmed (a newcomer),
             # else the scan, so newcomers are found as often as without interleaving.
-            look = unborn[self.frame // 2 % len(unborn)] if unborn else \
-                scans[self.frame % len(scans)]
-            return [look], hand_regions
+            look = unborn[self.frame // 2 % len(unborn)] if unborn else scan
+            return self._scanned([look], scan), hand_regions
         if o.body_face_looks and faces_known:
             # The palm model every frame (a wrist hidden): the tracked faces' crops in
             # turn on the frames between, the body's face boxes standing in for them.
             return [regions[self.frame // 2 % len(regions)][0]], hand_regions
-        return face_regions, hand_regions
+        self.face_turn += 1
+        return self._scanned(face_regions, scan), hand_regions
 
-    def _in_turn(self, cycle: List[Region], count: int) -> List[Region]:
-        """This frame's `count` regions of `cycle`, going round it frame by frame."""
-        start = self.frame * count
+    def _scanned(self, face_regions: List[Region], scan: Region) -> List[Region]:
+        """`face_regions`, the scan's round gone on if they hold its region."""
+        if any(r is scan for r in face_regions):
+            self.scan_turn += 1
+        return face_regions
+
+    def _in_turn(self, cycle: List[Region], count: int, turn: int) -> List[Region]:
+        """The `turn`th `count` regions of `cycle`, going round it."""
+        start = turn * count
         return [cycle[(start + i) % len(cycle)] for i in range(min(count, len(cycle)))]
 
     def detect(self, image: np.ndarray, hints: Sequence[Detection] = (),
