@@ -111,6 +111,12 @@ def main() -> int:
                         help="of the other people, only the table of someone arriving: "
                              "the middle of %d photos side by side comes in on frame %d "
                              "(evaluation.arrival)" % (SIDE_BY_SIDE, ARRIVE_FRAME + 1))
+    parser.add_argument("--arrive-frame", type=int, action="append", metavar="N",
+                        help="with --arrival: the newcomer comes in on frame N + 1 "
+                             "(default %d); given more than once, the streams of each, "
+                             "summed: the scan's rounds meet a newcomer at a phase set by "
+                             "its frame, and one phase for every stream moves all their "
+                             "counts together" % ARRIVE_FRAME)
     parser.add_argument("--node-timing", action="store_true",
                         help="with --arrival: the body stage's runs as the detector node "
                              "schedules them, each of use as late as its model calls take "
@@ -123,9 +129,11 @@ def main() -> int:
                         help="a mediapipe backend option other than its default (e.g. "
                              "palm_check=false)")
     args = parser.parse_args()
-    if args.node_timing and not (args.people_only and args.arrival):
-        parser.error("--node-timing times the arrival streams: give it with --people-only "
-                     "--arrival")
+    if (args.node_timing or args.arrive_frame) and not (args.people_only and args.arrival):
+        parser.error("--node-timing and --arrive-frame are of the arrival streams: give "
+                     "them with --people-only --arrival")
+    if any(n < 1 for n in args.arrive_frame or ()):
+        parser.error("--arrive-frame must be at least 1 (a frame before the newcomer)")
     body_options = BodyOptions(**overrides(args.body, BodyOptions, "--body"))
     detector_options = overrides(args.detector, MediapipeOptions, "--detector")
     limit_library_threads()  # as the nodes do
@@ -138,7 +146,8 @@ def main() -> int:
                 tracker = BodyTracker(body_options, args.models)
                 if args.arrival:
                     arrival_table(detector, tracker, people_set, split, args.people_canvas,
-                                  timing=NodeTiming() if args.node_timing else None)
+                                  timing=NodeTiming() if args.node_timing else None,
+                                  arrive_frames=args.arrive_frame or [ARRIVE_FRAME])
                     continue
                 table = side_by_side_table if args.side_by_side else people_table
                 table(detector, tracker, people_set, split, args.people_canvas,
@@ -308,22 +317,26 @@ def side_by_side_table(detector, body, people_set: str, split: str,
 
 def arrival_table(detector, body, people_set: str, split: str,
                   canvases: Optional[Sequence[str]] = None,
-                  timing: Optional[NodeTiming] = None) -> None:
+                  timing: Optional[NodeTiming] = None,
+                  arrive_frames: Sequence[int] = (ARRIVE_FRAME,)) -> None:
     """Issue 9's newly arrived person: the composites of side_by_side_table, the middle
     photo's share black until its first frame (evaluation.arrival: three frames after
     the body stage's periodic search), then each of the newcomer's faces and hands
     first found by ARRIVAL_MARKS frames of it; the default stages as photographed;
-    `timing`: the body stage on the node's clock (evaluation.NodeTiming)."""
+    `timing`: the body stage on the node's clock (evaluation.NodeTiming);
+    `arrive_frames`: the black frames before the newcomer, the streams of each summed."""
     canvases = [c for c in CANVASES if not canvases or c in canvases]
     people, images = composite_people(people_set, split)
     if not images:
         return
     print("\n%s, %s (test/data/%s: %d photos), someone arriving: %d side by side in each "
-          "of %d images, the middle one black for %d frames (1.1 s, the others read), "
+          "of %d images, the middle one black for %s (the others read), "
           "then there for %d; mirrored and not; default stages as photographed; hands = "
           "every visible hand of the newcomer; found by frame N of the arrival\n"
           % (PEOPLE_SETS[people_set], split, people_set, images * SIDE_BY_SIDE,
-             SIDE_BY_SIDE, images, ARRIVE_FRAME, ARRIVAL_FRAMES))
+             SIDE_BY_SIDE, images, " or ".join("%d" % n for n in arrive_frames)
+             + " frames" + (", the streams of each summed" if len(arrive_frames) > 1 else ""),
+             ARRIVAL_FRAMES))
     if timing is not None:
         print("the body stage on the detector node's clock (evaluation.NodeTiming: %s)\n"
               % ", ".join("%s %.0f" % (f.name, getattr(timing, f.name))
@@ -336,7 +349,10 @@ def arrival_table(detector, body, people_set: str, split: str,
     total = ArrivalRecall()
     for canvas in canvases:
         for distance in PEOPLE_DISTANCES:
-            r = evaluate_arrival(detector, body, people, canvas, distance, timing=timing)
+            r = ArrivalRecall()
+            for arrive in arrive_frames:
+                r.add(evaluate_arrival(detector, body, people, canvas, distance,
+                                       arrive=arrive, timing=timing))
             total.add(r)
             print_row(canvas, "%.1f m" % distance, r)
     print_row("all", "", total)

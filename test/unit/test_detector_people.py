@@ -554,8 +554,8 @@ def test_the_bench_arrival_table_plays_each_cell_and_counts_by_each_mark(monkeyp
 
     played = []
 
-    def fake_evaluate(detector, body, people, canvas, distance, timing=None):
-        played.append((canvas, distance))
+    def fake_evaluate(detector, body, people, canvas, distance, arrive=33, timing=None):
+        played.append((canvas, distance, arrive))
         return ArrivalRecall(faces=2, hands=4, faces_by={m: 2 for m in ARRIVAL_MARKS},
                              hands_by={m: int(m >= 10) for m in ARRIVAL_MARKS})
 
@@ -563,11 +563,20 @@ def test_the_bench_arrival_table_plays_each_cell_and_counts_by_each_mark(monkeyp
     three = {n: (None, {}) for n in ("a.jpg", "b.jpg", "c.jpg")}
     monkeypatch.setattr(bench_detector, "load_people", lambda folder, split: three)
     bench_detector.arrival_table(None, object(), "hagrid", "held-out", ["640x480"])
-    assert played == [("640x480", d) for d in PEOPLE_DISTANCES]
+    assert played == [("640x480", d, 33) for d in PEOPLE_DISTANCES]
     out = capsys.readouterr().out
     assert "| all |  | 10 | 100 % | 100 % | 100 % | 100 % | 20 | 0 % | 25 % | 25 % | 25 % |" in out
     assert ("counts, all cells: faces 10 (10 by 6, 10 by 10, 10 by 15, 10 by 30), hands 20 "
             "(0 by 6, 5 by 10, 5 by 15, 5 by 30)") in out
+    # Two arrival frames: each cell's streams of both, summed.
+    played.clear()
+    bench_detector.arrival_table(None, object(), "hagrid", "held-out", ["640x480"],
+                                 arrive_frames=[33, 40])
+    assert played == [("640x480", d, a) for d in PEOPLE_DISTANCES for a in (33, 40)]
+    out = capsys.readouterr().out
+    assert "black for 33 or 40 frames" in out
+    assert ("counts, all cells: faces 20 (20 by 6, 20 by 10, 20 by 15, 20 by 30), hands 40 "
+            "(0 by 6, 10 by 10, 10 by 15, 10 by 30)") in out
 
 
 def test_node_timing_uses_each_body_run_as_late_as_its_model_calls_take():
