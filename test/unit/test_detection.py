@@ -269,6 +269,38 @@ def test_body_interleave_halves_hand_looks_only_while_the_body_stage_has_the_han
     assert counts(True) == [(2, 1)] * 4
 
 
+def test_unborn_crop_tile_looks_at_a_newcomer_at_least_at_the_scan_tiles_scale():
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    tracked = Detection(FACE, Box(200.0, 300.0, 60.0, 60.0), 0.9, 1)
+    far = Detection(FACE, Box(640.0, 300.0, 30.0, 30.0), 0.8, 0)
+    near = Detection(FACE, Box(1000.0, 300.0, 200.0, 200.0), 0.8, 0)
+
+    def sides(**options):
+        detector.options = MediapipeOptions(**options)
+        detector.reset()
+        tile = detector.scan_regions(1280, 720)[-1].side
+        looked = {}
+        for _ in range(8):
+            faces, _ = detector.looks(1280, 720, [tracked, far, near])
+            detector.frame += 1
+            for f in (tracked, far, near):
+                looked.setdefault(f.box.cx, set()).update(
+                    r.side for r in faces if (r.cx, r.cy) == (f.box.cx, f.box.cy))
+        return tile, [looked[f.box.cx] for f in (tracked, far, near)]
+
+    tile, (tracked_sides, far_sides, near_sides) = sides(unborn_crop_tile=True)
+    assert tile == 512.0
+    assert (tracked_sides, far_sides, near_sides) == ({240.0}, {tile}, {800.0})
+    _, crops = sides()                     # off: four face sizes each
+    assert crops == [{240.0}, {120.0}, {800.0}]
+    # 640x480 with tiles=0 (no tiles): nothing to be at least.
+    detector.options = MediapipeOptions(unborn_crop_tile=True, tiles=0)
+    assert detector.unborn_least(detector.scan_regions(640, 480)) == 0.0
+
+
 def test_rounds_by_looks_reach_every_crop_and_scan_region_on_alternate_frames():
     """With body_interleave's alternate frames (face looks on even frames, the palm
     look on odd ones), two tracked people and a newcomer: by the looks made, the face

@@ -142,6 +142,11 @@ class MediapipeOptions:
     # hagrid's (159 -> 156 of 180) and added false hands to both (README, "A wider
     # crop for a face not yet confirmed").
     unborn_face_crop: float = 0.0
+    # And that crop at least the side of the scan's tiles: the scale a far newcomer
+    # was found at (the scan's tile found it; four of its first boxes, half the face,
+    # were too tight: test/data/people's frisbee thrower, found by a 512 px tile of
+    # 1280x720 at 0.67-0.79 every time, was found by one of six 210-255 px crops).
+    unborn_crop_tile: bool = False
     reach_crop: float = 4.2             # hand crop side, in face sizes
     reach: float = 1.9                  # hand crop centre beside the face, in face sizes
     drop: float = 1.8                   # and below it, in face sizes
@@ -310,14 +315,15 @@ class MediapipeDetector(Detector):
                     regions.append(Region(cx, cy, side))
         return regions
 
-    def person_regions(self, face: Box, unborn: bool = False) -> Tuple[Region, List[Region]]:
-        """A crop for the face (`unborn_face_crop` for a face not yet confirmed), and
-        two crops at arm's reach, one on either side of the face and reaching below
-        it, for the hands."""
+    def person_regions(self, face: Box, unborn: bool = False, least: float = 0.0
+                       ) -> Tuple[Region, List[Region]]:
+        """A crop for the face (`unborn_face_crop` for a face not yet confirmed, and
+        at least `least` px wide), and two crops at arm's reach, one on either side of
+        the face and reaching below it, for the hands."""
         o = self.options
         size = max(face.width, face.height)
         crop = o.unborn_face_crop if unborn and o.unborn_face_crop > 0 else o.face_crop
-        face_region = Region(face.cx, face.cy, crop * size)
+        face_region = Region(face.cx, face.cy, max(crop * size, least if unborn else 0.0))
         hands = [Region(face.cx + side * o.reach * size, face.cy + o.drop * size,
                         o.reach_crop * size) for side in (-1.0, 1.0)]
         return face_region, hands
@@ -352,7 +358,8 @@ class MediapipeDetector(Detector):
             return scans[:1] + self._in_turn(scans[1:], o.scan_looks - 1, self.frame), []
         by_looks = o.rounds_by_looks
         scan = scans[(self.scan_turn if by_looks else self.frame) % len(scans)]
-        regions = [self.person_regions(f.box, not f.track_id) for f in faces]
+        least = self.unborn_least(scans)
+        regions = [self.person_regions(f.box, not f.track_id, least) for f in faces]
         face_cycle = [face for face, _ in regions] + [scan]
         born = [r for f, r in zip(faces, regions) if f.track_id] or regions
         hand_cycle = [crop for _, crops in born for crop in crops]
@@ -400,6 +407,11 @@ class MediapipeDetector(Detector):
             self.scan_turn += 1
         return face_regions
 
+    def unborn_least(self, scans: Sequence[Region]) -> float:
+        """The least side of a crop of a face not yet confirmed: with
+        `unborn_crop_tile`, that of the scan's tiles (none without tiles)."""
+        return scans[-1].side if self.options.unborn_crop_tile and len(scans) > 1 else 0.0
+
     def _in_turn(self, cycle: List[Region], count: int, turn: int) -> List[Region]:
         """The `turn`th `count` regions of `cycle`, going round it."""
         start = turn * count
@@ -418,7 +430,8 @@ class MediapipeDetector(Detector):
                                                 hands_known, faces_known)
         self.frame += 1
         kept = {}
-        crops = [self.person_regions(f.box, not f.track_id)[0] for f in faces]
+        least = self.unborn_least(self.scan_regions(width, height))
+        crops = [self.person_regions(f.box, not f.track_id, least)[0] for f in faces]
         looks = [(self.face_crop if region in crops else self.face, region, o.face_threshold)
                  for region in face_regions]
         looks += [(self.palm, region, o.palm_threshold) for region in hand_regions]
