@@ -344,6 +344,26 @@ def test_rounds_by_looks_reach_every_crop_and_scan_region_on_alternate_frames():
                                             rounds_by_looks=by_looks)
                    for r in faces if r in scans}
         assert (scanned == set(scans)) is by_looks
+    # With nobody tracked, the whole frame and four tiles a frame, all nine within three
+    # frames; then beside the first face found the scan goes on from the next tile.
+    detector.options = MediapipeOptions(rounds_by_looks=True)
+    detector.reset()
+    cold = []
+    for _ in range(3):
+        cold.append(detector.looks(1280, 720, [])[0])
+        detector.frame += 1
+    assert all(f[0] == scans[0] and len(f) == 5 for f in cold)
+    assert {r for f in cold for r in f} == set(scans)
+    assert cold[1][1:] == scans[5:9]
+    detector.reset()
+    first = detector.looks(1280, 720, [])[0]
+    assert first[1:] == scans[1:5]
+    detector.frame += 1
+    later = []
+    for _ in range(4):
+        later += [r for r in detector.looks(1280, 720, [newcomer])[0] if r in scans]
+        detector.frame += 1
+    assert later[0] == scans[5]
 
 
 def test_body_face_looks_take_one_face_look_beside_each_palm_look():

@@ -186,7 +186,10 @@ class MediapipeOptions:
     # and one hand crop of four ever got the palm model; and the scan's regions,
     # taken by frame number on the frames the round reached the scan, kept to one
     # parity (1280x720's whole-frame look and four of its nine tiles never, beside
-    # three tracked faces).
+    # three tracked faces). The scan with nobody tracked yet (the whole frame and
+    # `scan_looks` - 1 tiles a frame) is the same round: beside the first faces found
+    # it goes on from the tile after its last (from the first tile again, 1280x720's
+    # right-hand tiles came 16-20 frames after a cold start that found a face at once).
     rounds_by_looks: bool = False
     # While the body stage gives a face box for every tracked face (`faces_known`:
     # body_faces, each face on a body's nose and eyes, which stand in between looks), a
@@ -352,11 +355,18 @@ class MediapipeDetector(Detector):
         runs on takes one face look."""
         o = self.options
         scans = self.scan_regions(width, height)
+        by_looks = o.rounds_by_looks
         if not faces:
             if not o.scan_looks or len(scans) <= o.scan_looks:
                 return scans, []
-            return scans[:1] + self._in_turn(scans[1:], o.scan_looks - 1, self.frame), []
-        by_looks = o.rounds_by_looks
+            if not by_looks:
+                return scans[:1] + self._in_turn(scans[1:], o.scan_looks - 1, self.frame), []
+            # The whole frame and the next tiles of the one round of the scan, which
+            # goes on beside the first faces found from the tile after the last.
+            ahead = [(self.scan_turn + i) % len(scans) for i in range(len(scans))]
+            tiles = [i for i in ahead if i][:o.scan_looks - 1]
+            self.scan_turn = tiles[-1] + 1
+            return scans[:1] + [scans[i] for i in tiles], []
         scan = scans[(self.scan_turn if by_looks else self.frame) % len(scans)]
         least = self.unborn_least(scans)
         regions = [self.person_regions(f.box, not f.track_id, least) for f in faces]
