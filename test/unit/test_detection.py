@@ -304,8 +304,9 @@ def test_unborn_crop_tile_looks_at_a_newcomer_at_least_at_the_scan_tiles_scale()
 def test_rounds_by_looks_reach_every_crop_and_scan_region_on_alternate_frames():
     """With body_interleave's alternate frames (face looks on even frames, the palm
     look on odd ones), two tracked people and a newcomer: by the looks made, the face
-    frames reach the newcomer's crop and the scan, the palm looks all four hand crops,
-    and the scan every one of 1280x720's regions; by frame number they did not."""
+    frames reach the newcomer's crop and the scan, and the scan every one of
+    1280x720's regions; by frame number they did not. The palm look's round is the
+    frame number's either way (one hand crop of each person on odd frames)."""
     from pointing_gesture.boxes import Box, Detection
     from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
 
@@ -335,7 +336,7 @@ def test_rounds_by_looks_reach_every_crop_and_scan_region_on_alternate_frames():
                    and any(r in scans for f in face_frames for r in f))
         palms = {r for _, hands in looks[1::2] for r in hands}
         assert reached is by_looks
-        assert (palms == set(hand_crops)) is by_looks
+        assert palms == set(hand_crops[1::2])
         assert all(len(faces) == 2 for faces in face_frames)   # no more looks a frame
         assert all(len(faces) == 1 and len(hands) == 1 for faces, hands in looks[1::2])
         # Three people tracked: the scan's looks reach every region within two rounds.

@@ -177,19 +177,22 @@ class MediapipeOptions:
     # person (its hands stand in for the palm model's on the frames between), so
     # the palm model still runs every frame for anyone the body stage does not see.
     body_interleave: bool = True
-    # Each round of looks beside tracked faces (the face crops and the scan, the hand
-    # crops, the scan's regions) goes on by the looks it was given, not by the frame
-    # number. By frame number, with `body_interleave`'s face looks on even frames and
-    # palm looks on odd ones, a round of even length stood still: two tracked people
-    # and a newcomer (four face looks going round two a frame) had only the first
-    # two, so the scan and the newcomer's crop were never looked at on face frames,
-    # and one hand crop of four ever got the palm model; and the scan's regions,
-    # taken by frame number on the frames the round reached the scan, kept to one
-    # parity (1280x720's whole-frame look and four of its nine tiles never, beside
-    # three tracked faces). The scan with nobody tracked yet (the whole frame and
-    # `scan_looks` - 1 tiles a frame) is the same round: beside the first faces found
-    # it goes on from the tile after its last (from the first tile again, 1280x720's
-    # right-hand tiles came 16-20 frames after a cold start that found a face at once).
+    # The face looks beside tracked faces go round their crops and the scan, and the
+    # scan round its regions, by the looks each was given, not by the frame number.
+    # By frame number, with `body_interleave`'s face looks on even frames and palm
+    # looks on odd ones, a round of even length stood still: two tracked people and a
+    # newcomer (four face looks going round two a frame) had only the first two, so
+    # the scan and the newcomer's crop were never looked at on face frames; and the
+    # scan's regions, taken by frame number on the frames the round reached the scan,
+    # kept to one parity (1280x720's whole-frame look and four of its nine tiles
+    # never, beside three tracked faces). The scan with nobody tracked yet (the whole
+    # frame and `scan_looks` - 1 tiles a frame) is the same round: beside the first
+    # faces found it goes on from the tile after its last (from the first tile again,
+    # 1280x720's right-hand tiles came 16-20 frames after a cold start that found a
+    # face at once). The palm look's round stays by frame number, so on odd frames one
+    # hand crop of each person's two: by looks it went round all of them, and the
+    # tuning photos' false hands rose 23 -> 29 (README, "Looks in turn by the looks
+    # made").
     rounds_by_looks: bool = False
     # While the body stage gives a face box for every tracked face (`faces_known`:
     # body_faces, each face on a body's nose and eyes, which stand in between looks), a
@@ -256,9 +259,9 @@ class MediapipeOptions:
 
 class MediapipeDetector(Detector):
     pool: Optional[ThreadPoolExecutor] = None   # the looks' second thread (parallel_looks)
-    # Rounds made beside tracked faces, with rounds_by_looks: of the face crops and
-    # scan, of the hand crops, of the scan's regions.
-    face_turn = hand_turn = scan_turn = 0
+    # With rounds_by_looks: the rounds of the face crops and scan beside tracked
+    # faces made, and the scan's next region.
+    face_turn = scan_turn = 0
 
     def __init__(self, options: MediapipeOptions):
         self.options = options
@@ -300,7 +303,7 @@ class MediapipeDetector(Detector):
 
     def reset(self) -> None:
         self.frame = 0  # the round-robin of crops and scans starts again
-        self.face_turn = self.hand_turn = self.scan_turn = 0
+        self.face_turn = self.scan_turn = 0
         self.pending_streak = 0
         self.image, self.palms = None, {}
 
@@ -396,9 +399,7 @@ class MediapipeDetector(Detector):
             hand_regions = pending[:o.hand_looks]
         else:
             self.pending_streak = 0
-            hand_regions = self._in_turn(hand_cycle, o.hand_looks,
-                                         self.hand_turn if by_looks else self.frame)
-            self.hand_turn += 1
+            hand_regions = self._in_turn(hand_cycle, o.hand_looks, self.frame)
         if settled or (o.body_face_looks and faces_known and self.frame % 2 == 0):
             # One face look on these frames too: a face not yet confirmed (a newcomer),
             # else the scan, so newcomers are found as often as without interleaving.
