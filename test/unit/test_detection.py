@@ -565,14 +565,14 @@ def test_a_tracked_face_looked_at_and_not_found_does_not_drop_a_palm_box():
 
     # Frame 0 looks at both faces' crops (face_looks 2: the two tracked faces).
     assert len(detector.looks(640, 480, [face, fist_face])[0]) == 2
-    detector.frame = 0
+    detector.reset()     # the rounds from their start again
     assert len(hands_found()) == 1
     # A frame whose face looks do not include the fist's crop: its track stands.
     detector.options = MediapipeOptions(body_interleave=False, face_looks=1)
-    detector.frame = 0
+    detector.reset()
     looked, _ = detector.looks(640, 480, [face, fist_face])
     assert detector.person_regions(fist_face.box)[0] not in looked
-    detector.frame = 0
+    detector.reset()
     assert hands_found() == []
 
 
