@@ -192,7 +192,8 @@ class MediapipeOptions:
     # face at once). The palm look's round stays by frame number, so on odd frames one
     # hand crop of each person's two: by looks it went round all of them, and the
     # tuning photos' false hands rose 23 -> 29 (README, "Looks in turn by the looks
-    # made").
+    # made"). Off: judged and not kept, held-out newcomers' faces by frame 10 two
+    # fewer of 360 on the node's clock (hands by frame 10 +23, every face by frame 30).
     rounds_by_looks: bool = False
     # While the body stage gives a face box for every tracked face (`faces_known`:
     # body_faces, each face on a body's nose and eyes, which stand in between looks), a
