@@ -236,7 +236,8 @@ def test_interleave_alternates_face_and_hand_looks_while_someone_is_tracked():
     assert faces[0] in detector.scan_regions(640, 480)
     faces, hands = detector.looks(640, 480, [born, newcomer])
     assert len(hands) == 1 and len(faces) == 1
-    assert faces[0] == detector.person_regions(newcomer.box)[0]
+    least = detector.unborn_least(detector.scan_regions(640, 480))   # unborn_crop_tile's
+    assert faces[0] == detector.person_regions(newcomer.box, True, least)[0]
     # Nobody tracked yet: the full scan, every frame.
     detector.frame = 1
     faces, hands = detector.looks(640, 480, [newcomer])
@@ -294,7 +295,7 @@ def test_unborn_crop_tile_looks_at_a_newcomer_at_least_at_the_scan_tiles_scale()
     tile, (tracked_sides, far_sides, near_sides) = sides(unborn_crop_tile=True)
     assert tile == 512.0
     assert (tracked_sides, far_sides, near_sides) == ({240.0}, {tile}, {800.0})
-    _, crops = sides()                     # off: four face sizes each
+    _, crops = sides(unborn_crop_tile=False)   # off: four face sizes each
     assert crops == [{240.0}, {120.0}, {800.0}]
     # 640x480 with tiles=0 (no tiles): nothing to be at least.
     detector.options = MediapipeOptions(unborn_crop_tile=True, tiles=0)
@@ -315,7 +316,6 @@ def test_rounds_by_looks_reach_every_crop_and_scan_region_on_alternate_frames():
     tracked = [Detection(FACE, Box(200.0, 300.0, 60.0, 60.0), 0.9, 1),
                Detection(FACE, Box(1080.0, 300.0, 60.0, 60.0), 0.9, 2)]
     newcomer = Detection(FACE, Box(640.0, 300.0, 60.0, 60.0), 0.8, 0)
-    newcomer_crop = detector.person_regions(newcomer.box, unborn=True)[0]
     hand_crops = [c for f in tracked for c in detector.person_regions(f.box)[1]]
     scans = detector.scan_regions(1280, 720)
 
@@ -330,6 +330,8 @@ def test_rounds_by_looks_reach_every_crop_and_scan_region_on_alternate_frames():
 
     for by_looks in (True, False):
         looks = played(tracked + [newcomer], 16, rounds_by_looks=by_looks)
+        newcomer_crop = detector.person_regions(
+            newcomer.box, True, detector.unborn_least(scans))[0]   # unborn_crop_tile's
         face_frames = [faces for faces, hands in looks[0::2]]
         assert all(hands == [] for _, hands in looks[0::2])
         reached = (any(newcomer_crop in f for f in face_frames)
@@ -431,7 +433,9 @@ def test_a_newcomers_face_beside_a_tracked_one_is_looked_at_every_frame():
     newcomer = Detection(FACE, Box(300.0, 200.0, 40.0, 40.0), 0.8, 0)
 
     def newcomer_looked(faces, **options):
-        detector.options = MediapipeOptions(face_looks=2, **options)   # two looks, as judged
+        # Two looks, the rounds by frame number and the crop of four face sizes, as judged.
+        detector.options = MediapipeOptions(face_looks=2, rounds_by_looks=False,
+                                            unborn_crop_tile=False, **options)
         detector.frame, detector.pending_streak = 0, 0
         crop = detector.person_regions(newcomer.box)[0]
         looked = []
@@ -450,7 +454,7 @@ def test_a_newcomers_face_beside_a_tracked_one_is_looked_at_every_frame():
     scans = detector.scan_regions(640, 480)
 
     def who(**options):
-        detector.options = MediapipeOptions(**options)
+        detector.options = MediapipeOptions(rounds_by_looks=False, **options)
         detector.frame = 0
         out = []
         for _ in range(8):
@@ -796,8 +800,10 @@ def test_unborn_face_crop_widens_only_the_crop_of_a_face_not_yet_confirmed():
             sides |= {(r.cx, r.side) for r in faces if r.cx in (100.0, 320.0)}
         return sorted(sides)
 
-    assert face_sides(MediapipeOptions(unborn_face_crop=6.0)) == [(100.0, 120.0), (320.0, 160.0)]
-    assert face_sides(MediapipeOptions()) == [(100.0, 80.0), (320.0, 160.0)]
+    # (unborn_crop_tile, which makes it at least 640x480's 366 px tiles, off)
+    assert face_sides(MediapipeOptions(unborn_face_crop=6.0, unborn_crop_tile=False)) == [
+        (100.0, 120.0), (320.0, 160.0)]
+    assert face_sides(MediapipeOptions(unborn_crop_tile=False)) == [(100.0, 80.0), (320.0, 160.0)]
     # The hand crops are the face size's, whatever the face crop.
     assert detector.person_regions(newcomer.box, True)[1] == \
         detector.person_regions(newcomer.box)[1]
