@@ -21,7 +21,7 @@ tile_overlap: 0.25
 scan_looks: 5                 # face runs a frame of the scan with nobody tracked; 0: all
 face_crop: 4.0                # face crop side, in face sizes
 unborn_face_crop: 0.0         # that of a face not yet confirmed; 0: face_crop
-unborn_crop_tile: false       # and at least the scan tiles' side (the scale that found it)
+unborn_crop_tile: 0.0         # and at least this many scan tiles' sides (1: the scale found at)
 reach_crop: 4.2               # hand crop side, in face sizes
 reach: 1.9                    # hand crop centre beside the face, in face sizes
 drop: 1.8                     # and below it, in face sizes

@@ -292,13 +292,15 @@ def test_unborn_crop_tile_looks_at_a_newcomer_at_least_at_the_scan_tiles_scale()
                     r.side for r in faces if (r.cx, r.cy) == (f.box.cx, f.box.cy))
         return tile, [looked[f.box.cx] for f in (tracked, far, near)]
 
-    tile, (tracked_sides, far_sides, near_sides) = sides(unborn_crop_tile=True)
+    tile, (tracked_sides, far_sides, near_sides) = sides(unborn_crop_tile=1.0)
     assert tile == 512.0
     assert (tracked_sides, far_sides, near_sides) == ({240.0}, {tile}, {800.0})
-    _, crops = sides(unborn_crop_tile=False)   # off: four face sizes each
+    _, crops = sides(unborn_crop_tile=0.5)     # half a tile: 256 px
+    assert crops == [{240.0}, {256.0}, {800.0}]
+    _, crops = sides(unborn_crop_tile=0.0)     # off: four face sizes each
     assert crops == [{240.0}, {120.0}, {800.0}]
     # 640x480 with tiles=0 (no tiles): nothing to be at least.
-    detector.options = MediapipeOptions(unborn_crop_tile=True, tiles=0)
+    detector.options = MediapipeOptions(unborn_crop_tile=1.0, tiles=0)
     assert detector.unborn_least(detector.scan_regions(640, 480)) == 0.0
 
 
@@ -435,7 +437,7 @@ def test_a_newcomers_face_beside_a_tracked_one_is_looked_at_every_frame():
     def newcomer_looked(faces, **options):
         # Two looks, the rounds by frame number and the crop of four face sizes, as judged.
         detector.options = MediapipeOptions(face_looks=2, rounds_by_looks=False,
-                                            unborn_crop_tile=False, **options)
+                                            unborn_crop_tile=0.0, **options)
         detector.frame, detector.pending_streak = 0, 0
         crop = detector.person_regions(newcomer.box)[0]
         looked = []
@@ -801,9 +803,9 @@ def test_unborn_face_crop_widens_only_the_crop_of_a_face_not_yet_confirmed():
         return sorted(sides)
 
     # (unborn_crop_tile, which makes it at least 640x480's 366 px tiles, off)
-    assert face_sides(MediapipeOptions(unborn_face_crop=6.0, unborn_crop_tile=False)) == [
+    assert face_sides(MediapipeOptions(unborn_face_crop=6.0, unborn_crop_tile=0.0)) == [
         (100.0, 120.0), (320.0, 160.0)]
-    assert face_sides(MediapipeOptions(unborn_crop_tile=False)) == [(100.0, 80.0), (320.0, 160.0)]
+    assert face_sides(MediapipeOptions(unborn_crop_tile=0.0)) == [(100.0, 80.0), (320.0, 160.0)]
     # The hand crops are the face size's, whatever the face crop.
     assert detector.person_regions(newcomer.box, True)[1] == \
         detector.person_regions(newcomer.box)[1]

@@ -142,11 +142,12 @@ class MediapipeOptions:
     # hagrid's (159 -> 156 of 180) and added false hands to both (README, "A wider
     # crop for a face not yet confirmed").
     unborn_face_crop: float = 0.0
-    # And that crop at least the side of the scan's tiles: the scale a far newcomer
-    # was found at (the scan's tile found it; four of its first boxes, half the face,
-    # were too tight: test/data/people's frisbee thrower, found by a 512 px tile of
-    # 1280x720 at 0.67-0.79 every time, was found by one of six 210-255 px crops).
-    unborn_crop_tile: bool = False
+    # And that crop at least this many of the scan tiles' sides (0: off; 1: the scale a
+    # far newcomer was found at: the scan's tile found it, and four of its first boxes,
+    # half the face, were too tight: test/data/people's frisbee thrower, found by a 512
+    # px tile of 1280x720 at 0.67-0.79 every time, was found by one of six 210-255 px
+    # crops).
+    unborn_crop_tile: float = 0.0
     reach_crop: float = 4.2             # hand crop side, in face sizes
     reach: float = 1.9                  # hand crop centre beside the face, in face sizes
     drop: float = 1.8                   # and below it, in face sizes
@@ -421,8 +422,9 @@ class MediapipeDetector(Detector):
 
     def unborn_least(self, scans: Sequence[Region]) -> float:
         """The least side of a crop of a face not yet confirmed: with
-        `unborn_crop_tile`, that of the scan's tiles (none without tiles)."""
-        return scans[-1].side if self.options.unborn_crop_tile and len(scans) > 1 else 0.0
+        `unborn_crop_tile`, that many of the scan's tiles' sides (none without tiles)."""
+        tiles = len(scans) > 1
+        return self.options.unborn_crop_tile * scans[-1].side if tiles else 0.0
 
     def _in_turn(self, cycle: List[Region], count: int, turn: int) -> List[Region]:
         """The `turn`th `count` regions of `cycle`, going round it."""
