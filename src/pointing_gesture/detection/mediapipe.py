@@ -373,8 +373,7 @@ class MediapipeDetector(Detector):
             self.scan_turn = tiles[-1] + 1
             return scans[:1] + [scans[i] for i in tiles], []
         scan = scans[(self.scan_turn if by_looks else self.frame) % len(scans)]
-        least = self.unborn_least(scans)
-        regions = [self.person_regions(f.box, not f.track_id, least) for f in faces]
+        regions = self.faces_regions(faces, scans)
         face_cycle = [face for face, _ in regions] + [scan]
         born = [r for f, r in zip(faces, regions) if f.track_id] or regions
         hand_cycle = [crop for _, crops in born for crop in crops]
@@ -420,6 +419,13 @@ class MediapipeDetector(Detector):
             self.scan_turn += 1
         return face_regions
 
+    def faces_regions(self, faces: Sequence[Detection], scans: Sequence[Region]
+                      ) -> List[Tuple[Region, List[Region]]]:
+        """Each face's `person_regions`: a face not yet confirmed (no track id) gets
+        its crop at least `unborn_least` of the scan's regions wide."""
+        least = self.unborn_least(scans)
+        return [self.person_regions(f.box, not f.track_id, least) for f in faces]
+
     def unborn_least(self, scans: Sequence[Region]) -> float:
         """The least side of a crop of a face not yet confirmed: with
         `unborn_crop_tile`, that many of the scan's tiles' sides (none without tiles)."""
@@ -444,8 +450,8 @@ class MediapipeDetector(Detector):
                                                 hands_known, faces_known)
         self.frame += 1
         kept = {}
-        least = self.unborn_least(self.scan_regions(width, height))
-        crops = [self.person_regions(f.box, not f.track_id, least)[0] for f in faces]
+        # The face crops `looks` chose from (the face_crop model's looks).
+        crops = [face for face, _ in self.faces_regions(faces, self.scan_regions(width, height))]
         looks = [(self.face_crop if region in crops else self.face, region, o.face_threshold)
                  for region in face_regions]
         looks += [(self.palm, region, o.palm_threshold) for region in hand_regions]
