@@ -236,8 +236,8 @@ def test_interleave_alternates_face_and_hand_looks_while_someone_is_tracked():
     assert faces[0] in detector.scan_regions(640, 480)
     faces, hands = detector.looks(640, 480, [born, newcomer])
     assert len(hands) == 1 and len(faces) == 1
-    least = detector.unborn_least(detector.scan_regions(640, 480))   # unborn_crop_tile's
-    assert faces[0] == detector.person_regions(newcomer.box, True, least)[0]
+    # (a newcomer's crop as the options make it: faces_regions)
+    assert faces[0] == detector.faces_regions([newcomer], detector.scan_regions(640, 480))[0][0]
     # Nobody tracked yet: the full scan, every frame.
     detector.frame = 1
     faces, hands = detector.looks(640, 480, [newcomer])
@@ -299,6 +299,10 @@ def test_unborn_crop_tile_looks_at_a_newcomer_at_least_at_the_scan_tiles_scale()
     assert crops == [{240.0}, {256.0}, {800.0}]
     _, crops = sides(unborn_crop_tile=0.0)     # off: four face sizes each
     assert crops == [{240.0}, {120.0}, {800.0}]
+    # faces_regions, which looks and detect take the crops from, makes them so.
+    detector.options = MediapipeOptions(unborn_crop_tile=1.0)
+    assert [face.side for face, _ in detector.faces_regions(
+        [tracked, far, near], detector.scan_regions(1280, 720))] == [240.0, 512.0, 800.0]
     # 640x480 with tiles=0 (no tiles): nothing to be at least.
     detector.options = MediapipeOptions(unborn_crop_tile=1.0, tiles=0)
     assert detector.unborn_least(detector.scan_regions(640, 480)) == 0.0
@@ -332,8 +336,7 @@ def test_rounds_by_looks_reach_every_crop_and_scan_region_on_alternate_frames():
 
     for by_looks in (True, False):
         looks = played(tracked + [newcomer], 16, rounds_by_looks=by_looks)
-        newcomer_crop = detector.person_regions(
-            newcomer.box, True, detector.unborn_least(scans))[0]   # unborn_crop_tile's
+        newcomer_crop = detector.faces_regions([newcomer], scans)[0][0]   # as the options make it
         face_frames = [faces for faces, hands in looks[0::2]]
         assert all(hands == [] for _, hands in looks[0::2])
         reached = (any(newcomer_crop in f for f in face_frames)
