@@ -552,6 +552,34 @@ class _FixedModel:
         return self.boxes, np.full(len(self.boxes), 0.9)
 
 
+def test_newcomer_slot_gives_a_newcomer_beside_a_crowd_the_last_crop():
+    """With more faces than `max_people`, the confirmed ones biggest first fill the
+    crops and a newcomer gets none; `newcomer_slot` gives the last to the biggest
+    face not yet confirmed. With room for all, both keep every face."""
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    crowd = [Detection(FACE, Box(100.0 * i, 200.0, 50.0 - i, 50.0 - i), 0.9, i)
+             for i in range(1, 5)]
+    small_newcomer = Detection(FACE, Box(300.0, 350.0, 20.0, 20.0), 0.7, 0)
+    newcomer = Detection(FACE, Box(500.0, 350.0, 30.0, 30.0), 0.8, 0)
+    faces = [small_newcomer] + crowd + [newcomer]
+
+    detector.options = MediapipeOptions(max_people=4, newcomer_slot=False)
+    assert detector.faces_looked(faces) == crowd
+    detector.options = MediapipeOptions(max_people=4, newcomer_slot=True)
+    assert detector.faces_looked(faces) == crowd[:3] + [newcomer]
+    # Room for everyone: the same faces, confirmed first, either way.
+    for slot in (False, True):
+        detector.options = MediapipeOptions(max_people=6, newcomer_slot=slot)
+        assert detector.faces_looked(faces) == crowd + [newcomer, small_newcomer]
+    # A crop already held by a face not yet confirmed: nothing moves.
+    detector.options = MediapipeOptions(max_people=4, newcomer_slot=True)
+    assert detector.faces_looked(crowd[:3] + [newcomer, small_newcomer]) == \
+        crowd[:3] + [newcomer]
+
+
 def test_a_tracked_face_looked_at_and_not_found_does_not_drop_a_palm_box():
     """The face model takes a raised fist for a face on some frames; when this frame's
     face look finds no face there, the fist's palm box stays. A tracked face this

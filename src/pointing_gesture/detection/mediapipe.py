@@ -152,6 +152,11 @@ class MediapipeOptions:
     reach: float = 1.9                  # hand crop centre beside the face, in face sizes
     drop: float = 1.8                   # and below it, in face sizes
     max_people: int = 4                 # tracked faces that get crops, biggest first
+    # With more faces than `max_people`, the last crop goes to the biggest face not yet
+    # confirmed (track_id 0) rather than to the smallest confirmed one: a newcomer
+    # beside a crowd (test/data/people's skiers) was otherwise looked at only when the
+    # scan came back to its tile, and died unborn between.
+    newcomer_slot: bool = False
     # Model runs per frame while someone is tracked (see MediapipeDetector.looks).
     # 3 with `parallel_looks`: with two people tracked each face and the scan every
     # frame, in the time the frame waits for the palm look beside them; judged and not
@@ -443,8 +448,7 @@ class MediapipeDetector(Detector):
         o = self.options
         image = check_image(image)
         height, width = image.shape[:2]
-        faces = sorted((h for h in hints if h.label == FACE),
-                       key=lambda d: (d.track_id == 0, -d.box.width))[:o.max_people]
+        faces = self.faces_looked([h for h in hints if h.label == FACE])
         face_regions, hand_regions = self.looks(width, height, faces,
                                                 [h for h in hints if h.label == HAND],
                                                 hands_known, faces_known)
@@ -486,6 +490,18 @@ class MediapipeDetector(Detector):
                 if label == HAND:
                     self.palms[box] = row
         return out
+
+    def faces_looked(self, faces: Sequence[Detection]) -> List[Detection]:
+        """The faces that get crops: confirmed ones biggest first, then those not yet
+        confirmed, `max_people` in all (with `newcomer_slot`, the biggest unconfirmed
+        one in the last place where the confirmed would fill them all)."""
+        o = self.options
+        ordered = sorted(faces, key=lambda d: (d.track_id == 0, -d.box.width))
+        looked = ordered[:o.max_people]
+        unborn = [f for f in ordered[o.max_people:] if not f.track_id]
+        if o.newcomer_slot and unborn and all(f.track_id for f in looked):
+            looked[-1] = unborn[0]
+        return looked
 
     def run_looks(self, image: np.ndarray, looks: Sequence[Tuple[SsdModel, Region, float]]
                   ) -> List[Tuple[np.ndarray, np.ndarray]]:
