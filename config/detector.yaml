@@ -113,3 +113,4 @@ position_noise: 0.05
 size_noise: 0.05
 measurement_noise: 0.05
 miss_score_decay: 0.8
+unborn_face_hold_size: false  # a face track not yet born predicted at its size, not its rate
