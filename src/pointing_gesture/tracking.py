@@ -37,7 +37,8 @@ class TrackerOptions:
     # that rate comes of its first two boxes, and a newcomer's half-face box then shrank
     # further each frame it was missed (traced on test/data/people's tuning half: 7 of
     # the 18 newcomers' faces not reported by frame 10). Hands keep the rate: held as
-    # well, the newcomers' hands came no sooner (README, "A newcomer's face box held").
+    # well, the newcomers' hands came no sooner. Judged and not made the default: the
+    # held-out newcomers' faces came no sooner (README, "A newcomer's face box held").
     unborn_face_hold_size: bool = False
 
     def __post_init__(self):
