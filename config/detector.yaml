@@ -26,7 +26,7 @@ reach_crop: 4.2               # hand crop side, in face sizes
 reach: 1.9                    # hand crop centre beside the face, in face sizes
 drop: 1.8                     # and below it, in face sizes
 max_people: 4                 # tracked faces that get crops, biggest first
-newcomer_slot: false          # beside more faces than that, the last crop for a newcomer
+newcomer_slot: true           # beside more faces than that, the last crop for a newcomer
 face_looks: 2                 # face-model runs per frame while someone is tracked
 hand_looks: 1                 # palm-model runs per frame (each costs ~3 face runs)
 newcomer_face_look: false     # a face not yet confirmed beside a tracked one: a look every frame

@@ -155,8 +155,9 @@ class MediapipeOptions:
     # With more faces than `max_people`, the last crop goes to the biggest face not yet
     # confirmed (track_id 0) rather than to the smallest confirmed one: a newcomer
     # beside a crowd (test/data/people's skiers) was otherwise looked at only when the
-    # scan came back to its tile, and died unborn between.
-    newcomer_slot: bool = False
+    # scan came back to its tile, and died unborn between. The default since its
+    # second judge (README, "`newcomer_slot`, judged again").
+    newcomer_slot: bool = True
     # Model runs per frame while someone is tracked (see MediapipeDetector.looks).
     # 3 with `parallel_looks`: with two people tracked each face and the scan every
     # frame, in the time the frame waits for the palm look beside them; judged and not
