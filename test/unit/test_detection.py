@@ -147,6 +147,17 @@ def test_region_round_trip():
     assert patch[40, 39].max() == 0 and patch[39, 40].max() == 0
 
 
+def bare_detector(options=None):
+    """A MediapipeDetector with no models loaded, at its first frame: its looks and
+    crops need none (`options`: the defaults where None)."""
+    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+
+    detector = MediapipeDetector.__new__(MediapipeDetector)
+    detector.options = MediapipeOptions() if options is None else options
+    detector.frame, detector.pending_streak, detector.palm_checker = 0, 0, None
+    return detector
+
+
 def test_mediapipe_without_models_says_how_to_get_them(tmp_path):
     from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
 
@@ -162,10 +173,8 @@ def test_the_hand_crops_hold_raised_palms_pointing_fists_and_a_fist_under_the_ch
     face sizes inside a crop, not on its edge. The crops of 3.8 face sizes at (1.9,
     2.0) began 0.1 below the face's centre and ended on its centre line."""
     from pointing_gesture.boxes import Box
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
 
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-    detector.options = MediapipeOptions()
+    detector = bare_detector()
     face = Box(320.0, 200.0, 40.0, 40.0)
     crops = detector.person_regions(face)[1]
 
@@ -189,11 +198,9 @@ def test_a_hand_not_yet_confirmed_keeps_its_crop_for_a_few_frames():
     tracker has seen but not confirmed is looked at again, up to PENDING_LOOKS frames
     in a row, then the round resumes (so a flickering false hand cannot hog it)."""
     from pointing_gesture.boxes import Box, Detection
-    from pointing_gesture.detection.mediapipe import (PENDING_LOOKS, MediapipeDetector,
-                                                      MediapipeOptions)
+    from pointing_gesture.detection.mediapipe import (PENDING_LOOKS)
 
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-    detector.options, detector.frame, detector.pending_streak = MediapipeOptions(), 0, 0
+    detector = bare_detector()
     face = Detection(FACE, Box(320.0, 200.0, 40.0, 40.0), 0.9, 1)
     left, right = detector.person_regions(face.box)[1]
     new_hand = Detection(HAND, Box(right.cx, right.cy, 30.0, 30.0), 0.8, 0)
@@ -216,11 +223,9 @@ def test_a_hand_not_yet_confirmed_keeps_its_crop_for_a_few_frames():
 
 def test_interleave_alternates_face_and_hand_looks_while_someone_is_tracked():
     from pointing_gesture.boxes import Box, Detection
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
 
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-    detector.options = MediapipeOptions(interleave=True)
-    detector.frame, detector.pending_streak = 0, 0
+    detector = bare_detector(MediapipeOptions(interleave=True))
     born = Detection(FACE, Box(320.0, 200.0, 40.0, 40.0), 0.9, 1)
     newcomer = Detection(FACE, Box(100.0, 200.0, 40.0, 40.0), 0.9, 0)
     counts = []
@@ -249,10 +254,9 @@ def test_interleave_alternates_face_and_hand_looks_while_someone_is_tracked():
 
 def test_body_interleave_halves_hand_looks_only_while_the_body_stage_has_the_hands():
     from pointing_gesture.boxes import Box, Detection
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
 
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-    detector.options = MediapipeOptions()                     # body_interleave: true
+    detector = bare_detector()                  # body_interleave: true
     born = Detection(FACE, Box(320.0, 200.0, 40.0, 40.0), 0.9, 1)
 
     def counts(hands_known):
@@ -272,9 +276,9 @@ def test_body_interleave_halves_hand_looks_only_while_the_body_stage_has_the_han
 
 def test_unborn_crop_tile_looks_at_a_newcomer_at_least_at_the_scan_tiles_scale():
     from pointing_gesture.boxes import Box, Detection
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
 
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    detector = bare_detector()
     tracked = Detection(FACE, Box(200.0, 300.0, 60.0, 60.0), 0.9, 1)
     far = Detection(FACE, Box(640.0, 300.0, 30.0, 30.0), 0.8, 0)
     near = Detection(FACE, Box(1000.0, 300.0, 200.0, 200.0), 0.8, 0)
@@ -315,10 +319,9 @@ def test_rounds_by_looks_reach_every_crop_and_scan_region_on_alternate_frames():
     1280x720's regions; by frame number they did not. The palm look's round is the
     frame number's either way (one hand crop of each person on odd frames)."""
     from pointing_gesture.boxes import Box, Detection
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
 
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-    detector.options = MediapipeOptions()
+    detector = bare_detector()
     tracked = [Detection(FACE, Box(200.0, 300.0, 60.0, 60.0), 0.9, 1),
                Detection(FACE, Box(1080.0, 300.0, 60.0, 60.0), 0.9, 2)]
     newcomer = Detection(FACE, Box(640.0, 300.0, 60.0, 60.0), 0.8, 0)
@@ -379,10 +382,9 @@ def test_body_face_looks_take_one_face_look_beside_each_palm_look():
     frame the palm model runs on takes one face look: the scan on even frames, the
     tracked faces' crops in turn on odd ones; without either, `face_looks`."""
     from pointing_gesture.boxes import Box, Detection
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
 
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-    detector.options = MediapipeOptions()
+    detector = bare_detector()
     faces = [Detection(FACE, Box(200.0, 200.0, 40.0, 40.0), 0.9, 1),
              Detection(FACE, Box(450.0, 200.0, 40.0, 40.0), 0.9, 2)]
     crops = [detector.person_regions(f.box)[0] for f in faces]
@@ -414,10 +416,10 @@ def test_body_face_looks_take_one_face_look_beside_each_palm_look():
 
 def test_only_a_backend_that_looks_by_it_asks_the_pipeline_for_faces_known():
     from pointing_gesture.detection.base import Detector
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
 
     assert not Detector().uses_faces_known
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    detector = bare_detector()
     for on in (False, True):
         detector.options = MediapipeOptions(body_face_looks=on)
         assert detector.uses_faces_known is on
@@ -429,10 +431,9 @@ def test_a_newcomers_face_beside_a_tracked_one_is_looked_at_every_frame():
     out, never the scan's; without it, or with nobody tracked yet, the looks go round
     all in turn."""
     from pointing_gesture.boxes import Box, Detection
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
 
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-    detector.options = MediapipeOptions()
+    detector = bare_detector()
     tracked = [Detection(FACE, Box(150.0, 200.0, 40.0, 40.0), 0.9, 1),
                Detection(FACE, Box(450.0, 200.0, 40.0, 40.0), 0.9, 2)]
     newcomer = Detection(FACE, Box(300.0, 200.0, 40.0, 40.0), 0.8, 0)
@@ -479,11 +480,10 @@ def test_a_newcomers_face_beside_a_tracked_one_is_looked_at_every_frame():
 
 
 def test_scan_tiles_follow_the_image_size():
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
 
     def regions(width, height, **options):
-        detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-        detector.options = MediapipeOptions(**options)
+        detector = bare_detector(MediapipeOptions(**options))
         return detector.scan_regions(width, height)
 
     assert len(regions(640, 480)) == 1 + 4        # the whole frame and 2x2, as before
@@ -504,11 +504,10 @@ def test_the_scan_with_nobody_tracked_takes_the_whole_frame_and_tiles_in_turn():
     """scan_looks: the whole frame on every frame and scan_looks - 1 tiles in turn,
     all of them within a few frames; images of 2x2 tiles get the whole scan each
     frame; 0: every tile every frame."""
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
 
     def scans(width, height, frames=3, **options):
-        detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-        detector.options = MediapipeOptions(**options)
+        detector = bare_detector(MediapipeOptions(**options))
         detector.frame, out = 0, []
         for _ in range(frames):
             faces, hands = detector.looks(width, height, [])
@@ -557,9 +556,9 @@ def test_newcomer_slot_gives_a_newcomer_beside_a_crowd_the_last_crop():
     crops and a newcomer gets none; `newcomer_slot` gives the last to the biggest
     face not yet confirmed. With room for all, both keep every face."""
     from pointing_gesture.boxes import Box, Detection
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
 
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
+    detector = bare_detector()
     crowd = [Detection(FACE, Box(100.0 * i, 200.0, 50.0 - i, 50.0 - i), 0.9, i)
              for i in range(1, 5)]
     small_newcomer = Detection(FACE, Box(300.0, 350.0, 20.0, 20.0), 0.7, 0)
@@ -585,11 +584,9 @@ def test_a_tracked_face_looked_at_and_not_found_does_not_drop_a_palm_box():
     face look finds no face there, the fist's palm box stays. A tracked face this
     frame did not look at still drops palm boxes on it (the palm model's mistake)."""
     from pointing_gesture.boxes import Box, Detection
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
 
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-    detector.options = MediapipeOptions(body_interleave=False, face_looks=2)
-    detector.frame, detector.pending_streak, detector.palm_checker = 0, 0, None
+    detector = bare_detector(MediapipeOptions(body_interleave=False, face_looks=2))
     face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
     fist_face = Detection(FACE, Box(420.0, 200.0, 30.0, 30.0), 0.6, 2)   # a fist
     detector.face = detector.face_crop = _FixedModel([[320.0, 150.0, 40.0, 40.0]])  # the face
@@ -629,11 +626,9 @@ def test_the_crop_around_a_tracked_face_goes_to_face_crop_model_and_the_scan_to_
     """The crop around each tracked face (4 face sizes) is looked at by the crop's
     face model (`face_crop_model`) and the scans for newcomers by `face_model`."""
     from pointing_gesture.boxes import Box, Detection
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
 
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-    detector.options = MediapipeOptions(body_interleave=False)
-    detector.frame, detector.pending_streak, detector.palm_checker = 0, 0, None
+    detector = bare_detector(MediapipeOptions(body_interleave=False))
     detector.face, detector.face_crop, detector.palm = _RegionLog(), _RegionLog(), _RegionLog()
     face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
     image = np.zeros((480, 640, 3), np.uint8)
@@ -656,11 +651,10 @@ def test_three_face_looks_give_two_tracked_faces_and_the_scan_a_look_every_frame
     each frame (the scan going round its regions); with one, its crop and the scan
     (two to go round); with two looks (the default), a frame in three leaves each out."""
     from pointing_gesture.boxes import Box, Detection
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
 
     assert MediapipeOptions().face_looks == 2
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-    detector.options = MediapipeOptions()
+    detector = bare_detector()
     faces = [Detection(FACE, Box(200.0, 200.0, 40.0, 40.0), 0.9, 1),
              Detection(FACE, Box(450.0, 200.0, 40.0, 40.0), 0.9, 2)]
     crops = [detector.person_regions(f.box)[0] for f in faces]
@@ -707,16 +701,14 @@ def test_parallel_looks_run_the_palm_look_beside_the_face_looks_for_the_same_box
     import threading
 
     from pointing_gesture.boxes import Box, Detection
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
 
     face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
     image = np.zeros((480, 640, 3), np.uint8)
     found = {}
     for parallel in (False, True):
         options = MediapipeOptions(body_interleave=False, parallel_looks=parallel)
-        detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-        detector.options, detector.palm_checker = options, None
-        detector.frame, detector.pending_streak = 0, 0
+        detector = bare_detector(options)
         if parallel:
             from concurrent.futures import ThreadPoolExecutor
             detector.pool = ThreadPoolExecutor(1, thread_name_prefix="looks")
@@ -762,12 +754,10 @@ def test_palm_check_asks_the_hand_landmark_model_of_palm_boxes_only():
     one in it (presence at least palm_presence); any other box, or palm_check off,
     without a look."""
     from pointing_gesture.boxes import Box, Detection
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
 
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-    detector.options = MediapipeOptions(body_interleave=False, palm_check=True,
-                                        palm_presence=0.5)
-    detector.frame, detector.pending_streak = 0, 0
+    detector = bare_detector(MediapipeOptions(body_interleave=False, palm_check=True,
+                                              palm_presence=0.5))
     face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
     detector.face = detector.face_crop = _FixedModel([[320.0, 150.0, 40.0, 40.0]])
     palm = [[420.0, 200.0, 24.0, 24.0, 420.0, 210.0, 0.0, 0.0, 420.0, 190.0]]
@@ -817,10 +807,9 @@ def test_unborn_face_crop_widens_only_the_crop_of_a_face_not_yet_confirmed():
     scan's first box of a newcomer, often half the face) is that many face sizes wide,
     a confirmed face's `face_crop`; 0, the default, is `face_crop` for both."""
     from pointing_gesture.boxes import Box, Detection
-    from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
 
-    detector = MediapipeDetector.__new__(MediapipeDetector)   # no models needed
-    detector.frame, detector.pending_streak = 0, 0
+    detector = bare_detector()
     born = Detection(FACE, Box(320.0, 200.0, 40.0, 40.0), 0.9, 1)
     newcomer = Detection(FACE, Box(100.0, 200.0, 20.0, 20.0), 0.9, 0)
 

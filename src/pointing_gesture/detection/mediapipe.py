@@ -500,7 +500,8 @@ class MediapipeDetector(Detector):
         ordered = sorted(faces, key=lambda d: (d.track_id == 0, -d.box.width))
         looked = ordered[:o.max_people]
         unborn = [f for f in ordered[o.max_people:] if not f.track_id]
-        if o.newcomer_slot and unborn and all(f.track_id for f in looked):
+        # Confirmed faces sort first: the last looked at is confirmed only if all are.
+        if o.newcomer_slot and unborn and looked[-1].track_id:
             looked[-1] = unborn[0]
         return looked
 
