@@ -19,7 +19,8 @@ first body stage run that read someone came of use on.
 With --arrival, someone arriving (evaluation.arrival): each side-by-side composite's
 middle photo black for 33 frames, then there for 30, and the newcomer's faces and
 hands first found by frame 6, 10, 15 and 30 of the arrival, as bench_detector.py
---arrival counts them in-process.
+--arrival counts them in-process; --details PATH writes each arrival stream's
+first-found frames (JSON lines) for tracing where a newcomer's frames go.
 
 Run: make models, then bench/bench_people_topics.py [--people-set hagrid] [--split
 tuning] [--side-by-side | --arrival]; ~1 s a stream (test/data/people held-out: 270
@@ -28,6 +29,7 @@ from __future__ import annotations
 
 import argparse
 import bisect
+import json
 import os
 import sys
 import threading
@@ -48,8 +50,9 @@ from pointing_gesture.detection.evaluation import (  # noqa: E402
     ARRIVAL_FRAMES, ARRIVE_FRAME, CANVASES, PEOPLE_DISTANCES, PEOPLE_SETS,
     SIDE_BY_SIDE, SPLITS, ArrivalRecall, PeopleRecall, acquisition_table, arrival_cells,
     arrival_counts, arrival_header, arrival_streams, evaluate_arrival, evaluate_people,
-    evaluate_side_by_side, height_table, load_people, place, score_arrival, score_stream,
-    side_by_side, side_by_side_groups)
+    evaluate_side_by_side, first_found, height_table, load_people, place, score_arrival,
+    score_stream, side_by_side, side_by_side_groups)
+from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 FRAMES = 15       # 0.5 s at 30 Hz, as in-process
@@ -301,6 +304,18 @@ def in_process(people, canvases, together: bool = False
             for c in canvases for d in PEOPLE_DISTANCES}
 
 
+def arrival_details(canvas: str, distance: float, newcomer: dict,
+                    outputs: List[list], read: Optional[Tuple[int, int]]) -> dict:
+    """One arrival stream for --details: the frame (1 = the arrival's first) each of
+    the newcomer's faces and hands was first found on (None: not by the stream's
+    end), and the newcomer's first body run's image and first-use frames."""
+    def firsts(key: str, label: int) -> List[Optional[int]]:
+        return [first_found(b, outputs, label) for b in newcomer[key]]
+
+    return {"canvas": canvas, "distance": distance, "faces": firsts("faces", FACE),
+            "hands": firsts("hands", HAND), "body_read": list(read) if read else None}
+
+
 def arrival_through_nodes(args, people, canvases: List[str]) -> int:
     """--arrival: each newcomer's faces and hands first found by each ARRIVAL_MARKS
     frame of their arrival, through the nodes (a dropped frame: not found on it), and
@@ -325,11 +340,19 @@ def arrival_through_nodes(args, people, canvases: List[str]) -> int:
         return 1
     topics: Dict[Tuple[str, float], ArrivalRecall] = {}
     dropped = 0
+    details = []
     for (canvas, distance, newcomer), frame_stamps in zip(newcomers, run.stamps):
         outputs = [run.answers.get(s) for s in frame_stamps[ARRIVE_FRAME:]]
         dropped += sum(o is None for o in outputs)
+        answered = [o if o is not None else [] for o in outputs]
         topics.setdefault((canvas, distance), ArrivalRecall()).add(
-            score_arrival(newcomer, [o if o is not None else [] for o in outputs]))
+            score_arrival(newcomer, answered))
+        details.append(arrival_details(canvas, distance, newcomer, answered,
+                                       newcomer_read(run.body_runs, frame_stamps,
+                                                     ARRIVE_FRAME)))
+    if args.details:
+        with open(args.details, "w") as f:
+            f.writelines(json.dumps(d) + "\n" for d in details)
     reference: Dict[Tuple[str, float], ArrivalRecall] = {}
     if not args.no_in_process:
         detector, body = in_process_stages()
@@ -394,6 +417,9 @@ def main() -> int:
                              % (ARRIVE_FRAME + 1, ARRIVAL_FRAMES))
     parser.add_argument("--no-in-process", action="store_true",
                         help="skip the in-process figures of the same streams")
+    parser.add_argument("--details", metavar="PATH",
+                        help="with --arrival: write each stream's first-found frames "
+                             "(JSON lines, in the streams' order) to PATH")
     args = parser.parse_args()
     canvases = args.canvas or list(CANVASES)
     people = load_people(os.path.join(REPO, "test", "data", args.people_set), args.split)

@@ -33,6 +33,7 @@ newcomer_face_look: false     # a face not yet confirmed beside a tracked one: a
 interleave: false             # true: face looks and hand look on alternate frames (faster, finds less)
 body_interleave: true         # the same while the body stage sees every tracked person's wrists
 rounds_by_looks: false        # looks go round the crops and scan by the looks made, not the frame
+scan_by_looks: false          # the scan alone goes round its regions by its looks, not the frame
 body_face_looks: false        # one face look beside each palm look while body faces stand in
 palm_check: true              # before a hand track is born on a palm box, the hand landmark
 palm_check_model: hand_landmark_lite   # model looks at it: no hand seen (presence under

@@ -377,6 +377,52 @@ def test_rounds_by_looks_reach_every_crop_and_scan_region_on_alternate_frames():
     assert later[0] == scans[5]
 
 
+def test_scan_by_looks_reaches_every_region_beside_three_and_four_tracked_faces():
+    """With the palm model every frame (no hands_known) and three or four tracked
+    faces, the scan's look falls on frames of one residue: by frame number it took
+    half of 1280x720's ten regions or fewer, the whole frame never; by its own looks
+    it takes each in turn. The face round is the frame number's either way, so the
+    tracked faces' crops get the same looks."""
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
+
+    detector = bare_detector()
+    scans = detector.scan_regions(1280, 720)
+    for count in (3, 4):
+        tracked = [Detection(FACE, Box(150.0 + 300.0 * i, 300.0, 60.0, 60.0), 0.9, i + 1)
+                   for i in range(count)]
+        crops = [face for face, _ in detector.faces_regions(tracked, scans)]
+        scanned, cropped = {}, {}
+        for by_looks in (False, True):
+            detector.options = MediapipeOptions(scan_by_looks=by_looks)
+            detector.reset()
+            seen, crop_looks = [], []
+            for _ in range(6 * len(scans)):
+                faces, _ = detector.looks(1280, 720, tracked)
+                seen += [scans.index(r) for r in faces if r in scans]
+                crop_looks.append([crops.index(r) for r in faces if r in crops])
+                detector.frame += 1
+            scanned[by_looks], cropped[by_looks] = seen, crop_looks
+        assert set(scanned[True]) == set(range(len(scans)))
+        assert len(set(scanned[False])) <= len(scans) // 2 and 0 not in scanned[False]
+        assert len(scanned[True]) == len(scanned[False])   # as many scan looks
+        # Round by round in order: each region once before any is looked at again.
+        assert scanned[True][:len(scans)] == list(range(len(scans)))
+        assert cropped[True] == cropped[False]
+    # A cold start's scan (the whole frame and four tiles a frame) is the same round:
+    # beside the first face found it goes on from the tile after its last.
+    detector.options = MediapipeOptions(scan_by_looks=True)
+    detector.reset()
+    assert detector.looks(1280, 720, [])[0][1:] == scans[1:5]
+    detector.frame += 1
+    first = Detection(FACE, Box(640.0, 300.0, 60.0, 60.0), 0.9, 0)
+    later = []
+    for _ in range(4):
+        later += [r for r in detector.looks(1280, 720, [first])[0] if r in scans]
+        detector.frame += 1
+    assert later[0] == scans[5]
+
+
 def test_body_face_looks_take_one_face_look_beside_each_palm_look():
     """With `body_face_looks` and the body stage's faces on every tracked face, a
     frame the palm model runs on takes one face look: the scan on even frames, the

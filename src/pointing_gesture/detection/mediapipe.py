@@ -202,6 +202,15 @@ class MediapipeOptions:
     # made"). Off: judged and not kept, held-out newcomers' faces by frame 10 two
     # fewer of 360 on the node's clock (hands by frame 10 +23, every face by frame 30).
     rounds_by_looks: bool = False
+    # Only the scan's round by the scan's own looks (the face round by frame number, as
+    # before; the scan with nobody tracked yet the same round, as with rounds_by_looks,
+    # so beside the first faces found it goes on from the tile after its last): beside
+    # three or four tracked faces with the palm model every frame,
+    # the scan's look falls on frames of one residue and by frame number took 1280x720's
+    # regions 1, 3, 5, 7, 9 (three tracked) or 2, 4, 7, 9 (four) only, never the whole
+    # frame, so a newcomer beside a crowd in the other tiles was found late or not at
+    # all (README, "The scan's round by its own looks").
+    scan_by_looks: bool = False
     # While the body stage gives a face box for every tracked face (`faces_known`:
     # body_faces, each face on a body's nose and eyes, which stand in between looks), a
     # frame the palm model runs on that body_interleave leaves to face looks takes one
@@ -367,10 +376,11 @@ class MediapipeDetector(Detector):
         o = self.options
         scans = self.scan_regions(width, height)
         by_looks = o.rounds_by_looks
+        scan_by_looks = by_looks or o.scan_by_looks
         if not faces:
             if not o.scan_looks or len(scans) <= o.scan_looks:
                 return scans, []
-            if not by_looks:
+            if not scan_by_looks:
                 return scans[:1] + self._in_turn(scans[1:], o.scan_looks - 1, self.frame), []
             # The whole frame and the next tiles of the one round of the scan, which
             # goes on beside the first faces found from the tile after the last.
@@ -378,7 +388,7 @@ class MediapipeDetector(Detector):
             tiles = [i for i in ahead if i][:o.scan_looks - 1]
             self.scan_turn = tiles[-1] + 1
             return scans[:1] + [scans[i] for i in tiles], []
-        scan = scans[(self.scan_turn if by_looks else self.frame) % len(scans)]
+        scan = scans[(self.scan_turn if scan_by_looks else self.frame) % len(scans)]
         regions = self.faces_regions(faces, scans)
         face_cycle = [face for face, _ in regions] + [scan]
         born = [r for f, r in zip(faces, regions) if f.track_id] or regions
