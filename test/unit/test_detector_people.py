@@ -677,7 +677,7 @@ def test_score_arrival_counts_each_box_by_the_first_frame_that_finds_it():
 
 
 def test_the_topics_bench_arrival_scores_the_answers_from_the_newcomers_first_frame(
-        monkeypatch, capsys):
+        monkeypatch, capsys, tmp_path):
     """bench_people_topics.py --arrival: each stream's answers scored from frame
     ARRIVE_FRAME + 1, a frame not answered counting as not found; the streams played
     in evaluation.arrival_streams' order, cell by cell."""
@@ -714,8 +714,9 @@ def test_the_topics_bench_arrival_scores_the_answers_from_the_newcomers_first_fr
 
     monkeypatch.setattr(bench_people_topics, "arrival_streams", fake_streams)
     monkeypatch.setattr(bench_people_topics, "through_nodes", fake_through_nodes)
+    details = tmp_path / "details.jsonl"
     args = argparse.Namespace(people_set="people", split="held-out", detector=[],
-                              no_in_process=True)
+                              no_in_process=True, details=str(details))
     three = {n: (None, {}) for n in ("a.jpg", "b.jpg", "c.jpg")}
     assert bench_people_topics.arrival_through_nodes(args, three, ["640x360"]) == 0
     assert streamed == [("640x360", d) for d in PEOPLE_DISTANCES for _ in range(2)]
@@ -724,6 +725,12 @@ def test_the_topics_bench_arrival_scores_the_answers_from_the_newcomers_first_fr
     assert "| all | | 10 | 100 % | 100 % | 100 % | 100 % | 10 | 0 % | 0 % | 100 % | 100 % |" in out
     assert ("counts, all cells, through the nodes: faces 10 (10 by 6, 10 by 10, 10 by 15, "
             "10 by 30), hands 10 (0 by 6, 0 by 10, 10 by 15, 10 by 30)") in out
+    # --details: a line a stream, in the streams' order, each box's first-found frame.
+    import json
+    lines = [json.loads(line) for line in details.read_text().splitlines()]
+    assert [(d["canvas"], d["distance"]) for d in lines] == streamed
+    assert all(d["faces"] == [3] and d["hands"] == [12] and d["body_read"] is None
+               for d in lines)
     assert bench_people_topics.arrival_through_nodes(args, dict(list(three.items())[:2]),
                                                      ["640x360"]) == 1
 
