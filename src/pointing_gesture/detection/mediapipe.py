@@ -204,12 +204,13 @@ class MediapipeOptions:
     rounds_by_looks: bool = False
     # Only the scan's round by the scan's own looks (the face round by frame number, as
     # before; the scan with nobody tracked yet the same round, as with rounds_by_looks,
-    # so beside the first faces found it goes on from the tile after its last): beside
-    # three or four tracked faces with the palm model every frame,
-    # the scan's look falls on frames of one residue and by frame number took 1280x720's
-    # regions 1, 3, 5, 7, 9 (three tracked) or 2, 4, 7, 9 (four) only, never the whole
-    # frame, so a newcomer beside a crowd in the other tiles was found late or not at
-    # all (README, "The scan's round by its own looks").
+    # so beside the first faces found it goes on from the tile after its last). Beside
+    # three or four tracked faces with the palm model every frame, the scan's look falls
+    # on frames of one residue, and by frame number it took 1280x720's regions 1, 3, 5,
+    # 7, 9 (three tracked) or 2, 4, 7, 9 (four) only, never the whole frame, so a
+    # newcomer beside a crowd in the other tiles was found late. Screened and not
+    # declared: newcomers' faces sooner, their hands later (README, "The scan's round by
+    # its own looks").
     scan_by_looks: bool = False
     # While the body stage gives a face box for every tracked face (`faces_known`:
     # body_faces, each face on a body's nose and eyes, which stand in between looks), a
