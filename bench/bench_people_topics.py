@@ -347,9 +347,10 @@ def arrival_through_nodes(args, people, canvases: List[str]) -> int:
         answered = [o if o is not None else [] for o in outputs]
         topics.setdefault((canvas, distance), ArrivalRecall()).add(
             score_arrival(newcomer, answered))
-        details.append(arrival_details(canvas, distance, newcomer, answered,
-                                       newcomer_read(run.body_runs, frame_stamps,
-                                                     ARRIVE_FRAME)))
+        if args.details:
+            details.append(arrival_details(canvas, distance, newcomer, answered,
+                                           newcomer_read(run.body_runs, frame_stamps,
+                                                         ARRIVE_FRAME)))
     if args.details:
         with open(args.details, "w") as f:
             f.writelines(json.dumps(d) + "\n" for d in details)

@@ -312,6 +312,20 @@ def test_unborn_crop_tile_looks_at_a_newcomer_at_least_at_the_scan_tiles_scale()
     assert detector.unborn_least(detector.scan_regions(640, 480)) == 0.0
 
 
+def scan_after_a_cold_start(detector, face, frames=4):
+    """A 1280x720 cold start's first frame of looks (nobody tracked), then the scan
+    regions of the next `frames` frames beside `face`, the first found."""
+    scans = detector.scan_regions(1280, 720)
+    detector.reset()
+    first = detector.looks(1280, 720, [])[0]
+    detector.frame += 1
+    later = []
+    for _ in range(frames):
+        later += [r for r in detector.looks(1280, 720, [face])[0] if r in scans]
+        detector.frame += 1
+    return first, later
+
+
 def test_rounds_by_looks_reach_every_crop_and_scan_region_on_alternate_frames():
     """With body_interleave's alternate frames (face looks on even frames, the palm
     look on odd ones), two tracked people and a newcomer: by the looks made, the face
@@ -366,14 +380,8 @@ def test_rounds_by_looks_reach_every_crop_and_scan_region_on_alternate_frames():
     assert all(f[0] == scans[0] and len(f) == 5 for f in cold)
     assert {r for f in cold for r in f} == set(scans)
     assert cold[1][1:] == scans[5:9]
-    detector.reset()
-    first = detector.looks(1280, 720, [])[0]
+    first, later = scan_after_a_cold_start(detector, newcomer)
     assert first[1:] == scans[1:5]
-    detector.frame += 1
-    later = []
-    for _ in range(4):
-        later += [r for r in detector.looks(1280, 720, [newcomer])[0] if r in scans]
-        detector.frame += 1
     assert later[0] == scans[5]
 
 
@@ -412,14 +420,9 @@ def test_scan_by_looks_reaches_every_region_beside_three_and_four_tracked_faces(
     # A cold start's scan (the whole frame and four tiles a frame) is the same round:
     # beside the first face found it goes on from the tile after its last.
     detector.options = MediapipeOptions(scan_by_looks=True)
-    detector.reset()
-    assert detector.looks(1280, 720, [])[0][1:] == scans[1:5]
-    detector.frame += 1
-    first = Detection(FACE, Box(640.0, 300.0, 60.0, 60.0), 0.9, 0)
-    later = []
-    for _ in range(4):
-        later += [r for r in detector.looks(1280, 720, [first])[0] if r in scans]
-        detector.frame += 1
+    first, later = scan_after_a_cold_start(
+        detector, Detection(FACE, Box(640.0, 300.0, 60.0, 60.0), 0.9, 0))
+    assert first[1:] == scans[1:5]
     assert later[0] == scans[5]
 
 
