@@ -53,6 +53,7 @@ pose_threshold: 0.5           # person detector score
 pose_presence: 0.5            # the landmark model's person-present flag
 body_people: 2                # people read per run
 body_people_kept: 3           # people kept from run to run, read body_people a run in turn
+periodic_search_people: 0     # the periodic search only while fewer are kept (0: body_people_kept)
 crop_merge: 0.25              # person crops nearer than this x their side: one person
 redetect_period: 1.0          # s: look for newcomers this often while tracking
 new_face_search: true         # a face on no body, new since the last search: search now

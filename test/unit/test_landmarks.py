@@ -1249,6 +1249,48 @@ def test_new_face_search_looks_for_a_face_on_nobody_once_at_once():
     assert searches([(0.0, [], 2), (1.0, faces, 3)], False) == [(1, 2), (2, 2)]
 
 
+def test_periodic_search_people_leaves_a_fourth_person_to_their_face_search():
+    """With `body_people_kept` 4 and three people kept, the periodic search
+    (`redetect_period`) runs again only while fewer than `periodic_search_people` are
+    kept (0: `body_people_kept`); a fourth person's new face still starts its own
+    search, and they are read. With 3 kept, the fourth is never searched for."""
+
+    people = [RotatedSquare(x, 240.0, 150.0) for x in (80.0, 240.0, 400.0, 560.0)]
+    faces = [Box(x, 180.0, 30.0, 30.0) for x in (80.0, 240.0, 400.0, 560.0)]
+
+    def searches(steps, kept, periodic):
+        """(person-detector runs so far, the people read or standing in) after each
+        (stamp, faces tracked, people findable) step."""
+        detector = FirstPeople(people)
+        tracker = tracker_without_models(
+            BodyOptions(**NO_PERSON_TILES, hand_check=False, upright=False, body_people=2,
+                        body_people_kept=kept, periodic_search_people=periodic,
+                        new_face_search=True), detector, BodyEverywhere())
+        out = []
+        for stamp, seen, count in steps:
+            detector.findable = count
+            bodies = tracker.update(np.zeros((480, 640, 3), np.uint8), stamp, seen)
+            out.append((detector.runs, sorted(people.index(b.crop) for b in bodies)))
+        return out
+
+    # Three people tracked past redetect_period: a search at 1.05 s only with 4 kept
+    # and the periodic search beside three.
+    three = [(0.0, faces[:3], 3), (0.1, faces[:3], 3), (1.05, faces[:3], 3),
+             (1.15, faces[:3], 3)]
+    assert [runs for runs, _ in searches(three, 4, 0)] == [1, 1, 2, 2]
+    assert [runs for runs, _ in searches(three, 4, 3)] == [1, 1, 1, 1]
+    assert [runs for runs, _ in searches(three, 3, 0)] == [1, 1, 1, 1]
+    # A fourth face arrives at 0.1 s: its search finds them, read in that run (the
+    # others' landmarks of 0.0 s standing in); at 1.15 s, four kept, no search, and
+    # the two unread since 0.2 s too old to stand in.
+    fourth = [(0.0, faces[:3], 3), (0.1, faces, 4), (0.2, faces, 4), (1.15, faces, 4)]
+    assert searches(fourth, 4, 3) == [(1, [0, 1]), (2, [0, 1, 2, 3]), (2, [0, 1, 2, 3]),
+                                      (2, [2, 3])]
+    assert all(3 not in read for _, read in searches(fourth, 3, 0))
+    with pytest.raises(ValueError):
+        BodyOptions(periodic_search_people=-1)
+
+
 def test_read_new_first_reads_the_person_a_search_found_in_that_run():
     """With `read_new_first`, the first person a search finds beside two tracked ones
     is read in that run, with the first tracked one (the other's landmarks of the run

@@ -46,6 +46,13 @@ class BodyOptions:
     # 270 frames, the same as photographed (README, "Three people in turn"). With two
     # tracked the person detector still looks for a third each `redetect_period`.
     body_people_kept: int = 3
+    # The periodic search (`redetect_period`) looks for newcomers only while fewer than
+    # this many people are kept (0: `body_people_kept`); beyond it, up to
+    # `body_people_kept`, a crop comes from a new face's search (`new_face_search`)
+    # alone. With `body_people_kept` 4 beside three people a whole-image search each
+    # second (on 1280x720 the whole image and its squares) cost the node's latency
+    # (README, "Four people kept" and "A fourth person by their face alone").
+    periodic_search_people: int = 0
     # Person crops whose centres are nearer than this x the crop's side are one person
     # found twice. It also merges people standing side by side (0.1-0.2 of a side
     # apart); 0.12 read more of them on the tuning photos (test/data/people's
@@ -250,6 +257,8 @@ class BodyOptions:
             raise ValueError("interleave_wrists must be 0, 1 or 2 visible wrists")
         if self.body_people_kept < self.body_people:
             raise ValueError("body_people_kept must be at least body_people")
+        if self.periodic_search_people < 0:
+            raise ValueError("periodic_search_people must be >= 0 (0: body_people_kept)")
         if not (0.0 < self.hand_size < 1.0 and 0.0 < self.face_size < 1.0):
             raise ValueError("hand_size and face_size must be in (0, 1)")
         if not 0.0 <= self.hand_centre <= 2.0:
@@ -339,6 +348,8 @@ class BodyTracker:
             made = [body_crop_of(f, o) for f in faces if not any(on_crop(f, c) for c in crops)]
             face_crops += made
             crops = merge_crops(crops, made, o.crop_merge)
+        # The periodic search, only while fewer than `periodic_search_people` are kept.
+        due = due and len(crops) < (o.periodic_search_people or o.body_people_kept)
         arrivals = self.new_faces(faces, crops) if not due and o.new_face_search else []
         by_new_face = bool(arrivals)
         due = due or by_new_face
