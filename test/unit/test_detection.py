@@ -150,11 +150,14 @@ def test_region_round_trip():
 def bare_detector(options=None):
     """A MediapipeDetector with no models loaded, at its first frame: its looks and
     crops need none (`options`: the defaults where None)."""
+    from pointing_gesture.detection.changes import ChangedRegions
     from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions
 
     detector = MediapipeDetector.__new__(MediapipeDetector)
     detector.options = MediapipeOptions() if options is None else options
     detector.frame, detector.pending_streak, detector.palm_checker = 0, 0, None
+    detector.changes = ChangedRegions(detector.options.scan_change,
+                                      detector.options.scan_change_cells)
     return detector
 
 
@@ -424,6 +427,102 @@ def test_scan_by_looks_reaches_every_region_beside_three_and_four_tracked_faces(
         detector, Detection(FACE, Box(640.0, 300.0, 60.0, 60.0), 0.9, 0))
     assert first[1:] == scans[1:5]
     assert later[0] == scans[5]
+
+
+def test_changed_regions_finds_the_region_where_the_image_changed_until_looked_at():
+    """A region goes first where most of its thumbnail cells changed by more than
+    `change` grey levels since a look covered them (at least `least_cells`): not on
+    a first frame, nor beside a change too small or in a skipped region, nor once
+    looked at."""
+    from pointing_gesture.detection.base import Region
+    from pointing_gesture.detection.changes import ChangedRegions
+
+    regions = [Region(160.0, 240.0, 320.0), Region(480.0, 240.0, 320.0)]
+    changes = ChangedRegions(change=10.0, least_cells=4)
+    image = np.full((480, 640, 3), 50, np.uint8)
+    changes.see(image)
+    assert changes.most_changed(regions) is None          # the first frame
+    image[200:300, 500:600] = 200                          # 5 x 5 cells, on the right
+    changes.see(image)
+    assert changes.most_changed(regions) == 1
+    assert changes.most_changed(regions, skip=[Region(550.0, 250.0, 120.0)]) is None
+    little = np.full((480, 640, 3), 50, np.uint8)
+    little[200:300, 500:600] = 55                          # 5 grey levels: not a change
+    fresh = ChangedRegions(change=10.0, least_cells=4)
+    fresh.see(np.full((480, 640, 3), 50, np.uint8))
+    fresh.see(little)
+    assert fresh.most_changed(regions) is None
+    small = ChangedRegions(change=10.0, least_cells=30)    # 25 cells changed: too few
+    small.see(np.full((480, 640, 3), 50, np.uint8))
+    small.see(image)
+    assert small.most_changed(regions) is None
+    changes.looked(regions[1])
+    assert changes.most_changed(regions) is None
+    # A look at the left region leaves the right one's change standing.
+    image[200:300, 500:600] = 120
+    changes.see(image)
+    changes.looked(regions[0])
+    assert changes.most_changed(regions) == 1
+
+
+def test_scan_change_looks_first_at_the_tile_where_someone_came():
+    """With `scan_change`, beside two tracked people the scan's next look after a
+    newcomer appears goes to a tile on them, the round's order otherwise; the change
+    is then looked at, and the round goes on. Without it, the round's tile."""
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
+
+    tracked = [Detection(FACE, Box(x, 250.0, 60.0, 60.0), 0.9, i + 1)
+               for i, x in enumerate((150.0, 1130.0))]
+    empty = np.full((720, 1280, 3), 40, np.uint8)
+    arrived = empty.copy()
+    arrived[150:600, 560:720] = 180          # someone in the middle
+
+    def first_scan_after_arrival(change):
+        detector = bare_detector(MediapipeOptions(scan_change=change))
+        scans = detector.scan_regions(1280, 720)
+        looked = []
+        for frame in range(30):
+            image = arrived if frame >= 10 else empty
+            if change:
+                detector.changes.see(image)
+            faces, _ = detector.looks(1280, 720, tracked)
+            looked.append([scans.index(r) for r in faces if r in scans])
+            detector.frame += 1
+        return scans, looked
+
+    scans, looked = first_scan_after_arrival(10.0)
+    after = [i for frame in looked[10:] for i in frame]
+    middle = scans[after[0]]
+    assert abs(middle.cx - 640.0) < middle.side / 2 and abs(middle.cy - 375.0) < middle.side / 2
+    assert after[0] != 0                     # a tile, not the whole frame
+    _, by_round = first_scan_after_arrival(0.0)
+    assert [i for frame in by_round[10:] for i in frame][0] == 0   # the whole frame
+    # Before the arrival and after its one look, the round's regions.
+    assert looked[:10] == by_round[:10] and looked[11:] == by_round[11:]
+    # A screen flickering in the top middle every frame takes a scan look a second
+    # (CHANGE_REST frames) at most: the round goes on between them.
+    detector = bare_detector(MediapipeOptions(scan_change=10.0))
+    looks = []
+    for frame in range(40):
+        image = empty.copy()
+        image[40:140, 560:720] = 40 + 100 * (frame % 2)
+        detector.changes.see(image)
+        faces, _ = detector.looks(1280, 720, tracked)
+        looks += [scans.index(r) for r in faces if r in scans]
+        detector.frame += 1
+    screen = [i for i in looks if scans[i].cy - scans[i].side / 2 < 40
+              and abs(scans[i].cx - 640.0) < scans[i].side / 2]
+    by_round = []
+    detector = bare_detector(MediapipeOptions(scan_change=10.0))
+    for _ in range(40):
+        faces, _ = detector.looks(1280, 720, tracked)
+        by_round += [scans.index(r) for r in faces if r in scans]
+        detector.frame += 1
+    on_screen = [i for i in by_round if scans[i].cy - scans[i].side / 2 < 40
+                 and abs(scans[i].cx - 640.0) < scans[i].side / 2]
+    assert len(screen) - len(on_screen) <= 2         # a look more a second at most
+    assert set(looks) == set(range(len(scans)))     # every region still looked at
 
 
 def test_body_face_looks_take_one_face_look_beside_each_palm_look():

@@ -17,11 +17,11 @@ import os
 from dataclasses import dataclass, replace
 from typing import Callable, List, Optional, Sequence, Tuple
 
-import cv2
 import numpy as np
 
 from ..boxes import FACE, HAND, Box, Detection
 from .base import Region
+from .changes import still, thumbnail
 from .landmarks import (LANDMARK, BodyLandmarks, HandLandmarker, PoseDetector, PoseLandmarker,
                         RotatedSquare)
 
@@ -526,20 +526,6 @@ def person_regions(width: int, height: int, tiles_from: int, tiles_aspect: float
         regions.append(Region(centre, (height - 1) / 2.0, float(short)) if width >= height
                        else Region((width - 1) / 2.0, centre, float(short)))
     return regions
-
-
-def thumbnail(image: np.ndarray) -> np.ndarray:
-    """The image shrunk 20 times by cell means (a person 5.5 m from a 640x360
-    camera still covers several cells)."""
-    height, width = image.shape[:2]
-    small = cv2.resize(image, (max(1, width // 20), max(1, height // 20)),
-                       interpolation=cv2.INTER_AREA)
-    return small.astype(np.float32)
-
-
-def still(view: np.ndarray, before: np.ndarray, change: float) -> bool:
-    """No cell of the thumbnail changed by more than `change` grey levels."""
-    return view.shape == before.shape and float(np.max(np.abs(view - before))) <= change
 
 
 def upright(body: BodyLandmarks) -> bool:

@@ -21,6 +21,7 @@ import numpy as np
 from ..boxes import FACE, HAND, Box, Detection
 from .base import (Detector, ModelError, Region, SsdSpec, check_image, model_input, nms,
                    onnx_session, ssd_anchor_centres)
+from .changes import ChangedRegions
 from .landmarks import HandLandmarker, RotatedSquare, unit
 
 
@@ -73,6 +74,7 @@ class SsdModel:
         return region.to_image(boxes), scores
 
 
+CHANGE_REST = 30    # frames a change's look leaves its cells out of changes (scan_change)
 PENDING_LOOKS = 4   # frames in a row a not-yet-confirmed hand's crop may take
 PALM_KEYPOINTS = 3  # palm keypoints kept: wrist, index and middle finger knuckles
 
@@ -126,6 +128,17 @@ class MediapipeOptions:
     # were dropped, and most when someone arrived (README, "Through the nodes'
     # topics"); five a frame cover the nine tiles in three frames.
     scan_looks: int = 5
+    # Beside tracked faces, the scan's look goes to the scan tile with the largest
+    # share of thumbnail cells (1/20 scale) changed by more than `scan_change` grey
+    # levels since a look last covered them, where at least `scan_change_cells` did,
+    # rather than to the round's: someone arriving is looked at where they came, not
+    # when the round reaches their tile. Left out: the tracked faces' crops and the
+    # legs below them (people moving), and for CHANGE_REST frames the cells such a
+    # look covered, so a screen or a tree moving takes a look a second, not the
+    # round's every one; a camera turning changes every cell, and the looks sweep the
+    # tiles. 0: off, the round alone.
+    scan_change: float = 0.0
+    scan_change_cells: int = 6
     # The hand crops span from 0.2 past the face's centre line to 4.0 face sizes beside
     # it, and from 0.3 above its centre to 3.9 below: d435_pointing's pointing fists
     # lie 1.3-2.5 beside and 1.2-2.8 below, other people's raised hands level with the
@@ -255,6 +268,8 @@ class MediapipeOptions:
                              "whole frame and a tile)")
         if not self.unborn_face_crop >= 0:
             raise ValueError("unborn_face_crop must be 0 (face_crop) or a side in face sizes")
+        if self.scan_change < 0 or self.scan_change_cells < 1:
+            raise ValueError("scan_change must be >= 0 (0: off) and scan_change_cells >= 1")
         if self.tiles < -1 or self.max_tile < 64 or not 0.0 <= self.tile_overlap < 1.0:
             raise ValueError("tiles must be -1 (auto), 0 or more, max_tile at least 64 and "
                              "tile_overlap in [0, 1)")
@@ -280,6 +295,8 @@ class MediapipeDetector(Detector):
     # With rounds_by_looks: the rounds of the face crops and scan beside tracked
     # faces made, and the scan's next region.
     face_turn = scan_turn = 0
+    whole_scan: Optional[Region] = None   # the scan's whole frame, beside its tiles
+    scan_changed: Optional[Region] = None   # this frame's scan tile, chosen by a change
 
     def __init__(self, options: MediapipeOptions):
         self.options = options
@@ -316,6 +333,7 @@ class MediapipeDetector(Detector):
                      if options.parallel_looks else None)
         self.frame = 0
         self.pending_streak = 0   # frames in a row spent confirming a new hand
+        self.changes = ChangedRegions(options.scan_change, options.scan_change_cells)
         self.image = None         # the last frame, and its palm boxes (hand box: the
         self.palms: Dict[Box, np.ndarray] = {}   # palm's box and keypoints): is_hand
 
@@ -324,6 +342,8 @@ class MediapipeDetector(Detector):
         self.face_turn = self.scan_turn = 0
         self.pending_streak = 0
         self.image, self.palms = None, {}
+        self.changes.reset()
+        self.scan_changed = None
 
     # --- where to look ----------------------------------------------------------------
     def scan_regions(self, width: int, height: int) -> List[Region]:
@@ -376,21 +396,32 @@ class MediapipeDetector(Detector):
         runs on takes one face look."""
         o = self.options
         scans = self.scan_regions(width, height)
+        # The whole frame, where there are tiles: shrunk to the model's input it hides
+        # the far faces a tile finds, so it marks no cell looked at (`scan_change`).
+        self.whole_scan = scans[0] if len(scans) > 1 else None
         by_looks = o.rounds_by_looks
         scan_by_looks = by_looks or o.scan_by_looks
         if not faces:
             if not o.scan_looks or len(scans) <= o.scan_looks:
-                return scans, []
+                return self._looked(scans), []
             if not scan_by_looks:
-                return scans[:1] + self._in_turn(scans[1:], o.scan_looks - 1, self.frame), []
+                return self._looked(scans[:1] + self._in_turn(scans[1:], o.scan_looks - 1,
+                                                              self.frame)), []
             # The whole frame and the next tiles of the one round of the scan, which
             # goes on beside the first faces found from the tile after the last.
             ahead = [(self.scan_turn + i) % len(scans) for i in range(len(scans))]
             tiles = [i for i in ahead if i][:o.scan_looks - 1]
             self.scan_turn = tiles[-1] + 1
-            return scans[:1] + [scans[i] for i in tiles], []
+            return self._looked(scans[:1] + [scans[i] for i in tiles]), []
         scan = scans[(self.scan_turn if scan_by_looks else self.frame) % len(scans)]
         regions = self.faces_regions(faces, scans)
+        self.scan_changed = None
+        if o.scan_change > 0:
+            tiles = scans[1:] or scans   # the tiles only (see whole_scan)
+            people = [r for face, hands in regions for r in [face] + hands]
+            changed = self.changes.most_changed(tiles, people + [legs(f.box) for f in faces])
+            if changed is not None:
+                scan = self.scan_changed = tiles[changed]
         face_cycle = [face for face, _ in regions] + [scan]
         born = [r for f, r in zip(faces, regions) if f.track_id] or regions
         hand_cycle = [crop for _, crops in born for crop in crops]
@@ -434,7 +465,18 @@ class MediapipeDetector(Detector):
         """`face_regions`, the scan's round gone on if they hold its region."""
         if any(r is scan for r in face_regions):
             self.scan_turn += 1
+            self._looked([scan], by_change=scan is self.scan_changed)
         return face_regions
+
+    def _looked(self, scans: List[Region], by_change: bool = False) -> List[Region]:
+        """`scans`, the cells of those that are tiles (or of the whole frame where
+        there are none) marked as looked at (`scan_change`; `by_change`: a change
+        chose them)."""
+        if self.options.scan_change > 0:
+            for region in scans:
+                if region is not self.whole_scan:
+                    self.changes.looked(region, CHANGE_REST if by_change else 0)
+        return scans
 
     def faces_regions(self, faces: Sequence[Detection], scans: Sequence[Region]
                       ) -> List[Tuple[Region, List[Region]]]:
@@ -461,6 +503,8 @@ class MediapipeDetector(Detector):
         image = check_image(image)
         height, width = image.shape[:2]
         faces = self.faces_looked([h for h in hints if h.label == FACE])
+        if o.scan_change > 0:
+            self.changes.see(image)
         face_regions, hand_regions = self.looks(width, height, faces,
                                                 [h for h in hints if h.label == HAND],
                                                 hands_known, faces_known)
@@ -557,6 +601,13 @@ class MediapipeDetector(Detector):
             return True
         return (self.palm_checker.landmarks(self.image, palm_crop(palm)).presence
                 >= self.options.palm_presence)
+
+
+def legs(face: Box) -> Region:
+    """A square from the hand crops' lower edge (3.5 face sizes below the face's
+    centre) to a standing person's feet (8.5)."""
+    size = max(face.width, face.height)
+    return Region(face.cx, face.cy + 6.0 * size, 5.0 * size)
 
 
 def _inside_any(x: float, y: float, boxes: np.ndarray) -> bool:
