@@ -9,14 +9,16 @@ import numpy as np
 
 from .base import Region
 
-CELL = 20   # thumbnail cell side, pixels
+CELL = 20      # thumbnail cell side, pixels
+SEE_STEP = 4   # ChangedRegions's thumbnails: of every 4th pixel (25 of a cell's 400)
 
 
-def thumbnail(image: np.ndarray) -> np.ndarray:
+def thumbnail(image: np.ndarray, step: int = 1) -> np.ndarray:
     """The image shrunk CELL times by cell means (a person 5.5 m from a 640x360
-    camera still covers several cells)."""
+    camera still covers several cells); `step`: of every step-th pixel of every
+    step-th row (on 1280x720 0.36 ms with 4, against 0.96 with 1)."""
     height, width = image.shape[:2]
-    small = cv2.resize(image, (max(1, width // CELL), max(1, height // CELL)),
+    small = cv2.resize(image[::step, ::step], (max(1, width // CELL), max(1, height // CELL)),
                        interpolation=cv2.INTER_AREA)
     return small.astype(np.float32)
 
@@ -46,7 +48,7 @@ class ChangedRegions:
         self.resting: Optional[np.ndarray] = None   # each cell's last frame left out
 
     def see(self, image: np.ndarray) -> None:
-        self.now = thumbnail(image)
+        self.now = thumbnail(image, SEE_STEP)
         if self.now.ndim == 2:
             self.now = self.now[:, :, None]
         rows, cols = self.now.shape[:2]
