@@ -34,6 +34,8 @@ interleave: false             # true: face looks and hand look on alternate fram
 body_interleave: true         # the same while the body stage sees every tracked person's wrists
 rounds_by_looks: false        # looks go round the crops and scan by the looks made, not the frame
 scan_by_looks: false          # the scan alone goes round its regions by its looks, not the frame
+scan_change: 0.0              # grey levels: the scan looks first where the image changed; 0: off
+scan_change_cells: 6          # changed thumbnail cells (20 px) a tile needs for that
 body_face_looks: false        # one face look beside each palm look while body faces stand in
 palm_check: true              # before a hand track is born on a palm box, the hand landmark
 palm_check_model: hand_landmark_lite   # model looks at it: no hand seen (presence under
