@@ -50,8 +50,11 @@ class BodyOptions:
     # this many people are kept (0: `body_people_kept`); beyond it, up to
     # `body_people_kept`, a crop comes from a new face's search (`new_face_search`)
     # alone. With `body_people_kept` 4 beside three people a whole-image search each
-    # second (on 1280x720 the whole image and its squares) cost the node's latency
-    # (README, "Four people kept" and "A fourth person by their face alone").
+    # second (on 1280x720 the whole image and its squares) was a likely cost of the
+    # node's latency. 4 kept with 3 was judged and not made the default: through the
+    # nodes newcomers' hands by frame 10 284 -> 311 of 438 for no more of a core, but
+    # a run's p95 over 40 ms on a slow host (README, "A fourth person by their face
+    # alone").
     periodic_search_people: int = 0
     # Person crops whose centres are nearer than this x the crop's side are one person
     # found twice. It also merges people standing side by side (0.1-0.2 of a side

@@ -136,7 +136,10 @@ class MediapipeOptions:
     # legs below them (people moving), and for CHANGE_REST frames the cells such a
     # look covered, so a screen or a tree moving takes a look a second, not the
     # round's every one; a camera turning changes every cell, and the looks sweep the
-    # tiles. 0: off, the round alone.
+    # tiles. 0: off, the round alone. Judged at 10 and not made the default: held-out
+    # newcomers' faces by frame 10 306 -> 358 of 360 on the node's clock, but through
+    # the nodes 21 frames dropped and a p95 of 54 ms in a run (README, "Looking where
+    # the image changed").
     scan_change: float = 0.0
     scan_change_cells: int = 6
     # The hand crops span from 0.2 past the face's centre line to 4.0 face sizes beside
