@@ -48,9 +48,8 @@ class ChangedRegions:
         self.resting: Optional[np.ndarray] = None   # each cell's last frame left out
 
     def see(self, image: np.ndarray) -> None:
+        """The newest frame (BGR, as check_image passes it)."""
         self.now = thumbnail(image, SEE_STEP)
-        if self.now.ndim == 2:
-            self.now = self.now[:, :, None]
         rows, cols = self.now.shape[:2]
         self.scale = (image.shape[1] / cols, image.shape[0] / rows)
         self.frame += 1
