@@ -9,7 +9,10 @@ what they cost, and the slowest tenth of the frames says which runs make the p95
 machine is shared and its speed drifts, so read the shares and the runs a frame, and
 compare times only with a run in the same minutes (the host reference line). Run:
 bench/bench_detector_parts.py --recording d435_two_people [--detector NAME=VALUE]
-(needs `make models` and ../shared/testdata).
+(needs `make models` and ../shared/testdata). With --arrivals SET, instead of a
+recording: test/data/SET's arrival streams of one split (evaluation.arrival; tuning
+unless --split says), each after 10 black frames as bench_people_topics.py plays them,
+and the body stage's runs timed too (in the node they take the other core).
 """
 from __future__ import annotations
 
@@ -17,7 +20,7 @@ import argparse
 import os
 import sys
 import time
-from typing import Callable, Dict, List, Sequence
+from typing import Callable, Dict, Iterable, Iterator, List, Sequence
 
 import numpy as np
 
@@ -30,6 +33,8 @@ import cv2  # noqa: E402
 
 from pointing_gesture.boxes import HAND  # noqa: E402
 from pointing_gesture.detection.body import BodyOptions, BodyTracker, RunSchedule  # noqa: E402
+from pointing_gesture.detection.evaluation import (CANVASES, PEOPLE_DISTANCES,  # noqa: E402
+                                                   SPLITS, arrival_streams, load_people)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
 from pointing_gesture.threads import limit_library_threads  # noqa: E402
@@ -41,6 +46,7 @@ from bench_detector import overrides, varied_stream  # noqa: E402
 from private_ros import host_reference_ms  # noqa: E402
 
 FRAME = "whole frame"   # the part that is the pipeline's whole frame
+BLACK = 10              # black frames before each arrival stream, as bench_people_topics
 
 
 class PartTimer:
@@ -96,10 +102,24 @@ def parts_table(frames: Sequence[Dict[str, List[float]]], slowest: float = 0.1) 
     return rows
 
 
+def arrival_frames(people_set: str, split: str) -> Iterator[np.ndarray]:
+    """test/data/`people_set`'s `split` arrival streams on every canvas and distance,
+    each after BLACK black frames (the people gone: the tracks die), made as played."""
+    people = load_people(os.path.join(REPO, "test", "data", people_set), split)
+    for canvas in sorted(CANVASES):
+        for distance in PEOPLE_DISTANCES:
+            for stream, _ in arrival_streams(people, canvas, distance):
+                yield from [np.zeros_like(stream[0])] * BLACK + stream
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--recording", default="d435_two_people",
                         choices=("d435_pointing", "d435_two_people"))
+    parser.add_argument("--arrivals", choices=("people", "hagrid"),
+                        help="test/data/<set>'s arrival streams instead of a recording")
+    parser.add_argument("--split", default="tuning", choices=SPLITS,
+                        help="with --arrivals: which half")
     parser.add_argument("--testdata", default=os.path.join(REPO, "..", "shared", "testdata"))
     parser.add_argument("--models", default=os.path.join(REPO, ".models"))
     parser.add_argument("--laps", type=int, default=8, help="passes forth and back")
@@ -109,14 +129,21 @@ def main() -> int:
     parser.add_argument("--body", action="append", default=[], metavar="NAME=VALUE",
                         help="a body stage option other than its default")
     args = parser.parse_args()
-    folder = os.path.join(args.testdata, args.recording, "color")
-    if not os.path.isdir(folder):
-        print("no frames under %s" % folder)
-        return 1
-    images = [cv2.imread(p) for p in varied_stream(args.testdata, args.recording)]
-    if not images or any(i is None for i in images):
-        print("cannot read the frames under %s" % folder)
-        return 1
+    stream: Iterable[np.ndarray]
+    if args.arrivals:
+        stream = arrival_frames(args.arrivals, args.split)
+        played = "test/data/%s's %s arrival streams" % (args.arrivals, args.split)
+    else:
+        folder = os.path.join(args.testdata, args.recording, "color")
+        if not os.path.isdir(folder):
+            print("no frames under %s" % folder)
+            return 1
+        images = [cv2.imread(p) for p in varied_stream(args.testdata, args.recording)]
+        if not images or any(i is None for i in images):
+            print("cannot read the frames under %s" % folder)
+            return 1
+        stream = images * args.laps   # forth and back, each lap
+        played = "%s forth and back" % args.recording
     limit_library_threads()   # as the nodes do
     detector = MediapipeDetector(MediapipeOptions(
         models_dir=args.models, **overrides(args.detector, MediapipeOptions, "--detector")))
@@ -137,8 +164,13 @@ def main() -> int:
     timer.wrap(pipeline.tracker, "update", "tracker bank")
     timer.wrap(detector, "detect", "detect, all")
     schedule = RunSchedule(body.options.body_rate)
-    stream = images * args.laps   # forth and back, each lap
     result = (None, [])
+    body_timer = PartTimer()
+    for model, name, part in ((body.detector, "detect", "person detector"),
+                              (body.landmarker, "landmarks", "pose landmarks")):
+        body_timer.wrap(model, name, part)
+    if body.hand_check is not None:
+        body_timer.wrap(body.hand_check.model, "landmarks", "hand check")
     host_before = host_reference_ms(args.models)
     for i, image in enumerate(stream):
         stamp = i / 30.0
@@ -147,14 +179,14 @@ def main() -> int:
         found = timer.frame(pipeline.process, image, stamp, bodies if fresh else [])
         faces = pipeline.faces_seen()
         if schedule.due(stamp, faces, bodies):
-            result = (stamp, body.update(image, stamp, faces,
-                                         [d.box for d in found if d.label == HAND]))
+            result = (stamp, body_timer.frame(body.update, image, stamp, faces,
+                                              [d.box for d in found if d.label == HAND]))
     host_after = host_reference_ms(args.models)
     frames = timer.frames[args.warmup:]
     totals = np.array([f[FRAME][0] for f in frames]) * 1000.0
-    print("the detector pipeline in-process on %s forth and back (%d frames, %d left out "
-          "first), body stage between frames at its schedule, not timed; %s" % (
-              args.recording, len(frames), args.warmup,
+    print("the detector pipeline in-process on %s (%d frames, %d left out "
+          "first), body stage between frames at its schedule, timed apart; %s" % (
+              played, len(frames), args.warmup,
               "defaults" if not args.detector + args.body else
               "defaults but " + ", ".join(args.detector + args.body)))
     print()
@@ -166,6 +198,15 @@ def main() -> int:
     print("(model parts are onnxruntime's run alone; `detect, all` holds them and the "
           "crops, decoding and NMS; with parallel_looks the runs overlap, so parts add up "
           "to more than the frame)")
+    runs = body_timer.frames
+    if runs:
+        run_ms = np.array([f[FRAME][0] for f in runs]) * 1000.0
+        print()
+        print("body stage: %d runs (%.2f a frame), median %.1f ms, p95 %.1f ms, max %.0f"
+              % (len(runs), len(runs) / len(timer.frames), np.median(run_ms),
+                 np.percentile(run_ms, 95), run_ms.max()))
+        print()
+        print("\n".join(parts_table(runs)))
     print("host reference (palm model, one thread): %.1f ms before, %.1f ms after"
           % (host_before, host_after))
     return 0

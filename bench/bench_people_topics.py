@@ -75,6 +75,7 @@ class Collector:
         self.rospy = rospy
         self.lock = threading.Lock()
         self.by_stamp: Dict[int, list] = {}
+        self.lag_by_stamp: Dict[int, float] = {}
         self.detection_lag: List[float] = []
         self.body_lag: List[float] = []
         # (image stamp, arrival) ns and how many bodies, of each run that read someone
@@ -94,6 +95,7 @@ class Collector:
         lag = self.rospy.get_time() - msg.header.stamp.to_sec()
         with self.lock:
             self.by_stamp[msg.header.stamp.to_nsec()] = detections
+            self.lag_by_stamp[msg.header.stamp.to_nsec()] = lag
             self.detection_lag.append(lag)
 
     def on_gesture(self, msg):
@@ -212,12 +214,14 @@ class Camera:
 @dataclass
 class Run:
     """What came back from streaming through the nodes: each stream's frame stamps
-    (ns, in order), every /detections answer by its image's stamp, the lags (ms), the
+    (ns, in order), every /detections answer and its lag (ms) by its image's stamp,
+    the lags (ms) in the order they came, the
     body stage runs that read someone ((image stamp, arrival) ns, sorted), how many
     frames the pointing node made gestures of, the cores the camera took and the host
     reference before and after."""
     stamps: List[List[int]]
     answers: Dict[int, list]
+    lag_by_stamp: Dict[int, float]
     detection_lag: np.ndarray
     body_lag: np.ndarray
     body_runs: List[Tuple[int, int, int]]
@@ -270,6 +274,7 @@ def through_nodes(detector_params: List[str], warm: Tuple[str, float, np.ndarray
             time.sleep(1.0)
             with collector.lock:
                 answers = dict(collector.by_stamp)
+                lag_by_stamp = {k: v * 1000.0 for k, v in collector.lag_by_stamp.items()}
                 detection_lag = np.array(collector.detection_lag) * 1000.0
                 body_lag = np.array(collector.body_lag) * 1000.0
                 body_runs = sorted(collector.body_runs)
@@ -279,8 +284,8 @@ def through_nodes(detector_params: List[str], warm: Tuple[str, float, np.ndarray
         return None
     finally:
         os.remove(launch_path)
-    return Run(stamps, answers, detection_lag, body_lag, body_runs, gesture_frames, cores,
-               host_before, host_reference_ms(os.path.join(REPO, ".models")))
+    return Run(stamps, answers, lag_by_stamp, detection_lag, body_lag, body_runs,
+               gesture_frames, cores, host_before, host_reference_ms(os.path.join(REPO, ".models")))
 
 
 def in_process_stages():
@@ -305,15 +310,33 @@ def in_process(people, canvases, together: bool = False
 
 
 def arrival_details(canvas: str, distance: float, newcomer: dict,
-                    outputs: List[list], read: Optional[Tuple[int, int]]) -> dict:
+                    outputs: List[list], read: Optional[Tuple[int, int]],
+                    lags: List[Optional[float]], body_runs: List[Tuple[int, int, int]]
+                    ) -> dict:
     """One arrival stream for --details: the frame (1 = the arrival's first) each of
     the newcomer's faces and hands was first found on (None: not by the stream's
-    end), and the newcomer's first body run's image and first-use frames."""
+    end), the newcomer's first body run's image and first-use frames, each arrival
+    frame's image to /detections lag (ms; None: dropped), and each body stage run that
+    read someone there as (image frame, first frame after it came, bodies)."""
     def firsts(key: str, label: int) -> List[Optional[int]]:
         return [first_found(b, outputs, label) for b in newcomer[key]]
 
     return {"canvas": canvas, "distance": distance, "faces": firsts("faces", FACE),
-            "hands": firsts("hands", HAND), "body_read": list(read) if read else None}
+            "hands": firsts("hands", HAND), "body_read": list(read) if read else None,
+            "lag_ms": [None if lag is None else round(lag, 1) for lag in lags],
+            "body_runs": [list(r) for r in body_runs]}
+
+
+def runs_in(body_runs: List[Tuple[int, int, int]], frame_stamps: List[int]
+            ) -> List[Tuple[int, int, int]]:
+    """The body stage runs that read someone on one of `frame_stamps` (rising), as
+    (image frame, first frame after the run came, bodies), 1 = the first of them;
+    `body_runs` sorted."""
+    lo = bisect.bisect_left(body_runs, (frame_stamps[0],))
+    hi = bisect.bisect_right(body_runs, (frame_stamps[-1], float("inf")))
+    return [(bisect.bisect_left(frame_stamps, image) + 1,
+             bisect.bisect_right(frame_stamps, out) + 1, count)
+            for image, out, count in body_runs[lo:hi]]
 
 
 def arrival_through_nodes(args, people, canvases: List[str]) -> int:
@@ -348,9 +371,11 @@ def arrival_through_nodes(args, people, canvases: List[str]) -> int:
         topics.setdefault((canvas, distance), ArrivalRecall()).add(
             score_arrival(newcomer, answered))
         if args.details:
-            details.append(arrival_details(canvas, distance, newcomer, answered,
-                                           newcomer_read(run.body_runs, frame_stamps,
-                                                         ARRIVE_FRAME)))
+            arriving = frame_stamps[ARRIVE_FRAME:]
+            details.append(arrival_details(
+                canvas, distance, newcomer, answered,
+                newcomer_read(run.body_runs, frame_stamps, ARRIVE_FRAME),
+                [run.lag_by_stamp.get(s) for s in arriving], runs_in(run.body_runs, arriving)))
     if args.details:
         with open(args.details, "w") as f:
             f.writelines(json.dumps(d) + "\n" for d in details)

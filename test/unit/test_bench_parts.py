@@ -3,6 +3,7 @@ table's runs a frame, times and shares come from those counts."""
 import os
 import sys
 
+import numpy as np
 import pytest
 
 from conftest import REPO
@@ -11,6 +12,7 @@ sys.path.insert(0, os.path.join(REPO, "bench"))
 pytest.importorskip("onnxruntime")
 pytest.importorskip("filterpy")
 from bench_detector_parts import FRAME, PartTimer, parts_table  # noqa: E402
+from pointing_gesture.detection.evaluation import PEOPLE_DISTANCES  # noqa: E402
 
 
 class _Model:
@@ -50,3 +52,25 @@ def test_the_parts_table_gives_runs_a_frame_times_shares_and_the_slowest_frames(
     assert face == "| face | 1.00 | 2.00 | 2.00 | 17 % | 1.00 |"
     # palm: in one frame of ten, 15 ms, 1.5 ms a frame; every run in the slowest frame.
     assert palm == "| palm | 0.10 | 15.00 | 1.50 | 12 % | 1.00 |"
+
+
+def test_the_arrival_frames_put_black_frames_before_each_arrival_stream(monkeypatch):
+    import bench_detector_parts
+
+    before, after = np.zeros((4, 6, 3), np.uint8), np.full((4, 6, 3), 9, np.uint8)
+    cells = []
+
+    def fake_streams(people, canvas, distance):
+        cells.append((canvas, distance))
+        for _ in range(2):
+            yield [before] * 3 + [after] * 2, {"faces": [], "hands": []}
+
+    monkeypatch.setattr(bench_detector_parts, "load_people", lambda folder, split: {})
+    monkeypatch.setattr(bench_detector_parts, "arrival_streams", fake_streams)
+    frames = list(bench_detector_parts.arrival_frames("people", "tuning"))
+    per_stream = bench_detector_parts.BLACK + 5
+    assert len(frames) == 2 * per_stream * len(cells)
+    assert len(cells) == len(bench_detector_parts.CANVASES) * len(PEOPLE_DISTANCES)
+    first = frames[:per_stream]
+    assert all(f.shape == before.shape and not f.any() for f in first[:-2])
+    assert all(f is after for f in first[-2:])

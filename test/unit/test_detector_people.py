@@ -698,7 +698,7 @@ def test_the_topics_bench_arrival_scores_the_answers_from_the_newcomers_first_fr
 
     def fake_through_nodes(detector_params, warm, played):
         assert detector_params == [] and warm[:2] == ("640x360", PEOPLE_DISTANCES[0])
-        stamps, answers = [], {}
+        stamps, answers, lags, runs = [], {}, {}, []
         for canvas, distance, frames in played:
             streamed.append((canvas, distance))
             first = len(stamps) * 1000
@@ -709,8 +709,11 @@ def test_the_topics_bench_arrival_scores_the_answers_from_the_newcomers_first_fr
                     continue                      # dropped: the face is found on 3
                 answers[first + i] = ([Detection(FACE, face)] if k >= 2 else []) + (
                     [Detection(HAND, hand)] if k >= 12 else [])
-        return bench_people_topics.Run(stamps, answers, np.array([20.0]), np.array([]), [],
-                                       0, {}, 10.0, 10.0)
+                lags[first + i] = 20.0 + k
+            # A body run on the arrival's frame 3 that came before its frame 6.
+            runs.append((first + ARRIVE_FRAME + 2, first + ARRIVE_FRAME + 4, 1))
+        return bench_people_topics.Run(stamps, answers, lags, np.array([20.0]), np.array([]),
+                                       runs, 0, {}, 10.0, 10.0)
 
     monkeypatch.setattr(bench_people_topics, "arrival_streams", fake_streams)
     monkeypatch.setattr(bench_people_topics, "through_nodes", fake_through_nodes)
@@ -729,7 +732,10 @@ def test_the_topics_bench_arrival_scores_the_answers_from_the_newcomers_first_fr
     import json
     lines = [json.loads(line) for line in details.read_text().splitlines()]
     assert [(d["canvas"], d["distance"]) for d in lines] == streamed
-    assert all(d["faces"] == [3] and d["hands"] == [12] and d["body_read"] is None
+    assert all(d["faces"] == [3] and d["hands"] == [12] for d in lines)
+    # Each arrival frame's lag, None where dropped, and the body runs as arrival frames.
+    assert all(d["lag_ms"] == [21.0, None] + [20.0 + k for k in range(3, ARRIVAL_FRAMES + 1)]
+               and d["body_runs"] == [[3, 6, 1]] and d["body_read"] == [3, 6]
                for d in lines)
     assert bench_people_topics.arrival_through_nodes(args, dict(list(three.items())[:2]),
                                                      ["640x360"]) == 1
@@ -749,3 +755,7 @@ def test_the_topics_bench_finds_the_first_body_run_that_read_the_newcomer():
     assert bench_people_topics.newcomer_read(runs[:2] + runs[3:], stamps, 4) is None
     # No run before the arrival: any body is more than none.
     assert bench_people_topics.newcomer_read(runs[1:], stamps, 4) == (2, 4)
+    # runs_in: the runs whose image is one of the frames, as (image, first use, bodies).
+    assert bench_people_topics.runs_in(runs, stamps[4:]) == [(2, 4, 2), (3, 6, 3)]
+    assert bench_people_topics.runs_in(runs, stamps[:4]) == [(2, 3, 2)]
+    assert bench_people_topics.runs_in(runs[:1], stamps[4:]) == []
