@@ -20,7 +20,7 @@ import argparse
 import os
 import sys
 import time
-from typing import Callable, Dict, Iterable, Iterator, List, Sequence
+from typing import Callable, Dict, Iterable, Iterator, List, Optional, Sequence
 
 import numpy as np
 
@@ -102,11 +102,13 @@ def parts_table(frames: Sequence[Dict[str, List[float]]], slowest: float = 0.1) 
     return rows
 
 
-def arrival_frames(people_set: str, split: str) -> Iterator[np.ndarray]:
-    """test/data/`people_set`'s `split` arrival streams on every canvas and distance,
-    each after BLACK black frames (the people gone: the tracks die), made as played."""
+def arrival_frames(people_set: str, split: str, canvases: Optional[Sequence[str]] = None
+                   ) -> Iterator[np.ndarray]:
+    """test/data/`people_set`'s `split` arrival streams on each of `canvases` (default:
+    all) and every distance, each after BLACK black frames (the people gone: the tracks
+    die), made as played."""
     people = load_people(os.path.join(REPO, "test", "data", people_set), split)
-    for canvas in sorted(CANVASES):
+    for canvas in canvases or sorted(CANVASES):
         for distance in PEOPLE_DISTANCES:
             for stream, _ in arrival_streams(people, canvas, distance):
                 yield from [np.zeros_like(stream[0])] * BLACK + stream
@@ -120,6 +122,8 @@ def main() -> int:
                         help="test/data/<set>'s arrival streams instead of a recording")
     parser.add_argument("--split", default="tuning", choices=SPLITS,
                         help="with --arrivals: which half")
+    parser.add_argument("--canvas", action="append", choices=sorted(CANVASES),
+                        help="with --arrivals: the canvases to play (default: all three)")
     parser.add_argument("--testdata", default=os.path.join(REPO, "..", "shared", "testdata"))
     parser.add_argument("--models", default=os.path.join(REPO, ".models"))
     parser.add_argument("--laps", type=int, default=8, help="passes forth and back")
@@ -131,8 +135,9 @@ def main() -> int:
     args = parser.parse_args()
     stream: Iterable[np.ndarray]
     if args.arrivals:
-        stream = arrival_frames(args.arrivals, args.split)
-        played = "test/data/%s's %s arrival streams" % (args.arrivals, args.split)
+        stream = arrival_frames(args.arrivals, args.split, args.canvas)
+        played = "test/data/%s's %s arrival streams (%s)" % (
+            args.arrivals, args.split, ", ".join(args.canvas or sorted(CANVASES)))
     else:
         folder = os.path.join(args.testdata, args.recording, "color")
         if not os.path.isdir(folder):

@@ -74,3 +74,8 @@ def test_the_arrival_frames_put_black_frames_before_each_arrival_stream(monkeypa
     first = frames[:per_stream]
     assert all(f.shape == before.shape and not f.any() for f in first[:-2])
     assert all(f is after for f in first[-2:])
+    # One canvas asked for: its cells only.
+    cells.clear()
+    frames = list(bench_detector_parts.arrival_frames("people", "tuning", ["640x360"]))
+    assert cells == [("640x360", d) for d in PEOPLE_DISTANCES]
+    assert len(frames) == 2 * per_stream * len(PEOPLE_DISTANCES)
