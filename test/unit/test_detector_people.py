@@ -461,11 +461,10 @@ def test_the_twenty_held_out_hagrid_people():
 
 @pytest.mark.skipif(not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),
                     reason="no converted models: run `make models`")
-def test_parallel_looks_give_the_same_tracks_on_the_shipped_models():
-    """`parallel_looks` runs the palm look in a second thread, not other looks: on
-    someone arriving beside two people (tuning photos, 1280x720 at 2.5 m: scan, face
-    and palm looks), the pipeline's tracks are those of the looks one after another,
-    frame by frame."""
+def arrival_tracks(**detector_options) -> list:
+    """The pipeline's tracks, frame by frame, on someone arriving beside two people
+    (tuning photos, 1280x720 at 2.5 m: scan, face and palm looks), the body stage read
+    every third frame, with the mediapipe backend's defaults but `detector_options`."""
     from pointing_gesture.detection.evaluation import arrival
     from pointing_gesture.detection.pipeline import DetectionPipeline
     from pointing_gesture.tracking import TrackerBank, TrackerOptions
@@ -474,24 +473,36 @@ def test_parallel_looks_give_the_same_tracks_on_the_shipped_models():
     frames, _ = arrival([tuning[n] for n in sorted(tuning)[:3]], "1280x720", 2.5, False,
                         arrive=4, after=8)
     body = BodyTracker(BodyOptions(), MODELS)
-    tracks = {}
-    for parallel in (False, True):
-        detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS,
-                                                      parallel_looks=parallel))
-        assert (detector.pool is not None) is parallel
-        body.reset()
-        pipeline = DetectionPipeline(detector, TrackerBank(TrackerOptions()), body.options,
-                                     body.hand_check)
-        bodies, tracks[parallel] = [], []
+    detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS, **detector_options))
+    pipeline = DetectionPipeline(detector, TrackerBank(TrackerOptions()), body.options,
+                                 body.hand_check)
+    bodies, tracks = [], []
+    try:
         for i, image in enumerate(frames):
             found = pipeline.process(image, i / 30.0, bodies)
-            tracks[parallel].append(found)
+            tracks.append(found)
             if i % 3 == 0:
                 bodies = body.update(image, i / 30.0, pipeline.faces_seen(),
                                      [d.box for d in found if d.label == HAND])
+    finally:
         detector.close()
-    assert tracks[True] == tracks[False]
-    assert sum(d.label == FACE for d in tracks[True][-1]) >= 2
+    assert sum(d.label == FACE for d in tracks[-1]) >= 2
+    return tracks
+
+
+def test_parallel_looks_give_the_same_tracks_on_the_shipped_models():
+    """`parallel_looks` runs the palm look in a second thread, not other looks: the
+    pipeline's tracks are those of the looks one after another, frame by frame."""
+    detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS, parallel_looks=True))
+    assert detector.pool is not None
+    detector.close()
+    assert arrival_tracks(parallel_looks=True) == arrival_tracks(parallel_looks=False)
+
+
+def test_the_palm_models_threads_give_the_same_tracks_on_the_shipped_models():
+    """`palm_threads` is where the palm model's time goes, not what it finds: one
+    thread and two give the same tracks, frame by frame."""
+    assert arrival_tracks(palm_threads=1) == arrival_tracks(palm_threads=2)
 
 
 def test_someone_arriving_is_the_middle_photo_black_until_their_first_frame():
