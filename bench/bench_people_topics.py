@@ -339,6 +339,18 @@ def runs_in(body_runs: List[Tuple[int, int, int]], frame_stamps: List[int]
             for image, out, count in body_runs[lo:hi]]
 
 
+def canvas_lags(canvas: str, newcomers: List[Tuple[str, float, dict]], run: Run) -> str:
+    """Image to /detections median / p95 and frames dropped over the arrival frames of
+    the streams on `canvas` (`newcomers` in the streams' order)."""
+    stamps = [s for (c, _, _), frames in zip(newcomers, run.stamps) if c == canvas
+              for s in frames[ARRIVE_FRAME:]]
+    lags = [run.lag_by_stamp[s] for s in stamps if s in run.lag_by_stamp]
+    if not lags:
+        return "%s none answered" % canvas
+    return "%s %.0f / %.0f ms, %d dropped" % (canvas, np.median(lags),
+                                              np.percentile(lags, 95), len(stamps) - len(lags))
+
+
 def arrival_through_nodes(args, people, canvases: List[str]) -> int:
     """--arrival: each newcomer's faces and hands first found by each ARRIVAL_MARKS
     frame of their arrival, through the nodes (a dropped frame: not found on it), and
@@ -407,6 +419,8 @@ def arrival_through_nodes(args, people, canvases: List[str]) -> int:
         print("counts, all cells, in-process: " + arrival_counts(ref_total))
     print("\nimage to /detections %.0f / %.0f ms median / p95 (warm-up included)"
           % (np.median(run.detection_lag), np.percentile(run.detection_lag, 95)))
+    print("the arrivals' frames, by canvas: " + "; ".join(
+        canvas_lags(canvas, newcomers, run) for canvas in canvases))
     read = [r for r in (newcomer_read(run.body_runs, s, ARRIVE_FRAME) for s in run.stamps)
             if r is not None]
     if read:

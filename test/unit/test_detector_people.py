@@ -739,6 +739,8 @@ def test_the_topics_bench_arrival_scores_the_answers_from_the_newcomers_first_fr
     assert "| all | | 10 | 100 % | 100 % | 100 % | 100 % | 10 | 0 % | 0 % | 100 % | 100 % |" in out
     assert ("counts, all cells, through the nodes: faces 10 (10 by 6, 10 by 10, 10 by 15, "
             "10 by 30), hands 10 (0 by 6, 0 by 10, 10 by 15, 10 by 30)") in out
+    # Each arrival frame's lag is 20 + its frame: 21, 23 ... 50 over the 29 answered.
+    assert ("the arrivals' frames, by canvas: 640x360 36 / 49 ms, 10 dropped") in out
     # --details: a line a stream, in the streams' order, each box's first-found frame.
     import json
     lines = [json.loads(line) for line in details.read_text().splitlines()]

@@ -107,7 +107,9 @@ class MediapipeOptions:
     nms_iou: float = 0.3
     # onnxruntime threads for the palm model (`threads` until 2026-12-23, which stays
     # the yolo backend's); with `parallel_looks` one, beside the face looks', so two
-    # cores hold two model threads, not three.
+    # cores hold two model threads, not three. One alone was judged on 2026-12-24 and
+    # not kept: less of a core and a shorter tail under load, but one run over 40 ms
+    # (README, "The palm model on one thread").
     palm_threads: int = 2
     # The face model is small: one thread runs it faster than two (3.0 against 3.4 ms).
     face_threads: int = 1
