@@ -215,10 +215,9 @@ class Camera:
 class Run:
     """What came back from streaming through the nodes: each stream's frame stamps
     (ns, in order), every /detections answer and its lag (ms) by its image's stamp,
-    the lags (ms) in the order they came, the
-    body stage runs that read someone ((image stamp, arrival) ns, sorted), how many
-    frames the pointing node made gestures of, the cores the camera took and the host
-    reference before and after."""
+    the lags (ms) in the order they came, the body stage runs that read someone
+    ((image stamp, arrival) ns, sorted), how many frames the pointing node made
+    gestures of, the cores the camera took and the host reference before and after."""
     stamps: List[List[int]]
     answers: Dict[int, list]
     lag_by_stamp: Dict[int, float]

@@ -459,8 +459,6 @@ def test_the_twenty_held_out_hagrid_people():
     assert total.false_hands <= 11, total
 
 
-@pytest.mark.skipif(not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),
-                    reason="no converted models: run `make models`")
 def arrival_tracks(**detector_options) -> list:
     """The pipeline's tracks, frame by frame, on someone arriving beside two people
     (tuning photos, 1280x720 at 2.5 m: scan, face and palm looks), the body stage read
@@ -490,15 +488,21 @@ def arrival_tracks(**detector_options) -> list:
     return tracks
 
 
+@pytest.mark.skipif(not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),
+                    reason="no converted models: run `make models`")
 def test_parallel_looks_give_the_same_tracks_on_the_shipped_models():
     """`parallel_looks` runs the palm look in a second thread, not other looks: the
     pipeline's tracks are those of the looks one after another, frame by frame."""
-    detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS, parallel_looks=True))
-    assert detector.pool is not None
-    detector.close()
+    for parallel in (False, True):
+        detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS,
+                                                      parallel_looks=parallel))
+        assert (detector.pool is not None) is parallel
+        detector.close()
     assert arrival_tracks(parallel_looks=True) == arrival_tracks(parallel_looks=False)
 
 
+@pytest.mark.skipif(not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),
+                    reason="no converted models: run `make models`")
 def test_the_palm_models_threads_give_the_same_tracks_on_the_shipped_models():
     """`palm_threads` is where the palm model's time goes, not what it finds: one
     thread and two give the same tracks, frame by frame."""
