@@ -64,8 +64,8 @@ OPTICAL = "camera_color_optical_frame"
 
 
 class Collector:
-    """Every /detections message, by its image's stamp, and how long after its image
-    each /detections and /body_landmarks message came (seconds)."""
+    """Every /detections message and how long after its image it came (seconds), by
+    its image's stamp, and the same lags of the /body_landmarks messages."""
 
     def __init__(self):
         import rospy
@@ -75,8 +75,7 @@ class Collector:
         self.rospy = rospy
         self.lock = threading.Lock()
         self.by_stamp: Dict[int, list] = {}
-        self.lag_by_stamp: Dict[int, float] = {}
-        self.detection_lag: List[float] = []
+        self.lag_by_stamp: Dict[int, float] = {}   # seconds
         self.body_lag: List[float] = []
         # (image stamp, arrival) ns and how many bodies, of each run that read someone
         self.body_runs: List[Tuple[int, int, int]] = []
@@ -96,7 +95,6 @@ class Collector:
         with self.lock:
             self.by_stamp[msg.header.stamp.to_nsec()] = detections
             self.lag_by_stamp[msg.header.stamp.to_nsec()] = lag
-            self.detection_lag.append(lag)
 
     def on_gesture(self, msg):
         with self.lock:
@@ -112,16 +110,26 @@ class Collector:
                                        len(msg.bodies)))
 
 
+def runs_in(body_runs: List[Tuple[int, int, int]], frame_stamps: List[int]
+            ) -> List[Tuple[int, int, int]]:
+    """The body stage runs that read someone on one of `frame_stamps` (rising), as
+    (image frame, first frame after the run came, bodies), 1 = the first of them;
+    `body_runs` sorted."""
+    if not frame_stamps:
+        return []
+    lo = bisect.bisect_left(body_runs, (frame_stamps[0],))
+    hi = bisect.bisect_right(body_runs, (frame_stamps[-1], float("inf")))
+    return [(bisect.bisect_left(frame_stamps, image) + 1,
+             bisect.bisect_right(frame_stamps, out) + 1, count)
+            for image, out, count in body_runs[lo:hi]]
+
+
 def first_body(body_runs: List[Tuple[int, int, int]], frame_stamps: List[int]):
     """(the frame, 1 = the stream's first, of the first image a body stage run read
     someone on, the first frame that could use its landmarks: the one after they
     came) in one stream (`frame_stamps`, rising), or None; `body_runs` sorted."""
-    at = bisect.bisect_left(body_runs, (frame_stamps[0],))   # body_runs is sorted
-    if at == len(body_runs) or body_runs[at][0] > frame_stamps[-1]:
-        return None
-    image, out, _ = body_runs[at]
-    return (bisect.bisect_left(frame_stamps, image) + 1,
-            bisect.bisect_right(frame_stamps, out) + 1)
+    runs = runs_in(body_runs, frame_stamps)
+    return runs[0][:2] if runs else None
 
 
 def newcomer_read(body_runs: List[Tuple[int, int, int]], frame_stamps: List[int],
@@ -130,18 +138,10 @@ def newcomer_read(body_runs: List[Tuple[int, int, int]], frame_stamps: List[int]
     `arrive`): (the frame of the arrival, 1 = its first, of the image of the first body
     stage run there that gave more bodies than the last run before it, and the first
     frame that could use its landmarks), or None; `body_runs` sorted."""
-    start, end = frame_stamps[arrive], frame_stamps[-1]
-    lo = bisect.bisect_left(body_runs, (frame_stamps[0],))
-    at = bisect.bisect_left(body_runs, (start,))
-    before = body_runs[lo:at][-1][2] if at > lo else 0
-    arrival = frame_stamps[arrive:]
-    for image, out, count in body_runs[at:]:
-        if image > end:
-            return None
-        if count > before:
-            return (bisect.bisect_left(arrival, image) + 1,
-                    bisect.bisect_right(arrival, out) + 1)
-    return None
+    earlier = runs_in(body_runs, frame_stamps[:arrive])
+    before = earlier[-1][2] if earlier else 0
+    return next((run[:2] for run in runs_in(body_runs, frame_stamps[arrive:])
+                 if run[2] > before), None)
 
 
 def streams(people, canvases, together: bool = False
@@ -215,19 +215,23 @@ class Camera:
 class Run:
     """What came back from streaming through the nodes: each stream's frame stamps
     (ns, in order), every /detections answer and its lag (ms) by its image's stamp,
-    the lags (ms) in the order they came, the body stage runs that read someone
-    ((image stamp, arrival) ns, sorted), how many frames the pointing node made
-    gestures of, the cores the camera took and the host reference before and after."""
+    the body stage's lags (ms), its runs that read someone ((image stamp, arrival) ns,
+    sorted), how many frames the pointing node made gestures of, the cores the camera
+    took and the host reference before and after."""
     stamps: List[List[int]]
     answers: Dict[int, list]
     lag_by_stamp: Dict[int, float]
-    detection_lag: np.ndarray
     body_lag: np.ndarray
     body_runs: List[Tuple[int, int, int]]
     gesture_frames: int
     cores: dict
     host_before: float
     host_after: float
+
+    @property
+    def detection_lag(self) -> np.ndarray:
+        """Every /detections answer's lag (ms), warm-up included."""
+        return np.array(list(self.lag_by_stamp.values()))
 
     def closing_lines(self) -> str:
         return ("\npointing_node made gestures of %d frames (warm-up included); CPU while "
@@ -274,7 +278,6 @@ def through_nodes(detector_params: List[str], warm: Tuple[str, float, np.ndarray
             with collector.lock:
                 answers = dict(collector.by_stamp)
                 lag_by_stamp = {k: v * 1000.0 for k, v in collector.lag_by_stamp.items()}
-                detection_lag = np.array(collector.detection_lag) * 1000.0
                 body_lag = np.array(collector.body_lag) * 1000.0
                 body_runs = sorted(collector.body_runs)
                 gesture_frames = len(collector.gesture_stamps)
@@ -283,7 +286,7 @@ def through_nodes(detector_params: List[str], warm: Tuple[str, float, np.ndarray
         return None
     finally:
         os.remove(launch_path)
-    return Run(stamps, answers, lag_by_stamp, detection_lag, body_lag, body_runs,
+    return Run(stamps, answers, lag_by_stamp, body_lag, body_runs,
                gesture_frames, cores, host_before, host_reference_ms(os.path.join(REPO, ".models")))
 
 
@@ -324,18 +327,6 @@ def arrival_details(canvas: str, distance: float, newcomer: dict,
             "hands": firsts("hands", HAND), "body_read": list(read) if read else None,
             "lag_ms": [None if lag is None else round(lag, 1) for lag in lags],
             "body_runs": [list(r) for r in body_runs]}
-
-
-def runs_in(body_runs: List[Tuple[int, int, int]], frame_stamps: List[int]
-            ) -> List[Tuple[int, int, int]]:
-    """The body stage runs that read someone on one of `frame_stamps` (rising), as
-    (image frame, first frame after the run came, bodies), 1 = the first of them;
-    `body_runs` sorted."""
-    lo = bisect.bisect_left(body_runs, (frame_stamps[0],))
-    hi = bisect.bisect_right(body_runs, (frame_stamps[-1], float("inf")))
-    return [(bisect.bisect_left(frame_stamps, image) + 1,
-             bisect.bisect_right(frame_stamps, out) + 1, count)
-            for image, out, count in body_runs[lo:hi]]
 
 
 def canvas_lags(canvas: str, newcomers: List[Tuple[str, float, dict]], run: Run) -> str:

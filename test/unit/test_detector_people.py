@@ -727,8 +727,8 @@ def test_the_topics_bench_arrival_scores_the_answers_from_the_newcomers_first_fr
                 lags[first + i] = 20.0 + k
             # A body run on the arrival's frame 3 that came before its frame 6.
             runs.append((first + ARRIVE_FRAME + 2, first + ARRIVE_FRAME + 4, 1))
-        return bench_people_topics.Run(stamps, answers, lags, np.array([20.0]), np.array([]),
-                                       runs, 0, {}, 10.0, 10.0)
+        return bench_people_topics.Run(stamps, answers, lags, np.array([]), runs, 0, {},
+                                       10.0, 10.0)
 
     monkeypatch.setattr(bench_people_topics, "arrival_streams", fake_streams)
     monkeypatch.setattr(bench_people_topics, "through_nodes", fake_through_nodes)

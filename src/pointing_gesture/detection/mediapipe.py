@@ -302,6 +302,7 @@ class MediapipeDetector(Detector):
     face_turn = scan_turn = 0
     whole_scan: Optional[Region] = None   # the scan's whole frame, beside its tiles
     scan_changed: Optional[Region] = None   # this frame's scan tile, chosen by a change
+    face_crops: Sequence[Region] = ()       # this frame's crops of the faces looked at
 
     def __init__(self, options: MediapipeOptions):
         self.options = options
@@ -404,6 +405,7 @@ class MediapipeDetector(Detector):
         # The whole frame, where there are tiles: shrunk to the model's input it hides
         # the far faces a tile finds, so it marks no cell looked at (`scan_change`).
         self.whole_scan = scans[0] if len(scans) > 1 else None
+        self.face_crops = []
         by_looks = o.rounds_by_looks
         scan_by_looks = by_looks or o.scan_by_looks
         if not faces:
@@ -420,6 +422,7 @@ class MediapipeDetector(Detector):
             return self._looked(scans[:1] + [scans[i] for i in tiles]), []
         scan = scans[(self.scan_turn if scan_by_looks else self.frame) % len(scans)]
         regions = self.faces_regions(faces, scans)
+        self.face_crops = [face for face, _ in regions]
         self.scan_changed = None
         if o.scan_change > 0:
             tiles = scans[1:] or scans   # the tiles only (see whole_scan)
@@ -515,8 +518,7 @@ class MediapipeDetector(Detector):
                                                 hands_known, faces_known)
         self.frame += 1
         kept = {}
-        # The face crops `looks` chose from (the face_crop model's looks).
-        crops = [face for face, _ in self.faces_regions(faces, self.scan_regions(width, height))]
+        crops = self.face_crops   # those `looks` chose from (the face_crop model's looks)
         looks = [(self.face_crop if region in crops else self.face, region, o.face_threshold)
                  for region in face_regions]
         looks += [(self.palm, region, o.palm_threshold) for region in hand_regions]
