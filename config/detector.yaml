@@ -41,6 +41,7 @@ palm_check: true              # before a hand track is born on a palm box, the h
 palm_check_model: hand_landmark_lite   # model looks at it: no hand seen (presence under
 palm_presence: 0.25           # palm_presence), no birth yet (knees, pouches, poles)
 parallel_looks: false         # the palm look in a second thread beside the face looks
+newborn_hand_looks: false     # a face just born: its two hand crops the palm look's first
 
 # Body stage (BlazePose, models from `make models`): in a thread of its own, it gives
 # the hands the palm model misses (every pointing hand of d435_pointing on the first

@@ -156,6 +156,7 @@ def bare_detector(options=None):
     detector = MediapipeDetector.__new__(MediapipeDetector)
     detector.options = MediapipeOptions() if options is None else options
     detector.frame, detector.pending_streak, detector.palm_checker = 0, 0, None
+    detector.newborn_looks = {}
     detector.changes = ChangedRegions(detector.options.scan_change,
                                       detector.options.scan_change_cells)
     return detector
@@ -571,6 +572,41 @@ def test_only_a_backend_that_looks_by_it_asks_the_pipeline_for_faces_known():
     for on in (False, True):
         detector.options = MediapipeOptions(body_face_looks=on)
         assert detector.uses_faces_known is on
+
+
+def test_a_newly_born_faces_hand_crops_take_the_next_palm_looks():
+    """`newborn_hand_looks`: a face born beside tracked ones has its two hand crops
+    looked at by the next two palm looks, once each, and then the round goes on;
+    without it the round, by frame number, reaches them four frames later."""
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
+
+    tracked = [Detection(FACE, Box(150.0, 200.0, 40.0, 40.0), 0.9, 1),
+               Detection(FACE, Box(450.0, 200.0, 40.0, 40.0), 0.9, 2)]
+    newborn = Detection(FACE, Box(300.0, 200.0, 40.0, 40.0), 0.9, 3)
+
+    def palm_looks(**options):
+        """The palm looks of six frames of the two tracked faces, then of six with
+        the newborn too."""
+        detector = bare_detector(MediapipeOptions(body_interleave=False, **options))
+        looks = []
+        for faces in [tracked] * 6 + [tracked + [newborn]] * 6:
+            _, hand_regions = detector.looks(640, 480, faces)
+            detector.frame += 1
+            looks.append(hand_regions)
+        return detector, looks
+
+    detector, looks = palm_looks(newborn_hand_looks=True)
+    newborn_crops = detector.person_regions(newborn.box)[1]
+    assert all(len(regions) == 1 for regions in looks)
+    assert [regions[0] for regions in looks[6:8]] == newborn_crops
+    assert not any(regions[0] in newborn_crops for regions in looks[8:10])
+    # The tracked faces had their first looks on their own first frames.
+    first_crops = [c for f in tracked for c in detector.person_regions(f.box)[1]]
+    assert [regions[0] for regions in looks[:4]] == first_crops
+    _, round_looks = palm_looks(newborn_hand_looks=False)
+    assert not any(regions[0] in newborn_crops for regions in round_looks[6:10])
+    assert [regions[0] for regions in round_looks[10:12]] == newborn_crops
 
 
 def test_a_newcomers_face_beside_a_tracked_one_is_looked_at_every_frame():

@@ -262,6 +262,12 @@ class MediapipeOptions:
     # was not lower (README, "The palm look beside the face looks" and "..., judged
     # again"); an option for whoever wants the time in-process.
     parallel_looks: bool = False
+    # A face just born (a track id new to the detector) has its two hand crops
+    # looked at first by the palm look, once each, before the round goes on (after
+    # a crop confirming a new hand, as ever): in the round of every born face's two
+    # crops, a newcomer beside two tracked people had its hand crops looked at one
+    # frame in six, so a raised hand the palm model sees at once waited for its turn.
+    newborn_hand_looks: bool = False
 
     def __post_init__(self):
         if self.face_looks < 1 or self.hand_looks < 1 or self.max_people < 1:
@@ -339,6 +345,8 @@ class MediapipeDetector(Detector):
                      if options.parallel_looks else None)
         self.frame = 0
         self.pending_streak = 0   # frames in a row spent confirming a new hand
+        # Each born face's hand crops given their first look (newborn_hand_looks).
+        self.newborn_looks: Dict[int, int] = {}
         self.changes = ChangedRegions(options.scan_change, options.scan_change_cells)
         self.image = None         # the last frame, and its palm boxes (hand box: the
         self.palms: Dict[Box, np.ndarray] = {}   # palm's box and keypoints): is_hand
@@ -347,6 +355,7 @@ class MediapipeDetector(Detector):
         self.frame = 0  # the round-robin of crops and scans starts again
         self.face_turn = self.scan_turn = 0
         self.pending_streak = 0
+        self.newborn_looks = {}
         self.image, self.palms = None, {}
         self.changes.reset()
         self.scan_changed = None
@@ -451,9 +460,15 @@ class MediapipeDetector(Detector):
             # Someone tracked: faces on even frames, hands on odd ones.
             self.face_turn += 1
             return self._scanned(face_regions, scan), []
+        newborn = self.newborn_crops(faces, regions) if o.newborn_hand_looks else []
         if pending and self.pending_streak < PENDING_LOOKS:
             self.pending_streak += 1
             hand_regions = pending[:o.hand_looks]
+        elif newborn:
+            self.pending_streak = 0
+            hand_regions = [crop for _, crop in newborn[:o.hand_looks]]
+            for track_id, _ in newborn[:o.hand_looks]:
+                self.newborn_looks[track_id] += 1
         else:
             self.pending_streak = 0
             hand_regions = self._in_turn(hand_cycle, o.hand_looks, self.frame)
@@ -468,6 +483,18 @@ class MediapipeDetector(Detector):
             return [regions[self.frame // 2 % len(regions)][0]], hand_regions
         self.face_turn += 1
         return self._scanned(face_regions, scan), hand_regions
+
+    def newborn_crops(self, faces: Sequence[Detection],
+                      regions: Sequence[Tuple[Region, List[Region]]]
+                      ) -> List[Tuple[int, Region]]:
+        """The hand crops of born faces not yet looked at since their birth, with
+        their faces' track ids, in the faces' order (`newborn_hand_looks`); the
+        tracks no longer looked at are forgotten."""
+        ids = [f.track_id for f in faces if f.track_id]
+        self.newborn_looks = {t: self.newborn_looks.get(t, 0) for t in ids}
+        return [(f.track_id, crops[self.newborn_looks[f.track_id]])
+                for f, (_, crops) in zip(faces, regions)
+                if f.track_id and self.newborn_looks[f.track_id] < len(crops)]
 
     def _scanned(self, face_regions: List[Region], scan: Region) -> List[Region]:
         """`face_regions`, the scan's round gone on if they hold its region."""
