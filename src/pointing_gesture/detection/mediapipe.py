@@ -109,7 +109,8 @@ class MediapipeOptions:
     # the yolo backend's); with `parallel_looks` one, beside the face looks', so two
     # cores hold two model threads, not three. One alone was judged on 2026-12-24 and
     # not kept: less of a core and a shorter tail under load, but one run over 40 ms
-    # (README, "The palm model on one thread").
+    # (README, "The palm model on one thread"); with scan_change 10 too, the same
+    # (README, "One palm thread and the scan where the image changed").
     palm_threads: int = 2
     # The face model is small: one thread runs it faster than two (3.0 against 3.4 ms).
     face_threads: int = 1
@@ -141,7 +142,8 @@ class MediapipeOptions:
     # tiles. 0: off, the round alone. Judged at 10 and not made the default: held-out
     # newcomers' faces by frame 10 306 -> 358 of 360 on the node's clock, but through
     # the nodes 21 frames dropped and a p95 of 54 ms in a run (README, "Looking where
-    # the image changed").
+    # the image changed"); with palm_threads 1 hands by frame 6 sooner, a p95 over
+    # 40 ms still (README, "One palm thread and the scan where the image changed").
     scan_change: float = 0.0
     scan_change_cells: int = 6
     # The hand crops span from 0.2 past the face's centre line to 4.0 face sizes beside
