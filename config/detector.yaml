@@ -2,6 +2,7 @@
 backend: mediapipe            # mediapipe (shipped face + palm models) | yolo (your own model)
 threads: 2                    # onnxruntime threads of the yolo backend's model
 palm_threads: 2               # and of the palm model (1 with parallel_looks)
+busy_palm_threads: 0          # and beside a body stage run (0: palm_threads; README)
 face_threads: 1               # and for the face model (small: one thread is faster)
 max_age: 0.25                 # seconds: older images are dropped, not processed
 

@@ -921,6 +921,37 @@ def test_parallel_looks_run_the_palm_look_beside_the_face_looks_for_the_same_box
         d.label == HAND for frame in found[True] for d in frame)
 
 
+def test_busy_palm_threads_take_the_palm_look_while_another_stage_holds_a_core():
+    """With `busy_palm_threads`, a frame's palm look runs on that session while
+    `cores_taken` says another stage is mid-run, and on the palm_threads one
+    otherwise; face looks never move, and the boxes are the same either way."""
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
+
+    face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
+    image = np.zeros((480, 640, 3), np.uint8)
+    detector = bare_detector(MediapipeOptions(body_interleave=False, busy_palm_threads=1))
+    detector.face = detector.face_crop = _ThreadLog([[320.0, 150.0, 40.0, 40.0]])
+    palm_box = [[420.0, 200.0, 24.0, 24.0]]
+    detector.palm, detector.busy_palm = _ThreadLog(palm_box), _ThreadLog(palm_box)
+    taken = [False, True, True, False, True]
+    state = iter(taken)
+    detector.cores_taken = lambda: next(state)
+    found = [detector.detect(image, [face]) for _ in taken]
+    assert len(detector.busy_palm.threads) == sum(taken)
+    assert len(detector.palm.threads) == len(taken) - sum(taken)
+    assert len(detector.face.threads) == 2 * len(taken)
+    hands = [[d.box for d in frame if d.label == HAND] for frame in found]
+    assert all(h == hands[0] for h in hands) and hands[0]
+
+
+def test_busy_palm_threads_are_not_negative():
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
+
+    with pytest.raises(ValueError):
+        MediapipeOptions(busy_palm_threads=-1)
+
+
 class _FixedChecker:
     """A stand-in hand landmark model: the same presence wherever it looks; counts its
     runs."""

@@ -509,6 +509,21 @@ def test_the_palm_models_threads_give_the_same_tracks_on_the_shipped_models():
     assert arrival_tracks(palm_threads=1) == arrival_tracks(palm_threads=2)
 
 
+@pytest.mark.skipif(not os.path.isfile(os.path.join(MODELS, "manifest.json")),
+                    reason="no converted models: run `make models`")
+def test_busy_palm_threads_build_a_second_palm_session_only_for_another_count():
+    """`busy_palm_threads` 0 or palm_threads' count: the one palm session; another
+    count: a second session of the same model on that many threads."""
+    for busy, second in ((0, False), (2, False), (1, True)):
+        detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS,
+                                                      busy_palm_threads=busy))
+        assert (detector.busy_palm is not None) is second
+        if second:
+            options = detector.busy_palm.session.get_session_options()
+            assert options.intra_op_num_threads == 1
+            assert detector.busy_palm.keypoints == detector.palm.keypoints
+
+
 def test_someone_arriving_is_the_middle_photo_black_until_their_first_frame():
     """evaluation.arrival: the side-by-side composite with the middle photo's share
     black for `arrive` frames, then the composite; the newcomer's boxes are that

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
-from typing import List, Sequence, Tuple
+from typing import Callable, List, Sequence, Tuple
 
 import cv2
 import numpy as np
@@ -24,6 +24,11 @@ class Detector:
     body stage), so a backend may look for hands less often; `faces_known`: every
     tracked face too (the body stage's face landmarks), so it may look at them less
     often."""
+
+    # Whether another stage of the process holds a core at this moment (the detector
+    # node's body stage in a run): a backend may then run its models on fewer threads
+    # rather than wait for a core. Set by whoever runs that stage; never, by default.
+    cores_taken: Callable[[], bool] = staticmethod(lambda: False)
 
     def detect(self, image: np.ndarray, hints: Sequence[Detection] = (),
                hands_known: bool = False, faces_known: bool = False) -> List[Detection]:

@@ -112,6 +112,11 @@ class MediapipeOptions:
     # (README, "The palm model on one thread"); with scan_change 10 too, the same
     # (README, "One palm thread and the scan where the image changed").
     palm_threads: int = 2
+    # Its threads while another stage holds a core (Detector.cores_taken: the node's
+    # body stage mid-run); 0: palm_threads. On two cores beside a body run, the palm
+    # model's second thread waited for a core, and the run for it (README, "One palm
+    # thread while the body stage runs").
+    busy_palm_threads: int = 0
     # The face model is small: one thread runs it faster than two (3.0 against 3.4 ms).
     face_threads: int = 1
     hand_scale: float = 1.3             # palm box to hand box
@@ -281,6 +286,8 @@ class MediapipeOptions:
                              "whole frame and a tile)")
         if not self.unborn_face_crop >= 0:
             raise ValueError("unborn_face_crop must be 0 (face_crop) or a side in face sizes")
+        if self.busy_palm_threads < 0:
+            raise ValueError("busy_palm_threads must be >= 0 (0: palm_threads)")
         if self.scan_change < 0 or self.scan_change_cells < 1:
             raise ValueError("scan_change must be >= 0 (0: off) and scan_change_cells >= 1")
         if self.tiles < -1 or self.max_tile < 64 or not 0.0 <= self.tile_overlap < 1.0:
@@ -311,6 +318,7 @@ class MediapipeDetector(Detector):
     whole_scan: Optional[Region] = None   # the scan's whole frame, beside its tiles
     scan_changed: Optional[Region] = None   # this frame's scan tile, chosen by a change
     face_crops: Sequence[Region] = ()       # this frame's crops of the faces looked at
+    busy_palm: Optional[SsdModel] = None    # the palm model on busy_palm_threads
 
     def __init__(self, options: MediapipeOptions):
         self.options = options
@@ -339,6 +347,13 @@ class MediapipeDetector(Detector):
                                     threads, PALM_KEYPOINTS if name == options.palm_model
                                     else 0)
         self.face, self.palm = models[options.face_model], models[options.palm_model]
+        # The same palm model on busy_palm_threads, for frames beside a body run.
+        self.busy_palm = (SsdModel(os.path.join(options.models_dir, options.palm_model
+                                                + ".onnx"), PALM,
+                                   tuple(manifest[options.palm_model]["input_range"]),
+                                   options.busy_palm_threads, PALM_KEYPOINTS)
+                          if options.busy_palm_threads not in (0, options.palm_threads)
+                          else None)
         self.face_crop = models[options.face_crop_model or options.face_model]
         self.palm_checker = (HandLandmarker(os.path.join(
             options.models_dir, options.palm_check_model + ".onnx"), options.face_threads)
@@ -550,7 +565,9 @@ class MediapipeDetector(Detector):
         crops = self.face_crops   # those `looks` chose from (the face_crop model's looks)
         looks = [(self.face_crop if region in crops else self.face, region, o.face_threshold)
                  for region in face_regions]
-        looks += [(self.palm, region, o.palm_threshold) for region in hand_regions]
+        palm = (self.busy_palm if self.busy_palm is not None and hand_regions
+                and self.cores_taken() else self.palm)
+        looks += [(palm, region, o.palm_threshold) for region in hand_regions]
         found_in = self.run_looks(image, looks)
         faces_found = len(face_regions)
         for label, found in ((FACE, found_in[:faces_found]), (HAND, found_in[faces_found:])):
@@ -604,7 +621,8 @@ class MediapipeDetector(Detector):
         def run(some: Sequence[Tuple[SsdModel, Region, float]]):
             return [model.run(image, region, threshold) for model, region, threshold in some]
 
-        beside = [i for i, (model, _, _) in enumerate(looks) if model is self.palm]
+        beside = [i for i, (model, _, _) in enumerate(looks)
+                  if model is self.palm or model is self.busy_palm]
         if len(beside) in (0, len(looks)):
             beside = list(range(1, len(looks), 2))
         pool = self.pool

@@ -84,6 +84,8 @@ class DetectorNode:
         self.pipeline = DetectionPipeline.from_options(
             detector_options, tracker_options, body_options,
             self.body.tracker.hand_check if self.body is not None else None)
+        if self.body is not None:
+            self.pipeline.detector.cores_taken = self.body.in_run
         self.pub = rospy.Publisher("detections", DetectionArray, queue_size=2)
         self.debug_pub = rospy.Publisher("~debug_image", Image, queue_size=1)
         # Everything above exists before the first callback can run.
@@ -183,6 +185,7 @@ class BodyStage:
         self.result = (None, [])       # (stamp, bodies) of the newest run
         self.schedule = RunSchedule(options.body_rate)
         self.reset_wanted = False
+        self.running = False           # in a run (a core taken: Detector.cores_taken)
         # The landmarks the detector takes (each run's, and with `early_newcomer` a
         # newcomer's before the run's other reads), for the pointing node's torso cue
         # and for rviz users.
@@ -209,6 +212,9 @@ class BodyStage:
             return ()
         return bodies
 
+    def in_run(self) -> bool:
+        return self.running
+
     def reset(self) -> None:
         with self.lock:
             self.result = (None, [])
@@ -219,6 +225,7 @@ class BodyStage:
         image, header, faces, hands = item
         stamp = header.stamp.to_sec()
         start = time.perf_counter()
+        self.running = True
         try:
             if self.reset_wanted:
                 self.reset_wanted = False
@@ -230,6 +237,8 @@ class BodyStage:
             self.log.error("body stage skipped a frame:\n%s" % traceback.format_exc())
             self.health.dropped_frame("error: %s" % why)
             return
+        finally:
+            self.running = False
         self.health.processed_frame(time.perf_counter() - start)
         self.use(bodies, header)
 
