@@ -332,6 +332,11 @@ class MediapipeDetector(Detector):
         specs = {"face_detection_full_range_sparse": FACE_FULL_RANGE,
                  "face_detection_short_range": FACE_SHORT_RANGE,
                  "palm_detection_lite": PALM, "palm_detection_full": PALM}
+        def load(name: str, threads: int) -> SsdModel:
+            return SsdModel(os.path.join(options.models_dir, name + ".onnx"), specs[name],
+                            tuple(manifest[name]["input_range"]), threads,
+                            PALM_KEYPOINTS if name == options.palm_model else 0)
+
         models = {}
         for name, threads in ((options.face_model, options.face_threads),
                               (options.palm_model, options.palm_threads),
@@ -342,16 +347,10 @@ class MediapipeDetector(Detector):
                 raise ModelError("unknown model %r (have %s)" % (name, sorted(manifest)))
             if name != options.palm_model and specs[name] is PALM:
                 raise ModelError("%r is a palm model, not a face model" % name)
-            models[name] = SsdModel(os.path.join(options.models_dir, name + ".onnx"),
-                                    specs[name], tuple(manifest[name]["input_range"]),
-                                    threads, PALM_KEYPOINTS if name == options.palm_model
-                                    else 0)
+            models[name] = load(name, threads)
         self.face, self.palm = models[options.face_model], models[options.palm_model]
         # The same palm model on busy_palm_threads, for frames beside a body run.
-        self.busy_palm = (SsdModel(os.path.join(options.models_dir, options.palm_model
-                                                + ".onnx"), PALM,
-                                   tuple(manifest[options.palm_model]["input_range"]),
-                                   options.busy_palm_threads, PALM_KEYPOINTS)
+        self.busy_palm = (load(options.palm_model, options.busy_palm_threads)
                           if options.busy_palm_threads not in (0, options.palm_threads)
                           else None)
         self.face_crop = models[options.face_crop_model or options.face_model]
