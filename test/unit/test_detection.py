@@ -136,6 +136,18 @@ def test_palm_crop_is_mediapipe_hands_crop():
     assert (right.up_x, right.up_y) == pytest.approx((1, 0))
 
 
+def test_hand_centre_lies_fingerward_of_the_palm_box():
+    """`shift` palm sides (the box's longer side) from the palm box's centre along the
+    wrist-to-middle-knuckle keypoints; 0 leaves it."""
+    from pointing_gesture.detection.mediapipe import hand_centre
+
+    upright = np.array([100, 200, 40, 30, 100, 215, 0, 0, 100, 185])
+    assert hand_centre(upright, 0.4) == pytest.approx((100, 184))
+    assert hand_centre(upright, 0.0) == pytest.approx((100, 200))
+    right = np.array([100, 200, 30, 40, 80, 200, 0, 0, 120, 200])
+    assert hand_centre(right, 0.5) == pytest.approx((120, 200))
+
+
 def test_region_round_trip():
     r = Region(99.5, 49.5, 80.0)  # exactly image pixels 60..139 x 10..89
     assert r.to_image(np.array([[0.5, 0.5, 0.25, 0.5]])) == pytest.approx(
@@ -950,6 +962,48 @@ def test_busy_palm_threads_are_not_negative():
 
     with pytest.raises(ValueError):
         MediapipeOptions(busy_palm_threads=-1)
+
+
+def test_hand_shift_moves_the_palm_s_hand_box_and_keeps_its_palm_check():
+    """With `hand_shift` the hand box of a palm detection is centred that many palm
+    sides toward its fingers, its size unchanged; the palm check still finds the palm
+    behind the moved box, and the palm on a face is still dropped by the palm's own
+    centre. Out of [0, 1], or a hand_scale not above 0, is refused."""
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
+
+    class _PalmWithKeypoints:
+        def __init__(self, rows):
+            self.rows = np.array(rows, float)
+
+        def run(self, image, region, threshold):
+            return self.rows, np.full(len(self.rows), 0.9)
+
+    face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
+    image = np.zeros((480, 640, 3), np.uint8)
+    # A palm at (420, 260), side 30, fingers up (wrist below the middle knuckle).
+    palm = [420.0, 260.0, 30.0, 24.0, 420.0, 275.0, 410.0, 248.0, 420.0, 245.0]
+    hands = {}
+    for shift in (0.0, 0.4):
+        detector = bare_detector(MediapipeOptions(body_interleave=False, hand_shift=shift))
+        detector.face = detector.face_crop = _FixedModel([[320.0, 150.0, 40.0, 40.0]])
+        detector.palm = _PalmWithKeypoints([palm])
+        found = [d for d in detector.detect(image, [face]) if d.label == HAND]
+        assert len(found) == 1
+        hands[shift] = found[0].box
+        assert detector.palms[found[0].box] == pytest.approx(palm)
+    assert (hands[0.0].cx, hands[0.0].cy) == pytest.approx((420.0, 260.0))
+    assert (hands[0.4].cx, hands[0.4].cy) == pytest.approx((420.0, 260.0 - 0.4 * 30.0))
+    assert hands[0.4].width == hands[0.0].width == pytest.approx(1.3 * 30.0)
+    # A palm box on the face whose shifted centre would leave it: dropped all the same.
+    detector = bare_detector(MediapipeOptions(body_interleave=False, hand_shift=1.0))
+    detector.face = detector.face_crop = _FixedModel([[320.0, 150.0, 40.0, 40.0]])
+    detector.palm = _PalmWithKeypoints([[320.0, 160.0, 30.0, 30.0,
+                                         320.0, 175.0, 0.0, 0.0, 320.0, 145.0]])
+    assert [d for d in detector.detect(image, [face]) if d.label == HAND] == []
+    for bad in (dict(hand_shift=-0.1), dict(hand_shift=1.5), dict(hand_scale=0.0)):
+        with pytest.raises(ValueError):
+            MediapipeOptions(**bad)
 
 
 class _FixedChecker:

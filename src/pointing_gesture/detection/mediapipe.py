@@ -79,6 +79,15 @@ PENDING_LOOKS = 4   # frames in a row a not-yet-confirmed hand's crop may take
 PALM_KEYPOINTS = 3  # palm keypoints kept: wrist, index and middle finger knuckles
 
 
+def hand_centre(palm: np.ndarray, shift: float) -> Tuple[float, float]:
+    """The centre of the hand a palm detection (cx, cy, w, h, then its keypoints; image
+    pixels) is the palm of: `shift` times its longer side from its centre toward the
+    fingers (from the wrist's keypoint toward the middle finger's knuckle)."""
+    up, _ = unit(np.asarray(palm[8:10], dtype=float) - np.asarray(palm[4:6], dtype=float))
+    side = max(float(palm[2]), float(palm[3]))
+    return float(palm[0]) + shift * side * float(up[0]), float(palm[1]) + shift * side * float(up[1])
+
+
 def palm_crop(palm: np.ndarray) -> RotatedSquare:
     """The hand landmark model's crop for a palm detection (cx, cy, w, h, then its
     keypoints; image pixels), as mediapipe Hands makes it: turned so that the wrist's
@@ -120,6 +129,12 @@ class MediapipeOptions:
     # The face model is small: one thread runs it faster than two (3.0 against 3.4 ms).
     face_threads: int = 1
     hand_scale: float = 1.3             # palm box to hand box
+    # The hand box's centre moved from the palm box's this many palm sides toward the
+    # fingers (from the wrist keypoint toward the middle finger's knuckle), as mediapipe
+    # Hands shifts its hand crop: the palm box is centred on the palm, the hand reaches
+    # past it (drawn hands of the tuning photos: a median 0.40-0.43 sides along that
+    # axis, README "The hand box toward the fingers"); 0: the palm box's centre.
+    hand_shift: float = 0.0
     # Tiles per side of the scan for small (far) faces; 0: none; -1: from the image
     # size, the fewest whose side is at most max_tile pixels and the image's height.
     # The full-range face model finds faces down to ~15 px of its 192 px input, so a
@@ -288,6 +303,8 @@ class MediapipeOptions:
             raise ValueError("unborn_face_crop must be 0 (face_crop) or a side in face sizes")
         if self.busy_palm_threads < 0:
             raise ValueError("busy_palm_threads must be >= 0 (0: palm_threads)")
+        if not (self.hand_scale > 0 and 0.0 <= self.hand_shift <= 1.0):
+            raise ValueError("hand_scale must be > 0 and hand_shift in [0, 1] palm sides")
         if self.scan_change < 0 or self.scan_change_cells < 1:
             raise ValueError("scan_change must be >= 0 (0: off) and scan_change_cells >= 1")
         if self.tiles < -1 or self.max_tile < 64 or not 0.0 <= self.tile_overlap < 1.0:
@@ -593,6 +610,8 @@ class MediapipeDetector(Detector):
                 if label == HAND and _inside_any(cx, cy, face_boxes):
                     continue  # the palm model's favourite mistake: a face
                 size = max(w, h) * scale  # square, as the models' boxes are
+                if label == HAND and o.hand_shift:
+                    cx, cy = hand_centre(row, o.hand_shift)
                 box = Box(float(cx), float(cy), float(size), float(size))
                 out.append(Detection(label, box, float(score)))
                 if label == HAND:
