@@ -15,7 +15,7 @@ face_threshold: 0.5
 palm_threshold: 0.35
 nms_iou: 0.3
 hand_scale: 1.3               # palm box to hand box
-hand_shift: 0.0               # its centre moved this many palm sides toward the fingers
+hand_shift: 0.0               # its centre moved that many palm sides fingerward (screened, off)
 tiles: -1                     # tiles per side of the scan for far faces; 0: none; -1: from
 max_tile: 512.0               # the image size: tiles of at most max_tile px and the image's
                               # height, 2x2 at least

@@ -83,9 +83,15 @@ def hand_centre(palm: np.ndarray, shift: float) -> Tuple[float, float]:
     """The centre of the hand a palm detection (cx, cy, w, h, then its keypoints; image
     pixels) is the palm of: `shift` times its longer side from its centre toward the
     fingers (from the wrist's keypoint toward the middle finger's knuckle)."""
-    up, _ = unit(np.asarray(palm[8:10], dtype=float) - np.asarray(palm[4:6], dtype=float))
-    side = max(float(palm[2]), float(palm[3]))
-    return float(palm[0]) + shift * side * float(up[0]), float(palm[1]) + shift * side * float(up[1])
+    up = fingerward(palm)
+    reach = shift * max(float(palm[2]), float(palm[3]))
+    return float(palm[0]) + reach * float(up[0]), float(palm[1]) + reach * float(up[1])
+
+
+def fingerward(palm: np.ndarray) -> np.ndarray:
+    """A palm detection's direction from its wrist's keypoint to its middle finger's
+    knuckle (image up where they meet)."""
+    return unit(np.asarray(palm[8:10], dtype=float) - np.asarray(palm[4:6], dtype=float))[0]
 
 
 def palm_crop(palm: np.ndarray) -> RotatedSquare:
@@ -94,7 +100,7 @@ def palm_crop(palm: np.ndarray) -> RotatedSquare:
     keypoint lies below the middle finger's, shifted half the box's height toward the
     fingers, and 2.6 times its longer side."""
     cx, cy, w, h = (float(v) for v in palm[:4])
-    up, _ = unit(np.asarray(palm[8:10], dtype=float) - np.asarray(palm[4:6], dtype=float))
+    up = fingerward(palm)
     centre = np.array([cx, cy]) + 0.5 * h * up
     return RotatedSquare(float(centre[0]), float(centre[1]), 2.6 * max(w, h),
                          float(up[0]), float(up[1]))
@@ -131,9 +137,10 @@ class MediapipeOptions:
     hand_scale: float = 1.3             # palm box to hand box
     # The hand box's centre moved from the palm box's this many palm sides toward the
     # fingers (from the wrist keypoint toward the middle finger's knuckle), as mediapipe
-    # Hands shifts its hand crop: the palm box is centred on the palm, the hand reaches
-    # past it (drawn hands of the tuning photos: a median 0.40-0.43 sides along that
-    # axis, README "The hand box toward the fingers"); 0: the palm box's centre.
+    # Hands shifts its hand crop (drawn hands of the tuning photos: a median 0.40-0.43
+    # sides along that axis); 0: the palm box's centre. Screened, not kept: a hand
+    # raised by the face is drawn no further than its palm box, and 0.3 took those
+    # boxes off it (README, "The hand box toward the fingers").
     hand_shift: float = 0.0
     # Tiles per side of the scan for small (far) faces; 0: none; -1: from the image
     # size, the fewest whose side is at most max_tile pixels and the image's height.
