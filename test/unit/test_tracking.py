@@ -141,3 +141,40 @@ def test_unborn_face_hold_size_leaves_a_born_track_its_size_rate():
         out = bank.update([det(FACE, 200, 100, 40 + 4 * i)], i * DT)
     out = bank.update([], 8 * DT)
     assert out[0].box.width > 40 + 4 * 7 + 2       # predicted on along its growth
+
+
+@pytest.mark.parametrize("oldest_only", [False, True])
+def test_report_oldest_overlapping_reports_one_of_two_tracks_on_one_hand(oldest_only):
+    """One hand seen in turn as a small box (the landmarks') and a big one (the palm
+    model's): IoU under the threshold, so two tracks, each predicted through the other's
+    frames. With `report_oldest_overlapping` only the older is reported; hands apart,
+    and a face on a hand, are reported either way."""
+    bank = TrackerBank(TrackerOptions(min_hits=3, report_oldest_overlapping=oldest_only))
+    small, big = det(HAND, 100, 100, 20), det(HAND, 104, 100, 52)   # IoU 0.15
+    other_hand, face = det(HAND, 300, 100, 20), det(FACE, 100, 100, 40)
+    assert iou_matrix(np.array([[100, 100, 20, 20]], float),
+                      np.array([[104, 100, 52, 52]], float))[0, 0] < 0.2
+    out = []
+    for i in range(12):
+        out = bank.update([small if i % 2 == 0 else big, other_hand, face], i * DT)
+    assert len([t for t in bank.tracks if t.label == HAND]) == 3   # the tracks all live
+    hands = sorted((o for o in out if o.label == HAND), key=lambda o: o.box.cx)
+    assert [o.label for o in out].count(FACE) == 1
+    if oldest_only:
+        assert len(hands) == 2
+        assert hands[0].track_id == min(t.id for t in bank.tracks
+                                        if t.label == HAND and t.box.cx < 200)
+        assert hands[1].box.cx == pytest.approx(300, abs=1)
+    else:
+        assert len(hands) == 3
+
+
+def test_oldest_of_overlapping_keeps_the_order_and_the_lowest_id():
+    from pointing_gesture.tracking import oldest_of_overlapping
+
+    a = Detection(HAND, Box(100, 100, 20, 20), 0.9, 5)
+    b = Detection(HAND, Box(105, 100, 40, 40), 0.9, 2)    # on a, older
+    c = Detection(HAND, Box(200, 100, 20, 20), 0.9, 7)    # apart
+    d = Detection(FACE, Box(100, 100, 20, 20), 0.9, 9)    # on a, another label
+    assert oldest_of_overlapping([a, b, c, d]) == [b, c, d]
+    assert oldest_of_overlapping([]) == []
