@@ -116,7 +116,6 @@ iou_threshold: 0.2
 min_hits: 3                   # detections before a track is published
 hand_min_hits: 0              # the same for hands; 0: min_hits (2: README)
 max_misses: 5                 # frames a track is predicted without a detection
-report_oldest_overlapping: false  # of tracks of a label on one another, only the oldest
 position_noise: 0.05
 size_noise: 0.05
 measurement_noise: 0.05

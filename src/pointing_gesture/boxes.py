@@ -52,14 +52,6 @@ class Box:
         return (abs(x - self.cx) <= scale * self.width / 2.0
                 and abs(y - self.cy) <= scale * self.height / 2.0)
 
-    def covers(self, other: "Box") -> bool:
-        """`other`'s centre lies inside this box."""
-        return self.contains(other.cx, other.cy)
-
-    def on_one_another(self, other: "Box") -> bool:
-        """Either box covers the other's centre (boxes of one thing)."""
-        return self.covers(other) or other.covers(self)
-
     @property
     def top(self) -> float:
         return self.cy - self.height / 2.0

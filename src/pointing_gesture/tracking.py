@@ -40,12 +40,6 @@ class TrackerOptions:
     # well, the newcomers' hands came no sooner. Judged and not made the default: the
     # held-out newcomers' faces came no sooner (README, "A newcomer's face box held").
     unborn_face_hold_size: bool = False
-    # Of born tracks of one label whose boxes lie on one another (either's centre inside
-    # the other's box), only the oldest is reported. The palm model's box and the body
-    # stage's landmark box of one hand differ in size (IoU 0.2 or less), the frame's one
-    # detection of it matches one track and the other is predicted through its misses,
-    # so both were reported: a second hand on the hand (README, "One box a hand").
-    report_oldest_overlapping: bool = False
 
     def __post_init__(self):
         if not 0.0 <= self.iou_threshold < 1.0 or self.min_hits < 1 or self.max_misses < 0 \
@@ -69,16 +63,6 @@ def iou_matrix(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     inter = iw * ih
     union = (a[:, 2] * a[:, 3])[:, None] + (b[:, 2] * b[:, 3])[None, :] - inter
     return np.where(union > 0, inter / np.maximum(union, 1e-12), 0.0)
-
-
-def oldest_of_overlapping(detections: Sequence[Detection]) -> List[Detection]:
-    """`detections` (of born tracks) less each lying on one of its label with a lower
-    track id (an older track), in their order."""
-    kept: List[Detection] = []
-    for d in sorted(detections, key=lambda d: d.track_id):
-        if not any(k.label == d.label and k.box.on_one_another(d.box) for k in kept):
-            kept.append(d)
-    return [d for d in detections if any(d is k for k in kept)]
 
 
 def _array(box: Box) -> np.ndarray:
@@ -187,7 +171,7 @@ class TrackerBank:
             if track.id:
                 score = track.score * self.options.miss_score_decay ** track.misses
                 out.append(Detection(track.label, track.box, score, track.id))
-        return oldest_of_overlapping(out) if self.options.report_oldest_overlapping else out
+        return out
 
     def end(self, track_id: int) -> None:
         """The born track `track_id` ends now (nothing vouches for it any more)."""

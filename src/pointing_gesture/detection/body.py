@@ -755,9 +755,9 @@ def off_the_hands(box: Box, bodies: Sequence[BodyLandmarks], options: BodyOption
 
 def covers(box: Box, other: Box) -> bool:
     """`other`'s centre lies inside `box`."""
-    return box.covers(other)
+    return box.contains(other.cx, other.cy)
 
 
 def on_one_another(a: Box, b: Box) -> bool:
     """Either box covers the other's centre (boxes of one thing)."""
-    return a.on_one_another(b)
+    return covers(a, b) or covers(b, a)
