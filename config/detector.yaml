@@ -73,6 +73,7 @@ hand_size: 0.076              # landmark hand box side, fraction of the body cro
 hand_centre: 0.8              # its centre: this much of the way from wrist to knuckles
 hand_score: 0.6               # score of a landmark hand (and face, times its nose visibility)
 hand_reach: 2.0               # palm boxes farther than this (hand sizes) from a hand: dropped
+hand_cover_nearest: false     # a detected hand keeps out only the landmark hand nearest it
 body_faces: true              # a face from the landmarks where the face model found none
 face_size: 0.083              # its side, of the body crop (measured on d435_pointing)
 face_visibility: 0.5          # least visibility of the nose and both eyes for it

@@ -15,7 +15,7 @@ from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.base import Detector, Region  # noqa: E402
 from pointing_gesture.detection.body import (  # noqa: E402
     BodyOptions, HandCheck, arm_points, body_crop_of, faces_of, hand_box, hands_of,
-    hands_under, merge_crops, on_crop, person_regions, search_region, upright,
+    hands_under, merge_crops, on_crop, on_one_another, person_regions, search_region, upright,
     with_body_faces, with_body_hands)
 from pointing_gesture.detection.landmarks import (  # noqa: E402
     AUX_CENTRE, AUX_SCALE, LANDMARK, POSE_DETECTOR, BodyLandmarks, PoseLandmarker,
@@ -204,6 +204,32 @@ def test_body_hands_fill_in_and_false_palm_boxes_go():
     hidden = body_at({"right_wrist": (50, 100), "right_index": (56, 100)}, visibility=0.1)
     assert hands_of([hidden], options) == []
     assert with_body_hands([palm_on_right], [hidden], options) == [palm_on_right]
+
+
+@pytest.mark.parametrize("nearest", [False, True])
+def test_hand_cover_nearest_lets_a_palm_box_keep_out_only_its_own_landmark_hand(nearest):
+    """Two hands close together (boxes 30 px, 18 px apart): the palm box of the
+    right hand lies on both landmark hands. By default it keeps both out; with
+    `hand_cover_nearest` only the right one, and the left hand is added. Both wrists
+    read on one spot still give one hand either way."""
+    body = body_at({"right_wrist": (50, 100), "right_index": (56, 100),
+                    "right_pinky": (56, 106), "left_wrist": (70, 100),
+                    "left_index": (76, 100), "left_pinky": (76, 106)})
+    options = BodyOptions(hand_cover_nearest=nearest)
+    right, left = sorted(hands_of([body], options), key=lambda h: h.box.cx)
+    palm = Detection(HAND, Box(right.box.cx + 6, right.box.cy, 34, 34), 0.9)
+    assert on_one_another(palm.box, left.box) and on_one_another(palm.box, right.box)
+    hands = [d for d in with_body_hands([palm], [body], options) if d.label == HAND]
+    assert palm in hands
+    assert [h.box.cx for h in hands if h is not palm] == ([pytest.approx(left.box.cx)]
+                                                         if nearest else [])
+    one_spot = body_at({"right_wrist": (50, 100), "right_index": (56, 100),
+                        "right_pinky": (56, 106), "left_wrist": (51, 100),
+                        "left_index": (57, 100), "left_pinky": (57, 106)})
+    assert len([d for d in with_body_hands([], [one_spot], options) if d.label == HAND]) == 1
+    far_palm = Detection(HAND, Box(300, 100, 30, 30), 0.9)     # on neither: both added
+    assert len([d for d in with_body_hands([far_palm], [one_spot], options)
+                if d.label == HAND]) == 2
 
 
 # A person standing before the camera: shoulders 40 px apart, hips below them.

@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass, replace
-from typing import Callable, List, Optional, Sequence, Tuple
+from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -135,6 +135,11 @@ class BodyOptions:
     # A face box where the face model found none, from the nose, eyes and mouth
     # corners (their mean: the drawn box's centre within 0.08 of its size on
     # d435_pointing), side face_size of the body crop (0.083 there, IQR 0.079-0.084).
+    # A detected hand keeps out (stands for) only the landmark hand nearest it, not
+    # every one whose box it is on: two hands close together (a boy holding a doughnut
+    # in both hands by his face), the palm box of one kept the other's landmark hand
+    # out (README, "The hand box toward the fingers"); False: every one it is on.
+    hand_cover_nearest: bool = False
     body_faces: bool = True
     face_size: float = 0.083
     face_visibility: float = 0.5       # least visibility of the nose and both eyes
@@ -695,7 +700,8 @@ def with_body_hands(found: Sequence[Detection], bodies: Sequence[BodyLandmarks],
     landmarks' slightly different place: where the palm model finds a hand on some
     frames and not on others, the hand would otherwise jump between the two."""
     out = [d for d in found if d.label != HAND or not off_the_hands(d.box, bodies, options)]
-    return with_missing(out, hands_of(bodies, options), width, height, tracked)
+    return with_missing(out, hands_of(bodies, options), width, height, tracked,
+                        options.hand_cover_nearest)
 
 
 FACE_POINTS = ("nose", "left_eye", "right_eye", "mouth_left", "mouth_right")
@@ -718,22 +724,36 @@ def with_body_faces(found: Sequence[Detection], bodies: Sequence[BodyLandmarks],
 
 
 def with_missing(out: List[Detection], extra: Sequence[Detection], width: float,
-                 height: float, tracked: Sequence[Box]) -> List[Detection]:
+                 height: float, tracked: Sequence[Box], nearest_only: bool = False
+                 ) -> List[Detection]:
     """`out` with each of `extra` (landmark boxes of one label) that lies inside the
     image and that no box of its label in `out` covers; one on a tracked box of
-    `tracked` takes that box."""
-    label_boxes = {}
+    `tracked` takes that box. With `nearest_only`, a box of `out` keeps out only the
+    one of `extra` nearest it (an `extra` already added still keeps out any other on
+    it: both wrists read on one spot give one hand)."""
+    def nearest(box: Box, label: int) -> Optional[Detection]:
+        same = [e for e in extra if e.label == label]
+        return min(same, key=lambda e: (e.box.cx - box.cx) ** 2 + (e.box.cy - box.cy) ** 2,
+                   default=None)
+
+    label_boxes: Dict[int, List[Box]] = {}
+    owners: Dict[int, List[Optional[Detection]]] = {}   # the extra each box stands for
     for d in out:
         label_boxes.setdefault(d.label, []).append(d.box)
+        owners.setdefault(d.label, []).append(nearest(d.box, d.label) if nearest_only else None)
     for e in extra:
         if not (0 <= e.box.cx < width and 0 <= e.box.cy < height):
             continue
+        original = e
         e = replace(e, box=next((t for t in tracked if covers(t, e.box)), e.box))
         boxes = label_boxes.setdefault(e.label, [])
-        if any(on_one_another(b, e.box) for b in boxes):
+        stands_for = owners.setdefault(e.label, [])
+        if any(on_one_another(b, e.box) and (owner is None or owner is original)
+               for b, owner in zip(boxes, stands_for)):
             continue
         out.append(e)
         boxes.append(e.box)
+        stands_for.append(None)
     return out
 
 
