@@ -209,9 +209,10 @@ def test_body_hands_fill_in_and_false_palm_boxes_go():
 @pytest.mark.parametrize("nearest", [False, True])
 def test_hand_cover_nearest_lets_a_palm_box_keep_out_only_its_own_landmark_hand(nearest):
     """Two hands close together (boxes 30 px, 18 px apart): the palm box of the
-    right hand lies on both landmark hands. By default it keeps both out; with
-    `hand_cover_nearest` only the right one, and the left hand is added. Both wrists
-    read on one spot still give one hand either way."""
+    right hand lies on both landmark hands. By default it keeps both out (and its track
+    box, taken by the right one, keeps out the left); with `hand_cover_nearest` only the
+    right one, and the left hand is added in its own box. Both wrists read on one spot still give one hand
+    either way."""
     body = body_at({"right_wrist": (50, 100), "right_index": (56, 100),
                     "right_pinky": (56, 106), "left_wrist": (70, 100),
                     "left_index": (76, 100), "left_pinky": (76, 106)})
@@ -223,6 +224,13 @@ def test_hand_cover_nearest_lets_a_palm_box_keep_out_only_its_own_landmark_hand(
     assert palm in hands
     assert [h.box.cx for h in hands if h is not palm] == ([pytest.approx(left.box.cx)]
                                                          if nearest else [])
+    # No palm box this frame, the right hand's track box on both: the right landmark
+    # hand takes it; by default the left is then kept out by it, with
+    # `hand_cover_nearest` added in its own box.
+    landmark = sorted((d.box for d in with_body_hands([], [body], options,
+                                                      tracked=[palm.box])
+                       if d.label == HAND), key=lambda b: b.cx)
+    assert landmark == ([palm.box, left.box] if nearest else [palm.box])
     one_spot = body_at({"right_wrist": (50, 100), "right_index": (56, 100),
                         "right_pinky": (56, 106), "left_wrist": (51, 100),
                         "left_index": (57, 100), "left_pinky": (57, 106)})

@@ -728,9 +728,10 @@ def with_missing(out: List[Detection], extra: Sequence[Detection], width: float,
                  ) -> List[Detection]:
     """`out` with each of `extra` (landmark boxes of one label) that lies inside the
     image and that no box of its label in `out` covers; one on a tracked box of
-    `tracked` takes that box. With `nearest_only`, a box of `out` keeps out only the
-    one of `extra` nearest it (an `extra` already added still keeps out any other on
-    it: both wrists read on one spot give one hand)."""
+    `tracked` takes that box. With `nearest_only`, a box of `out` keeps out, and a
+    tracked box is taken by, only the one of `extra` nearest it (an `extra` already
+    added still keeps out any other on it: both wrists read on one spot give one
+    hand)."""
     def nearest(box: Box, label: int) -> Optional[Detection]:
         same = [e for e in extra if e.label == label]
         return min(same, key=lambda e: (e.box.cx - box.cx) ** 2 + (e.box.cy - box.cy) ** 2,
@@ -745,14 +746,18 @@ def with_missing(out: List[Detection], extra: Sequence[Detection], width: float,
         if not (0 <= e.box.cx < width and 0 <= e.box.cy < height):
             continue
         original = e
-        e = replace(e, box=next((t for t in tracked if covers(t, e.box)), e.box))
+        e = replace(e, box=next((t for t in tracked if covers(t, e.box) and (
+            not nearest_only or nearest(t, e.label) is original)), e.box))
         boxes = label_boxes.setdefault(e.label, [])
         stands_for = owners.setdefault(e.label, [])
-        if any(on_one_another(b, e.box) and (owner is None or owner is original)
+        # With nearest_only, where the hand is: its own box, not a tracked box it took
+        # (which may reach over a hand beside it).
+        place = original.box if nearest_only else e.box
+        if any(on_one_another(b, place) and (owner is None or owner is original)
                for b, owner in zip(boxes, stands_for)):
             continue
         out.append(e)
-        boxes.append(e.box)
+        boxes.append(place)
         stands_for.append(None)
     return out
 
