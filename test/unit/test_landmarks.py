@@ -211,8 +211,8 @@ def test_hand_cover_nearest_lets_a_palm_box_keep_out_only_its_own_landmark_hand(
     """Two hands close together (boxes 30 px, 18 px apart): the palm box of the
     right hand lies on both landmark hands. By default it keeps both out (and its track
     box, taken by the right one, keeps out the left); with `hand_cover_nearest` only the
-    right one, and the left hand is added in its own box. Both wrists read on one spot still give one hand
-    either way."""
+    right one, and the left hand is added in its own box. Both wrists read on one spot
+    still give one hand either way."""
     body = body_at({"right_wrist": (50, 100), "right_index": (56, 100),
                     "right_pinky": (56, 106), "left_wrist": (70, 100),
                     "left_index": (76, 100), "left_pinky": (76, 106)})
