@@ -146,6 +146,7 @@ def test_hand_centre_lies_fingerward_of_the_palm_box():
     assert hand_centre(upright, 0.0) == pytest.approx((100, 200))
     right = np.array([100, 200, 30, 40, 80, 200, 0, 0, 120, 200])
     assert hand_centre(right, 0.5) == pytest.approx((120, 200))
+    assert hand_centre(np.array([100, 200, 30, 40]), 0.5) == pytest.approx((100, 200))
 
 
 def test_region_round_trip():

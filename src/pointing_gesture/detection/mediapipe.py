@@ -82,7 +82,10 @@ PALM_KEYPOINTS = 3  # palm keypoints kept: wrist, index and middle finger knuckl
 def hand_centre(palm: np.ndarray, shift: float) -> Tuple[float, float]:
     """The centre of the hand a palm detection (cx, cy, w, h, then its keypoints; image
     pixels) is the palm of: `shift` times its longer side from its centre toward the
-    fingers (from the wrist's keypoint toward the middle finger's knuckle)."""
+    fingers (from the wrist's keypoint toward the middle finger's knuckle); one
+    without those keypoints (a box alone), its centre."""
+    if len(palm) < 10:
+        return float(palm[0]), float(palm[1])
     up = fingerward(palm)
     reach = shift * max(float(palm[2]), float(palm[3]))
     return float(palm[0]) + reach * float(up[0]), float(palm[1]) + reach * float(up[1])
