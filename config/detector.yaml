@@ -15,7 +15,7 @@ face_threshold: 0.5
 palm_threshold: 0.35
 nms_iou: 0.3
 hand_scale: 1.3               # palm box to hand box
-hand_shift: 0.0               # its centre moved that many palm sides fingerward (screened, off)
+hand_shift: 0.0               # its centre moved that many palm sides fingerward (README)
 tiles: -1                     # tiles per side of the scan for far faces; 0: none; -1: from
 max_tile: 512.0               # the image size: tiles of at most max_tile px and the image's
                               # height, 2x2 at least
@@ -73,7 +73,7 @@ hand_size: 0.076              # landmark hand box side, fraction of the body cro
 hand_centre: 0.8              # its centre: this much of the way from wrist to knuckles
 hand_score: 0.6               # score of a landmark hand (and face, times its nose visibility)
 hand_reach: 2.0               # palm boxes farther than this (hand sizes) from a hand: dropped
-hand_cover_nearest: false     # a detected hand keeps out only the landmark hand nearest it
+hand_cover_nearest: false     # a detected hand keeps out only the landmark hand nearest it (README)
 body_faces: true              # a face from the landmarks where the face model found none
 face_size: 0.083              # its side, of the body crop (measured on d435_pointing)
 face_visibility: 0.5          # least visibility of the nose and both eyes for it

@@ -132,14 +132,15 @@ class BodyOptions:
     # A detected hand farther than this many hand sizes from both wrists and index
     # fingers of the person it lies on is not a hand.
     hand_reach: float = 2.0
-    # A face box where the face model found none, from the nose, eyes and mouth
-    # corners (their mean: the drawn box's centre within 0.08 of its size on
-    # d435_pointing), side face_size of the body crop (0.083 there, IQR 0.079-0.084).
     # A detected hand keeps out (stands for) only the landmark hand nearest it, not
     # every one whose box it is on: two hands close together (a boy holding a doughnut
     # in both hands by his face), the palm box of one kept the other's landmark hand
-    # out (README, "The hand box toward the fingers"); False: every one it is on.
+    # out; False: every one it is on. Judged with hand_shift 0.3 and not made the
+    # default (README, "The hand box toward the fingers").
     hand_cover_nearest: bool = False
+    # A face box where the face model found none, from the nose, eyes and mouth
+    # corners (their mean: the drawn box's centre within 0.08 of its size on
+    # d435_pointing), side face_size of the body crop (0.083 there, IQR 0.079-0.084).
     body_faces: bool = True
     face_size: float = 0.083
     face_visibility: float = 0.5       # least visibility of the nose and both eyes

@@ -84,7 +84,7 @@ def hand_centre(palm: np.ndarray, shift: float) -> Tuple[float, float]:
     pixels) is the palm of: `shift` times its longer side from its centre toward the
     fingers (from the wrist's keypoint toward the middle finger's knuckle); one
     without those keypoints (a box alone), its centre."""
-    if len(palm) < 10:
+    if len(palm) < 4 + 2 * PALM_KEYPOINTS:
         return float(palm[0]), float(palm[1])
     up = fingerward(palm)
     reach = shift * max(float(palm[2]), float(palm[3]))
@@ -141,9 +141,9 @@ class MediapipeOptions:
     # The hand box's centre moved from the palm box's this many palm sides toward the
     # fingers (from the wrist keypoint toward the middle finger's knuckle), as mediapipe
     # Hands shifts its hand crop (drawn hands of the tuning photos: a median 0.40-0.43
-    # sides along that axis); 0: the palm box's centre. Screened, not kept: a hand
-    # raised by the face is drawn no further than its palm box, and 0.3 took those
-    # boxes off it (README, "The hand box toward the fingers").
+    # sides along that axis); 0: the palm box's centre. 0.3 with hand_cover_nearest was
+    # judged and not made the default: held-out false hands 10 % fewer, but 5 hands of
+    # 1196 fewer (README, "The hand box toward the fingers").
     hand_shift: float = 0.0
     # Tiles per side of the scan for small (far) faces; 0: none; -1: from the image
     # size, the fewest whose side is at most max_tile pixels and the image's height.
