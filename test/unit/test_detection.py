@@ -739,10 +739,11 @@ def test_model_input_is_rgb_nchw_in_the_models_range(low, high):
 
 
 class _FixedModel:
-    """A stand-in SSD model: the same boxes (image pixels) wherever it looks."""
+    """A stand-in SSD model: the same boxes (image pixels; `columns` a row: 4, or 10
+    with the palm model's three keypoints) wherever it looks."""
 
-    def __init__(self, boxes):
-        self.boxes = np.array(boxes, float).reshape(-1, 4)
+    def __init__(self, boxes, columns: int = 4):
+        self.boxes = np.array(boxes, float).reshape(-1, columns)
 
     def run(self, image, region, threshold):
         return self.boxes, np.full(len(self.boxes), 0.9)
@@ -973,13 +974,6 @@ def test_hand_shift_moves_the_palm_s_hand_box_and_keeps_its_palm_check():
     from pointing_gesture.boxes import Box, Detection
     from pointing_gesture.detection.mediapipe import MediapipeOptions
 
-    class _PalmWithKeypoints:
-        def __init__(self, rows):
-            self.rows = np.array(rows, float)
-
-        def run(self, image, region, threshold):
-            return self.rows, np.full(len(self.rows), 0.9)
-
     face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
     image = np.zeros((480, 640, 3), np.uint8)
     # A palm at (420, 260), side 30, fingers up (wrist below the middle knuckle).
@@ -988,7 +982,7 @@ def test_hand_shift_moves_the_palm_s_hand_box_and_keeps_its_palm_check():
     for shift in (0.0, 0.4):
         detector = bare_detector(MediapipeOptions(body_interleave=False, hand_shift=shift))
         detector.face = detector.face_crop = _FixedModel([[320.0, 150.0, 40.0, 40.0]])
-        detector.palm = _PalmWithKeypoints([palm])
+        detector.palm = _FixedModel([palm], columns=10)
         found = [d for d in detector.detect(image, [face]) if d.label == HAND]
         assert len(found) == 1
         hands[shift] = found[0].box
@@ -999,8 +993,8 @@ def test_hand_shift_moves_the_palm_s_hand_box_and_keeps_its_palm_check():
     # A palm box on the face whose shifted centre would leave it: dropped all the same.
     detector = bare_detector(MediapipeOptions(body_interleave=False, hand_shift=1.0))
     detector.face = detector.face_crop = _FixedModel([[320.0, 150.0, 40.0, 40.0]])
-    detector.palm = _PalmWithKeypoints([[320.0, 160.0, 30.0, 30.0,
-                                         320.0, 175.0, 0.0, 0.0, 320.0, 145.0]])
+    detector.palm = _FixedModel([[320.0, 160.0, 30.0, 30.0,
+                                  320.0, 175.0, 0.0, 0.0, 320.0, 145.0]], columns=10)
     assert [d for d in detector.detect(image, [face]) if d.label == HAND] == []
     for bad in (dict(hand_shift=-0.1), dict(hand_shift=1.5), dict(hand_scale=0.0)):
         with pytest.raises(ValueError):

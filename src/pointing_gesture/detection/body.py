@@ -733,22 +733,21 @@ def with_missing(out: List[Detection], extra: Sequence[Detection], width: float,
     tracked box is taken by, only the one of `extra` nearest it (an `extra` already
     added still keeps out any other on it: both wrists read on one spot give one
     hand)."""
-    def nearest(box: Box, label: int) -> Optional[Detection]:
-        same = [e for e in extra if e.label == label]
-        return min(same, key=lambda e: (e.box.cx - box.cx) ** 2 + (e.box.cy - box.cy) ** 2,
+    def nearest(box: Box) -> Optional[Detection]:
+        return min(extra, key=lambda e: (e.box.cx - box.cx) ** 2 + (e.box.cy - box.cy) ** 2,
                    default=None)
 
     label_boxes: Dict[int, List[Box]] = {}
     owners: Dict[int, List[Optional[Detection]]] = {}   # the extra each box stands for
     for d in out:
         label_boxes.setdefault(d.label, []).append(d.box)
-        owners.setdefault(d.label, []).append(nearest(d.box, d.label) if nearest_only else None)
+        owners.setdefault(d.label, []).append(nearest(d.box) if nearest_only else None)
     for e in extra:
         if not (0 <= e.box.cx < width and 0 <= e.box.cy < height):
             continue
         original = e
         e = replace(e, box=next((t for t in tracked if covers(t, e.box) and (
-            not nearest_only or nearest(t, e.label) is original)), e.box))
+            not nearest_only or nearest(t) is original)), e.box))
         boxes = label_boxes.setdefault(e.label, [])
         stands_for = owners.setdefault(e.label, [])
         # With nearest_only, where the hand is: its own box, not a tracked box it took
