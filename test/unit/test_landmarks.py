@@ -1092,6 +1092,39 @@ def test_with_quick_birth_a_landmark_hand_the_hand_check_saw_is_born_at_once():
     assert first_frame_reported(None, boxes=[Box(300, 300, 30, 30)]) == 2   # palm box
 
 
+def test_a_palm_box_the_palm_check_is_sure_of_is_born_at_once():
+    """A palm box the detector's closer look is sure of (is_sure_hand:
+    quick_palm_presence) is born on its first match, and still vetted (is_hand);
+    one it is not sure of, or without the body stage (no vet), waits for its third."""
+    from pointing_gesture.detection.pipeline import DetectionPipeline
+    from pointing_gesture.tracking import TrackerBank
+
+    class Sure(Boxes):
+        def __init__(self, sure, hand=True):
+            super().__init__([Box(300, 300, 30, 30)], hand=hand)
+            self.sure = sure
+
+        def is_sure_hand(self, detection):
+            return self.sure
+
+    image = np.zeros((480, 640, 3), np.uint8)
+    body = body_at(dict(TORSO))
+
+    def first_frame_reported(detector, body_stage=True):
+        pipeline = DetectionPipeline(detector, TrackerBank(THIRD_FRAME),
+                                     BodyOptions(body=body_stage))
+        for i in range(5):
+            out = pipeline.process(image, i / 30.0, [body])
+            if any(d.label == HAND and d.box.contains(300, 300) for d in out):
+                return i   # the palm box's track (not the body's own left hand)
+        return None
+
+    assert first_frame_reported(Sure(True)) == 0
+    assert first_frame_reported(Sure(False)) == 2
+    assert first_frame_reported(Sure(True, hand=False)) is None   # vetted still
+    assert first_frame_reported(Sure(True), body_stage=False) == 2
+
+
 def test_with_quick_face_birth_a_face_box_on_a_landmark_face_is_born_at_once():
     """quick_face_birth: the face model's box on a body's landmark face is born on its
     first match; without the option, without a body, off every landmark face, or a

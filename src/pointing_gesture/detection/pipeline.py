@@ -99,16 +99,20 @@ class DetectionPipeline:
         o = self.body_options
         quick_hands = o.quick_birth and self.hand_check is not None
         landmark_faces = faces_of(bodies, o) if o.quick_face_birth else []
-        if quick_hands or landmark_faces:
+        if quick_hands or landmark_faces or vet is not None:
             def quick(d: Detection) -> bool:
                 if d.label == FACE:
                     # The face model's box on a body's landmark face: two models saw
                     # a face there (a landmark face alone waits for its matches).
                     return any(d is f for f in own) and any(
                         on_one_another(d.box, b.box) for b in landmark_faces)
-                return quick_hands and d.label == HAND and not any(d is f for f in own) \
-                    and any(self.hand_check.saw(body, arm)
-                            for body, arm in hands_under(d.box, bodies, o))
+                if d.label != HAND:
+                    return False
+                if any(d is f for f in own):
+                    # A palm box the palm check is sure of (quick_palm_presence).
+                    return self.detector.is_sure_hand(d)
+                return quick_hands and any(self.hand_check.saw(body, arm)
+                                           for body, arm in hands_under(d.box, bodies, o))
         if self.tracker is None:
             return [d for d in found if vet is None or vet(d)]
         tracks = self.tracker.update(found, stamp, vet=vet, quick=quick)
