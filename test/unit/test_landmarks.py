@@ -1095,16 +1095,18 @@ def test_with_quick_birth_a_landmark_hand_the_hand_check_saw_is_born_at_once():
 def test_a_palm_box_the_palm_check_is_sure_of_is_born_at_once():
     """A palm box the detector's closer look is sure of (is_sure_hand:
     quick_palm_presence) is born on its first match, and still vetted (is_hand);
-    one it is not sure of, or without the body stage (no vet), waits for its third."""
+    one it is not sure of, or without the body stage (no vet), waits for its third,
+    asked on the track's first match only (a look a palm track, not a frame)."""
     from pointing_gesture.detection.pipeline import DetectionPipeline
     from pointing_gesture.tracking import TrackerBank
 
     class Sure(Boxes):
         def __init__(self, sure, hand=True):
             super().__init__([Box(300, 300, 30, 30)], hand=hand)
-            self.sure = sure
+            self.sure, self.sure_asked = sure, 0
 
         def is_sure_hand(self, detection):
+            self.sure_asked += 1
             return self.sure
 
     image = np.zeros((480, 640, 3), np.uint8)
@@ -1120,7 +1122,8 @@ def test_a_palm_box_the_palm_check_is_sure_of_is_born_at_once():
         return None
 
     assert first_frame_reported(Sure(True)) == 0
-    assert first_frame_reported(Sure(False)) == 2
+    unsure = Sure(False)
+    assert first_frame_reported(unsure) == 2 and unsure.sure_asked == 1
     assert first_frame_reported(Sure(True, hand=False)) is None   # vetted still
     assert first_frame_reported(Sure(True), body_stage=False) == 2
 

@@ -100,7 +100,7 @@ class DetectionPipeline:
         quick_hands = o.quick_birth and self.hand_check is not None
         landmark_faces = faces_of(bodies, o) if o.quick_face_birth else []
         if quick_hands or landmark_faces or vet is not None:
-            def quick(d: Detection) -> bool:
+            def quick(d: Detection, matches: int) -> bool:
                 if d.label == FACE:
                     # The face model's box on a body's landmark face: two models saw
                     # a face there (a landmark face alone waits for its matches).
@@ -109,8 +109,10 @@ class DetectionPipeline:
                 if d.label != HAND:
                     return False
                 if any(d is f for f in own):
-                    # A palm box the palm check is sure of (quick_palm_presence).
-                    return self.detector.is_sure_hand(d)
+                    # A palm box the palm check is sure of (quick_palm_presence), asked
+                    # on the track's first match only: one look more a palm track at
+                    # most, not one a frame on a box that flickers unborn.
+                    return matches == 1 and self.detector.is_sure_hand(d)
                 return quick_hands and any(self.hand_check.saw(body, arm)
                                            for body, arm in hands_under(d.box, bodies, o))
         if self.tracker is None:
