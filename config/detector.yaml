@@ -42,7 +42,7 @@ body_face_looks: false        # one face look beside each palm look while body f
 palm_check: true              # before a hand track is born on a palm box, the hand landmark
 palm_check_model: hand_landmark_lite   # model looks at it: no hand seen (presence under
 palm_presence: 0.25           # palm_presence), no birth yet (knees, pouches, poles)
-quick_palm_presence: 0.0      # a palm box it sees a hand in this surely: born at once (0: off)
+quick_palm_presence: 0.0      # that surely a hand to it: born on its first match (0: off; README)
 parallel_looks: false         # the palm look in a second thread beside the face looks
 newborn_hand_looks: false     # a face just born: its two hand crops the palm look's first
 

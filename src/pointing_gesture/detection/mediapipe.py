@@ -287,8 +287,10 @@ class MediapipeOptions:
     palm_presence: float = 0.25
     # A palm box the palm check sees a hand in with at least this presence is born on
     # its first match, not its `hand_min_hits`th: two models saw a hand there, as
-    # `quick_birth` does for a landmark hand (0: off; README, "A palm box two models
-    # saw, born at once").
+    # `quick_birth` does for a landmark hand. Off (0): 0.9 judged and not kept, held-out
+    # hands within 6 frames more (side by side 652 -> 685 of 1030) but the looks took
+    # the detector's per-frame p95 over its 25 ms target on d435_pointing and
+    # d435_two_people (README, "A palm box two models saw, born at once").
     quick_palm_presence: float = 0.0
     # The frame's palm-model look runs in a thread of its own beside its face looks
     # (on a frame without one, every other face look does), onnxruntime letting go of
