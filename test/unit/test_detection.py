@@ -1025,8 +1025,7 @@ def test_palm_check_asks_the_hand_landmark_model_of_palm_boxes_only():
     face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
     detector.face = detector.face_crop = _FixedModel([[320.0, 150.0, 40.0, 40.0]])
     palm = [[420.0, 200.0, 24.0, 24.0, 420.0, 210.0, 0.0, 0.0, 420.0, 190.0]]
-    detector.palm = type("Palm", (), {"run": lambda self, image, region, threshold: (
-        np.array(palm, float), np.full(1, 0.9))})()
+    detector.palm = _FixedModel(palm, columns=10)
     image = np.zeros((480, 640, 3), np.uint8)
     for presence, is_hand in ((0.2, False), (0.9, True)):
         detector.palm_checker = _FixedChecker(presence)
@@ -1055,8 +1054,7 @@ def test_quick_palm_presence_is_sure_of_a_palm_box_the_check_sees_plainly():
         detector = bare_detector(MediapipeOptions(body_interleave=False, palm_check=True,
                                                   quick_palm_presence=quick))
         detector.face = detector.face_crop = _FixedModel([[320.0, 150.0, 40.0, 40.0]])
-        detector.palm = type("Palm", (), {"run": lambda self, image, region, threshold: (
-            np.array(palm, float), np.full(1, 0.9))})()
+        detector.palm = _FixedModel(palm, columns=10)
         detector.palm_checker = _FixedChecker(presence)
         hand, = [d for d in detector.detect(image, [face]) if d.label == HAND]
         assert detector.is_sure_hand(hand) is sure

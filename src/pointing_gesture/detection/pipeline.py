@@ -99,7 +99,8 @@ class DetectionPipeline:
         o = self.body_options
         quick_hands = o.quick_birth and self.hand_check is not None
         landmark_faces = faces_of(bodies, o) if o.quick_face_birth else []
-        if quick_hands or landmark_faces or vet is not None:
+        quick_palms = vet is not None   # the detector's sure palm boxes: with its vet only
+        if quick_hands or landmark_faces or quick_palms:
             def quick(d: Detection, matches: int) -> bool:
                 if d.label == FACE:
                     # The face model's box on a body's landmark face: two models saw
@@ -112,7 +113,7 @@ class DetectionPipeline:
                     # A palm box the palm check is sure of (quick_palm_presence), asked
                     # on the track's first match only: one look more a palm track at
                     # most, not one a frame on a box that flickers unborn.
-                    return matches == 1 and self.detector.is_sure_hand(d)
+                    return quick_palms and matches == 1 and self.detector.is_sure_hand(d)
                 return quick_hands and any(self.hand_check.saw(body, arm)
                                            for body, arm in hands_under(d.box, bodies, o))
         if self.tracker is None:
