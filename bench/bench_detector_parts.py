@@ -201,8 +201,7 @@ def main() -> int:
     print("\n".join(parts_table(frames)))
     print()
     print("(model parts are onnxruntime's run alone; `detect, all` holds them and the "
-          "crops, decoding and NMS; with parallel_looks the runs overlap, so parts add up "
-          "to more than the frame)")
+          "crops, decoding and NMS)")
     runs = body_timer.frames
     if runs:
         run_ms = np.array([f[FRAME][0] for f in runs]) * 1000.0

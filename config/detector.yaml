@@ -1,8 +1,7 @@
 # detector_node parameters (private: ~name). Loaded by launch/pointing.launch.
 backend: mediapipe            # mediapipe (shipped face + palm models) | yolo (your own model)
 threads: 2                    # onnxruntime threads of the yolo backend's model
-palm_threads: 2               # and of the palm model (1 with parallel_looks)
-busy_palm_threads: 0          # and beside a body stage run (0: palm_threads; README)
+palm_threads: 2               # and of the palm model
 face_threads: 1               # and for the face model (small: one thread is faster)
 max_age: 0.25                 # seconds: older images are dropped, not processed
 
@@ -15,15 +14,12 @@ face_threshold: 0.5
 palm_threshold: 0.35
 nms_iou: 0.3
 hand_scale: 1.3               # palm box to hand box
-hand_shift: 0.0               # its centre moved that many palm sides fingerward (README)
 tiles: -1                     # tiles per side of the scan for far faces; 0: none; -1: from
 max_tile: 512.0               # the image size: tiles of at most max_tile px and the image's
                               # height, 2x2 at least
 tile_overlap: 0.25
 scan_looks: 5                 # face runs a frame of the scan with nobody tracked; 0: all
 face_crop: 4.0                # face crop side, in face sizes
-unborn_face_crop: 0.0         # that of a face not yet confirmed; 0: face_crop
-unborn_crop_tile: 0.0         # and at least this many scan tiles' sides (1: the scale found at)
 reach_crop: 4.2               # hand crop side, in face sizes
 reach: 1.9                    # hand crop centre beside the face, in face sizes
 drop: 1.8                     # and below it, in face sizes
@@ -31,20 +27,11 @@ max_people: 4                 # tracked faces that get crops, biggest first
 newcomer_slot: true           # beside more faces than that, the last crop for a newcomer
 face_looks: 2                 # face-model runs per frame while someone is tracked
 hand_looks: 1                 # palm-model runs per frame (each costs ~3 face runs)
-newcomer_face_look: false     # a face not yet confirmed beside a tracked one: a look every frame
 interleave: false             # true: face looks and hand look on alternate frames (faster, finds less)
 body_interleave: true         # the same while the body stage sees every tracked person's wrists
-rounds_by_looks: false        # looks go round the crops and scan by the looks made, not the frame
-scan_by_looks: false          # the scan alone goes round its regions by its looks, not the frame
-scan_change: 0.0              # grey levels: the scan looks first where the image changed; 0: off
-scan_change_cells: 6          # changed thumbnail cells (20 px) a tile needs for that
-body_face_looks: false        # one face look beside each palm look while body faces stand in
 palm_check: true              # before a hand track is born on a palm box, the hand landmark
 palm_check_model: hand_landmark_lite   # model looks at it: no hand seen (presence under
 palm_presence: 0.25           # palm_presence), no birth yet (knees, pouches, poles)
-quick_palm_presence: 0.0      # that surely a hand to it: born on its first match (0: off; README)
-parallel_looks: false         # the palm look in a second thread beside the face looks
-newborn_hand_looks: false     # a face just born: its two hand crops the palm look's first
 
 # Body stage (BlazePose, models from `make models`): in a thread of its own, it gives
 # the hands the palm model misses (every pointing hand of d435_pointing on the first
@@ -59,14 +46,11 @@ pose_threshold: 0.5           # person detector score
 pose_presence: 0.5            # the landmark model's person-present flag
 body_people: 2                # people read per run
 body_people_kept: 3           # people kept from run to run, read body_people a run in turn
-periodic_search_people: 0     # the periodic search only while fewer are kept (0: body_people_kept)
 crop_merge: 0.25              # person crops nearer than this x their side: one person
 redetect_period: 1.0          # s: look for newcomers this often while tracking
 new_face_search: true         # a face on no body, new since the last search: search now
 read_new_first: true          # the first person a search finds beside those tracked: read at once
-newcomer_alone: false         # and alone, in the run a new face started
 new_face_square: true         # such a search only in the person square nearest the face
-early_newcomer: false         # the node's detector gets a newcomer's landmarks before the run's other reads
 still_change: 5.0             # grey levels: nobody read and the image as still, no new search
 wrist_visibility: 0.5         # least wrist visibility that gives a hand
 interleave_wrists: 2          # visible wrists a person's body needs for body_interleave
@@ -74,19 +58,10 @@ hand_size: 0.076              # landmark hand box side, fraction of the body cro
 hand_centre: 0.8              # its centre: this much of the way from wrist to knuckles
 hand_score: 0.6               # score of a landmark hand (and face, times its nose visibility)
 hand_reach: 2.0               # palm boxes farther than this (hand sizes) from a hand: dropped
-hand_cover_nearest: false     # a detected hand keeps out only the landmark hand nearest it (README)
 body_faces: true              # a face from the landmarks where the face model found none
 face_size: 0.083              # its side, of the body crop (measured on d435_pointing)
 face_visibility: 0.5          # least visibility of the nose and both eyes for it
 upright: true                 # only bodies read upright: nose above shoulders above hips
-search_regions: 0             # >0: tracked faces a run, no body on them, whose body is searched
-search_max_face: 0.06         # for around them (faces under this of the image's longer side: a
-search_side: 9.0              # square this many face sizes wide, centred search_below face
-search_below: 2.5             # sizes below the face), from a face's first frame (README)
-body_from_faces: false        # a face no body is read on gets a landmark crop hung below it
-body_crop_below: 3.3          # (off: it failed held-out guards, README); face sizes from
-body_crop_side: 10.7          # the face to the crop's centre, and its side (measured)
-face_crop_checks: true        # such a body's wrists need the hand model to see a hand
 person_tiles_from: 1000       # >0 px: images this wide are also searched for people in squares
 person_tiles_aspect: 1.3      # >0: and images this many times as wide as tall (640x360, 640x480)
 person_tiles_overlap: 0.5     # least overlap of neighbouring squares, of a side (0.5: 1280x720 gets three)
@@ -100,7 +75,6 @@ arm_toward_camera: 5.0        # widths in front of the shoulder (a fist seen end
 hand_crop_side: 3.5           # the hand model's crop there, in palm lengths (wrist to
 hand_crop_centre: 0.7         # knuckles): its side, and its centre from the wrist fingerward
 quick_birth: true             # a landmark hand the hand check saw is born on its first match
-quick_face_birth: false       # a face box on a body's landmark face: born on its first match
 pose_recheck: true            # one born on its arm's pose alone ends once a newer body run has
                               # the arm out of pointing and the hand model sees no hand
 
@@ -122,4 +96,3 @@ position_noise: 0.05
 size_noise: 0.05
 measurement_noise: 0.05
 miss_score_decay: 0.8
-unborn_face_hold_size: false  # a face track not yet born predicted at its size, not its rate

@@ -17,7 +17,7 @@ import numpy as np
 from filterpy.kalman import KalmanFilter
 from scipy.optimize import linear_sum_assignment
 
-from .boxes import FACE, HAND, Box, Detection
+from .boxes import HAND, Box, Detection
 
 
 @dataclass(frozen=True)
@@ -33,13 +33,6 @@ class TrackerOptions:
     size_noise: float = 0.05
     measurement_noise: float = 0.05  # fraction of box size
     miss_score_decay: float = 0.8    # score factor per missed frame of a predicted box
-    # A face track not yet born predicts its box at its size, not at its size's rate:
-    # that rate comes of its first two boxes, and a newcomer's half-face box then shrank
-    # further each frame it was missed (traced on test/data/people's tuning half: 7 of
-    # the 18 newcomers' faces not reported by frame 10). Hands keep the rate: held as
-    # well, the newcomers' hands came no sooner. Judged and not made the default: the
-    # held-out newcomers' faces came no sooner (README, "A newcomer's face box held").
-    unborn_face_hold_size: bool = False
 
     def __post_init__(self):
         if not 0.0 <= self.iou_threshold < 1.0 or self.min_hits < 1 or self.max_misses < 0 \
@@ -92,8 +85,6 @@ class Track:
         size = max(float(self.kf.x[2, 0]), float(self.kf.x[3, 0]), 1.0)
         self.kf.F = np.eye(8)
         self.kf.F[:4, 4:] = np.eye(4) * dt
-        if o.unborn_face_hold_size and self.id == 0 and self.label == FACE:
-            self.kf.F[2:4, 6:8] = 0.0
         q = np.array([o.position_noise] * 2 + [o.size_noise] * 2) * size
         # Piecewise white-acceleration noise for each (value, rate) pair.
         self.kf.Q = np.zeros((8, 8))
@@ -129,13 +120,12 @@ class TrackerBank:
 
     def update(self, detections: Sequence[Detection], stamp: float,
                vet: Optional[Callable[[Detection], bool]] = None,
-               quick: Optional[Callable[[Detection, int], bool]] = None) -> List[Detection]:
+               quick: Optional[Callable[[Detection], bool]] = None) -> List[Detection]:
         """Feeds one frame's detections (at time `stamp`, seconds); returns the born
         tracks' smoothed boxes with their ids, predicted ones for tracks missed now.
         `vet`: asked of a track's detection of this frame when it is to be born;
-        `quick`: asked of an unborn track's detection of this frame, with the track's
-        matches so far (1: the detection started it), before it has its matches: True
-        lets it be born now (`vet` is still asked)."""
+        `quick`: asked of an unborn track's detection of this frame before it has its
+        matches: True lets it be born now (`vet` is still asked)."""
         dt = 1.0 / 30.0 if self.last_time is None else max(stamp - self.last_time, 1e-3)
         self.last_time = stamp
         for track in self.tracks:
@@ -166,7 +156,7 @@ class TrackerBank:
             # Matched this frame (misses 0): `vet` judges this frame's detection.
             if (track.id == 0 and track.misses == 0
                     and (track.hits >= self.options.hits_to_birth(track.label)
-                         or (quick is not None and quick(track.last, track.hits)))
+                         or (quick is not None and quick(track.last)))
                     and (vet is None or vet(track.last))):
                 track.id = next(self._ids)  # born
             if track.id:

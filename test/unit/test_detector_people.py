@@ -182,7 +182,7 @@ class Seen(Detector):
     def __init__(self):
         self.images = []
 
-    def detect(self, image, hints=(), hands_known=False, faces_known=False):
+    def detect(self, image, hints=(), hands_known=False):
         self.images.append(image)
         return []
 
@@ -475,30 +475,14 @@ def arrival_tracks(**detector_options) -> list:
     pipeline = DetectionPipeline(detector, TrackerBank(TrackerOptions()), body.options,
                                  body.hand_check)
     bodies, tracks = [], []
-    try:
-        for i, image in enumerate(frames):
-            found = pipeline.process(image, i / 30.0, bodies)
-            tracks.append(found)
-            if i % 3 == 0:
-                bodies = body.update(image, i / 30.0, pipeline.faces_seen(),
-                                     [d.box for d in found if d.label == HAND])
-    finally:
-        detector.close()
+    for i, image in enumerate(frames):
+        found = pipeline.process(image, i / 30.0, bodies)
+        tracks.append(found)
+        if i % 3 == 0:
+            bodies = body.update(image, i / 30.0, pipeline.faces_seen(),
+                                 [d.box for d in found if d.label == HAND])
     assert sum(d.label == FACE for d in tracks[-1]) >= 2
     return tracks
-
-
-@pytest.mark.skipif(not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),
-                    reason="no converted models: run `make models`")
-def test_parallel_looks_give_the_same_tracks_on_the_shipped_models():
-    """`parallel_looks` runs the palm look in a second thread, not other looks: the
-    pipeline's tracks are those of the looks one after another, frame by frame."""
-    for parallel in (False, True):
-        detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS,
-                                                      parallel_looks=parallel))
-        assert (detector.pool is not None) is parallel
-        detector.close()
-    assert arrival_tracks(parallel_looks=True) == arrival_tracks(parallel_looks=False)
 
 
 @pytest.mark.skipif(not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),
@@ -507,21 +491,6 @@ def test_the_palm_models_threads_give_the_same_tracks_on_the_shipped_models():
     """`palm_threads` is where the palm model's time goes, not what it finds: one
     thread and two give the same tracks, frame by frame."""
     assert arrival_tracks(palm_threads=1) == arrival_tracks(palm_threads=2)
-
-
-@pytest.mark.skipif(not os.path.isfile(os.path.join(MODELS, "manifest.json")),
-                    reason="no converted models: run `make models`")
-def test_busy_palm_threads_build_a_second_palm_session_only_for_another_count():
-    """`busy_palm_threads` 0 or palm_threads' count: the one palm session; another
-    count: a second session of the same model on that many threads."""
-    for busy, second in ((0, False), (2, False), (1, True)):
-        detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS,
-                                                      busy_palm_threads=busy))
-        assert (detector.busy_palm is not None) is second
-        if second:
-            options = detector.busy_palm.session.get_session_options()
-            assert options.intra_op_num_threads == 1
-            assert detector.busy_palm.keypoints == detector.palm.keypoints
 
 
 def test_someone_arriving_is_the_middle_photo_black_until_their_first_frame():
@@ -560,7 +529,7 @@ def test_evaluate_arrival_counts_from_the_newcomers_first_frame():
         shown[frames[-1].tobytes()] = newcomer
 
     class SeesNewcomer(Detector):
-        def detect(self, image, hints=(), hands_known=False, faces_known=False):
+        def detect(self, image, hints=(), hands_known=False):
             newcomer = shown.get(image.tobytes())
             return [Detection(FACE, b) for b in newcomer["faces"]] if newcomer else []
 
@@ -621,7 +590,7 @@ def test_node_timing_uses_each_body_run_as_late_as_its_model_calls_take():
     from pointing_gesture.detection.landmarks import BodyLandmarks, RotatedSquare
 
     class Nothing(Detector):
-        def detect(self, image, hints=(), hands_known=False, faces_known=False):
+        def detect(self, image, hints=(), hands_known=False):
             return []
 
     class Model:
@@ -640,7 +609,7 @@ def test_node_timing_uses_each_body_run_as_late_as_its_model_calls_take():
         def reset(self):
             self.runs = []
 
-        def update(self, image, stamp, faces=(), hands=(), newcomer=None):
+        def update(self, image, stamp, faces=(), hands=()):
             self.detector.detect(image)
             self.detector.detect(image)
             self.landmarker.landmarks(image, None)
@@ -662,25 +631,6 @@ def test_node_timing_uses_each_body_run_as_late_as_its_model_calls_take():
     untimed = [round(bodies[0].crop.cx) if bodies else None
                for _, bodies in play_sequence(Nothing(), images[:7], stage)]
     assert untimed == [None, 0, 0, 0, 3, 3, 3]      # without it: from the next frame
-
-    class Early(Stage):     # a newcomer handed out after one search and one read
-        def __init__(self):
-            super().__init__()
-            self.options = BodyOptions(early_newcomer=True)
-
-        def update(self, image, stamp, faces=(), hands=(), newcomer=None):
-            self.detector.detect(image)
-            self.landmarker.landmarks(image, None)
-            crop = RotatedSquare(-1.0, 0.0, 100.0)
-            newcomer([BodyLandmarks(np.zeros((33, 2)), np.zeros(33), np.zeros(33),
-                                    np.ones(33), 1.0, crop)])
-            self.landmarker.landmarks(image, None)
-            return [BodyLandmarks(np.zeros((33, 2)), np.zeros(33), np.zeros(33), np.ones(33),
-                                  1.0, RotatedSquare(stamp * 30, 0.0, 100.0))]
-
-    early = [round(bodies[0].crop.cx) if bodies else None
-             for _, bodies in play_sequence(Nothing(), images[:5], Early(), slow)]
-    assert early == [None, None, None, -1, 0]     # 30 + 35 + 25 ms, then + 25 more
 
 
 def test_score_arrival_counts_each_box_by_the_first_frame_that_finds_it():

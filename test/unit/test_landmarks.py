@@ -14,9 +14,8 @@ cv2 = pytest.importorskip("cv2")
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.base import Detector, Region  # noqa: E402
 from pointing_gesture.detection.body import (  # noqa: E402
-    BodyOptions, HandCheck, arm_points, body_crop_of, faces_of, hand_box, hands_of,
-    hands_under, merge_crops, on_crop, on_one_another, person_regions, search_region, upright,
-    with_body_faces, with_body_hands)
+    BodyOptions, HandCheck, arm_points, faces_of, hand_box, hands_of, hands_under,
+    merge_crops, on_crop, person_regions, upright, with_body_faces, with_body_hands)
 from pointing_gesture.detection.landmarks import (  # noqa: E402
     AUX_CENTRE, AUX_SCALE, LANDMARK, POSE_DETECTOR, BodyLandmarks, PoseLandmarker,
     RotatedSquare, decode_poses)
@@ -50,7 +49,7 @@ class Boxes(Detector):
     def __init__(self, boxes=(), label=HAND, hand=True):
         self.boxes, self.label, self.hand, self.asked = list(boxes), label, hand, 0
 
-    def detect(self, image, hints=(), hands_known=False, faces_known=False):
+    def detect(self, image, hints=(), hands_known=False):
         return [Detection(self.label, b, 0.9) for b in self.boxes]
 
     def is_hand(self, detection):
@@ -206,40 +205,6 @@ def test_body_hands_fill_in_and_false_palm_boxes_go():
     assert with_body_hands([palm_on_right], [hidden], options) == [palm_on_right]
 
 
-@pytest.mark.parametrize("nearest", [False, True])
-def test_hand_cover_nearest_lets_a_palm_box_keep_out_only_its_own_landmark_hand(nearest):
-    """Two hands close together (boxes 30 px, 18 px apart): the palm box of the
-    right hand lies on both landmark hands. By default it keeps both out (and its track
-    box, taken by the right one, keeps out the left); with `hand_cover_nearest` only the
-    right one, and the left hand is added in its own box. Both wrists read on one spot
-    still give one hand either way."""
-    body = body_at({"right_wrist": (50, 100), "right_index": (56, 100),
-                    "right_pinky": (56, 106), "left_wrist": (70, 100),
-                    "left_index": (76, 100), "left_pinky": (76, 106)})
-    options = BodyOptions(hand_cover_nearest=nearest)
-    right, left = sorted(hands_of([body], options), key=lambda h: h.box.cx)
-    palm = Detection(HAND, Box(right.box.cx + 6, right.box.cy, 34, 34), 0.9)
-    assert on_one_another(palm.box, left.box) and on_one_another(palm.box, right.box)
-    hands = [d for d in with_body_hands([palm], [body], options) if d.label == HAND]
-    assert palm in hands
-    assert [h.box.cx for h in hands if h is not palm] == ([pytest.approx(left.box.cx)]
-                                                         if nearest else [])
-    # No palm box this frame, the right hand's track box on both: the right landmark
-    # hand takes it; by default the left is then kept out by it, with
-    # `hand_cover_nearest` added in its own box.
-    landmark = sorted((d.box for d in with_body_hands([], [body], options,
-                                                      tracked=[palm.box])
-                       if d.label == HAND), key=lambda b: b.cx)
-    assert landmark == ([palm.box, left.box] if nearest else [palm.box])
-    one_spot = body_at({"right_wrist": (50, 100), "right_index": (56, 100),
-                        "right_pinky": (56, 106), "left_wrist": (51, 100),
-                        "left_index": (57, 100), "left_pinky": (57, 106)})
-    assert len([d for d in with_body_hands([], [one_spot], options) if d.label == HAND]) == 1
-    far_palm = Detection(HAND, Box(300, 100, 30, 30), 0.9)     # on neither: both added
-    assert len([d for d in with_body_hands([far_palm], [one_spot], options)
-                if d.label == HAND]) == 2
-
-
 # A person standing before the camera: shoulders 40 px apart, hips below them.
 TORSO = {"left_shoulder": (140, 100), "right_shoulder": (100, 100), "left_hip": (135, 200),
          "right_hip": (105, 200), "left_elbow": (140, 150), "left_wrist": (140, 200),
@@ -299,11 +264,6 @@ def test_the_hand_check_sees_a_hand_the_model_sees_or_whose_arm_points():
     hanging.hand_presence["right"] = 0.9
     looked = hand_check(0.0)
     assert looked.sees(image, hanging, "right") and looked.model.crops == []
-    # A body read only on a face's crop: its arm pointing is not enough.
-    pointing.from_face_crop = True
-    assert not hand_check(0.1).sees(image, pointing, "right")
-    assert hand_check(0.3).sees(image, pointing, "right")
-    assert hand_check(0.1, BodyOptions(face_crop_checks=False)).sees(image, pointing, "right")
 
 
 def test_a_box_is_over_the_landmark_hands_whose_centres_it_shares():
@@ -566,15 +526,6 @@ def test_merge_crops_keeps_tracked_and_adds_newcomers():
         BodyOptions(crop_merge=0.0)
 
 
-def test_a_face_crop_stays_a_guess_until_the_person_detector_finds_someone_on_it():
-    from pointing_gesture.detection.body import unconfirmed
-
-    guess, other = RotatedSquare(100, 100, 200), RotatedSquare(400, 100, 200)
-    assert unconfirmed([guess, other], [], 0.25) == [guess, other]
-    assert unconfirmed([guess, other], [RotatedSquare(110, 100, 190)], 0.25) == [other]
-    assert unconfirmed([guess], [RotatedSquare(160, 100, 200)], 0.25) == [guess]   # 0.3 off
-
-
 real = pytest.mark.skipif(
     not os.path.isdir(os.path.join(TESTDATA, "d435_pointing"))
     or not os.path.isfile(os.path.join(MODELS, "pose_landmark_full.onnx")),
@@ -595,95 +546,6 @@ def test_upright_tells_a_person_from_landmarks_jumbled_at_the_feet():
     upside_down[:, 1] = 400 - points[:, 1]
     assert not upright(BodyLandmarks(upside_down, np.zeros(33), np.ones(33), np.ones(33),
                                      0.9))
-
-
-def test_the_search_square_hangs_below_the_face_and_a_crop_holds_its_own_face():
-    face = Box(400.0, 200.0, 30.0, 40.0)
-    region = search_region(face, BodyOptions())
-    assert (region.cx, region.cy, region.side) == (400.0, 200.0 + 2.5 * 40, 9.0 * 40)
-    crop = RotatedSquare(400.0, 330.0, 300.0, 0.0)
-    assert on_crop(face, crop)
-    assert not on_crop(Box(700.0, 200.0, 30.0, 40.0), crop)
-    with pytest.raises(ValueError):
-        BodyOptions(search_regions=-1)
-
-
-@real
-def test_a_far_person_the_whole_image_search_misses_is_found_around_their_face():
-    """d435_pointing frame 00006 on a 1280x720 stream as from 5.5 m: the person
-    detector sees nobody in the whole image at 224x224 (the face is 23 px, 4 there),
-    but with `search_regions` finds him in the square around his tracked face, and
-    with `person_tiles_from` in the image's 720x720 tiles."""
-    import yaml
-
-    from pointing_gesture.detection.body import BodyTracker
-    from pointing_gesture.detection.evaluation import moved, shrink
-
-    pytest.importorskip("onnxruntime")
-    boxes = yaml.safe_load(open(BOXES))["d435_pointing"]["frames"]["00006"]
-    image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color", "00006.png"))
-    canvas, transform = shrink(image, 5.5 / 2.15, "1280x720")
-    face = moved(Box.from_corners(*boxes["face"]), transform)
-    tracker = BodyTracker(BodyOptions(search_regions=1, **NO_PERSON_TILES,
-                                      body_from_faces=False), MODELS)
-    assert tracker.update(canvas, 0.0) == []
-    tracker.reset()
-    bodies = tracker.update(canvas, 0.0, [face])
-    assert len(bodies) == 1 and face.contains(*bodies[0].point("nose"), scale=1.5)
-    off = BodyTracker(BodyOptions(search_regions=0, **NO_PERSON_TILES,
-                                  body_from_faces=False), MODELS)   # none of the three
-    assert off.update(canvas, 0.0, [face]) == []
-    tiled = BodyTracker(BodyOptions(), MODELS)   # the default: tiles from 1000 px
-    bodies = tiled.update(canvas, 0.0)
-    assert len(bodies) == 1 and face.contains(*bodies[0].point("nose"), scale=1.5)
-
-
-def test_the_body_crop_of_a_face_hangs_below_it_upright():
-    face = Box(400.0, 200.0, 30.0, 40.0)
-    crop = body_crop_of(face, BodyOptions(body_crop_below=3.3, body_crop_side=10.7))
-    assert (crop.cx, crop.cy, crop.side) == (400.0, 200.0 + 3.3 * 40, 10.7 * 40)
-    assert (crop.up_x, crop.up_y) == (0.0, -1.0)
-    assert on_crop(face, crop)
-    for bad in ({"body_crop_side": 0.0}, {"body_crop_below": float("nan")}):
-        with pytest.raises(ValueError):
-            BodyOptions(**bad)
-
-
-@real
-def test_a_far_person_the_person_detector_misses_is_read_from_his_face():
-    """d435_pointing frame 00006 on a 1280x720 stream as from 5.5 m, the person tiles
-    off: the person detector sees nobody, but with `body_from_faces` the landmark model
-    reads him on the crop hung from his face, once (the face on his body's crop
-    then asks for no second crop), and his wrists give both hands. Such a body is
-    marked as the face crop's guess (`face_crop_checks`) while the person detector
-    has not found him; at his recorded size it finds him at once."""
-    import yaml
-
-    from pointing_gesture.detection.body import BodyTracker, visible_hands
-    from pointing_gesture.detection.evaluation import moved, shrink
-
-    pytest.importorskip("onnxruntime")
-    boxes = yaml.safe_load(open(BOXES))["d435_pointing"]["frames"]["00006"]
-    image = cv2.imread(os.path.join(TESTDATA, "d435_pointing", "color", "00006.png"))
-    canvas, transform = shrink(image, 5.5 / 2.15, "1280x720")
-    face = moved(Box.from_corners(*boxes["face"]), transform)
-    off = BodyTracker(BodyOptions(body_from_faces=False, **NO_PERSON_TILES), MODELS)
-    assert off.update(canvas, 0.0, [face]) == []
-    options = BodyOptions(body_from_faces=True, **NO_PERSON_TILES)
-    tracker = BodyTracker(options, MODELS)
-    bodies = tracker.update(canvas, 0.0, [face])
-    assert len(bodies) == 1 and face.contains(*bodies[0].point("nose"), scale=1.5)
-    assert len(tracker.crops) == 1 and on_crop(face, tracker.crops[0])
-    bodies = tracker.update(canvas, 0.1, [face])
-    assert len(bodies) == 1 and len(tracker.crops) == 1
-    assert len(visible_hands(bodies, options)) == 2
-    assert bodies[0].from_face_crop                   # only the face crop read him
-    later = tracker.update(canvas, 0.2)
-    assert later != [] and later[0].from_face_crop    # tracked on: no face needed
-    # Found by the person detector too (at his recorded size): not a guess.
-    near = BodyTracker(options, MODELS)
-    face = Box.from_corners(*boxes["face"])
-    assert [b.from_face_crop for b in near.update(image, 0.0, [face])] == [False]
 
 
 @real
@@ -709,11 +571,9 @@ def test_a_body_read_jumbled_does_not_drop_the_pointing_fist():
     detector = MediapipeDetector(MediapipeOptions(models_dir=MODELS))
     # The whole-image search's crop alone (no face crops, which read him upright).
     for upright_only, fist_found in ((True, True), (False, False)):
-        body = BodyTracker(BodyOptions(upright=upright_only, body_from_faces=False), MODELS)
+        body = BodyTracker(BodyOptions(upright=upright_only), MODELS)
         out = stream(detector, canvas, 15, body)
         assert found(fist, out, HAND) == fist_found, upright_only
-    body = BodyTracker(BodyOptions(upright=False, body_from_faces=True), MODELS)
-    assert found(fist, stream(detector, canvas, 15, body), HAND)   # read from his face
 
 
 @real
@@ -941,34 +801,6 @@ def test_pipeline_knows_the_hands_only_when_every_tracked_face_has_both_wrists()
     assert not pipeline.wrists_seen([seen])
 
 
-def test_pipeline_is_given_the_faces_only_when_a_body_face_lies_on_every_tracked_face():
-    """faces_given (MediapipeOptions.body_face_looks): every tracked face, born or
-    not, has a body's face box (nose and eyes visible) on it, and body_faces is on."""
-    from pointing_gesture.detection.body import FACE_POINTS
-    from pointing_gesture.detection.pipeline import DetectionPipeline
-
-    pipeline = DetectionPipeline.__new__(DetectionPipeline)   # no models needed
-    pipeline.body_options = BodyOptions()
-    face = Detection(FACE, Box(100.0, 50.0, 30.0, 30.0), 0.9, 1)
-    points = {name: (100.0 + 4 * i, 50.0) for i, name in enumerate(FACE_POINTS)}
-    given = body_at(points)
-    pipeline.hints = [face]
-    assert pipeline.faces_given([given])
-    assert not pipeline.faces_given([])
-    eye_hidden = body_at(points)
-    eye_hidden.visibility[LANDMARK["left_eye"]] = 0.1
-    assert not pipeline.faces_given([eye_hidden])
-    # A face not yet confirmed that no body is on: the detector must look at it.
-    pipeline.hints = [face, Detection(FACE, Box(400.0, 50.0, 30.0, 30.0), 0.8, 0)]
-    assert not pipeline.faces_given([given])
-    assert pipeline.faces_given([given, body_at({n: (400.0, 50.0) for n in FACE_POINTS})])
-    pipeline.hints = []
-    assert not pipeline.faces_given([given])
-    pipeline.hints = [face]
-    pipeline.body_options = BodyOptions(body_faces=False)
-    assert not pipeline.faces_given([given])
-
-
 def test_interleave_wrists_sets_how_many_visible_wrists_let_the_body_stand_in():
     """A tracked person with one wrist hidden (a seated man's, by the sofa): with
     `interleave_wrists` 2 (both) the palm model is still needed every frame; 1 lets
@@ -1019,14 +851,6 @@ def test_pipeline_asks_the_palm_check_only_with_the_body_stage_and_off_the_wrist
 
     hands, asked = born(BodyOptions(), [body])
     assert hands == [53] and asked == 3          # the off-body box asked at each frame
-    # A wrist of a body read only on a face's crop does not vouch for the box.
-    guess = replace(body, from_face_crop=True)
-
-    def born_checked(options):
-        return born(options, [guess], [on_wrist], hand_check(0.9, options))
-
-    assert born_checked(BodyOptions()) == ([], 3)
-    assert born_checked(BodyOptions(face_crop_checks=False)) == ([53], 0)
     hands, asked = born(BodyOptions(), [])       # the stage on, nobody seen: asked
     assert hands == [] and asked == 6
     hands, asked = born(BodyOptions(body=False), [])
@@ -1092,75 +916,10 @@ def test_with_quick_birth_a_landmark_hand_the_hand_check_saw_is_born_at_once():
     assert first_frame_reported(None, boxes=[Box(300, 300, 30, 30)]) == 2   # palm box
 
 
-def test_a_palm_box_the_palm_check_is_sure_of_is_born_at_once():
-    """A palm box the detector's closer look is sure of (is_sure_hand:
-    quick_palm_presence) is born on its first match, and still vetted (is_hand);
-    one it is not sure of, or without the body stage (no vet), waits for its third,
-    asked on the track's first match only (a look a palm track, not a frame)."""
-    from pointing_gesture.detection.pipeline import DetectionPipeline
-    from pointing_gesture.tracking import TrackerBank
-
-    class Sure(Boxes):
-        def __init__(self, sure, hand=True):
-            super().__init__([Box(300, 300, 30, 30)], hand=hand)
-            self.sure, self.sure_asked = sure, 0
-
-        def is_sure_hand(self, detection):
-            self.sure_asked += 1
-            return self.sure
-
-    image = np.zeros((480, 640, 3), np.uint8)
-    body = body_at(dict(TORSO))
-
-    def first_frame_reported(detector, body_stage=True):
-        pipeline = DetectionPipeline(detector, TrackerBank(THIRD_FRAME),
-                                     BodyOptions(body=body_stage))
-        for i in range(5):
-            out = pipeline.process(image, i / 30.0, [body])
-            if any(d.label == HAND and d.box.contains(300, 300) for d in out):
-                return i   # the palm box's track (not the body's own left hand)
-        return None
-
-    assert first_frame_reported(Sure(True)) == 0
-    unsure = Sure(False)
-    assert first_frame_reported(unsure) == 2 and unsure.sure_asked == 1
-    assert first_frame_reported(Sure(True, hand=False)) is None   # vetted still
-    assert first_frame_reported(Sure(True), body_stage=False) == 2
-
-
-def test_with_quick_face_birth_a_face_box_on_a_landmark_face_is_born_at_once():
-    """quick_face_birth: the face model's box on a body's landmark face is born on its
-    first match; without the option, without a body, off every landmark face, or a
-    landmark face alone, a face waits for its matches (min_hits 3: the third frame)."""
-    from pointing_gesture.detection.pipeline import DetectionPipeline
-    from pointing_gesture.tracking import TrackerBank
-
-    image = np.zeros((480, 640, 3), np.uint8)
-    body = body_at(dict(TORSO, nose=(120, 70), left_eye=(126, 64), right_eye=(114, 64)))
-    landmark_face = faces_of([body], BodyOptions())[0].box
-    on_it = Box(landmark_face.cx + 3, landmark_face.cy - 2, 1.2 * landmark_face.width,
-                1.2 * landmark_face.height)
-
-    def first_frame_reported(boxes, quick=True, bodies=(body,)):
-        pipeline = DetectionPipeline(Boxes(boxes, FACE), TrackerBank(TrackerOptions()),
-                                     BodyOptions(quick_face_birth=quick))
-        for i in range(5):
-            if any(d.label == FACE for d in pipeline.process(image, i / 30.0, bodies)):
-                return i
-        return None
-
-    assert first_frame_reported([on_it]) == 0
-    assert first_frame_reported([on_it], quick=False) == 2
-    assert first_frame_reported([on_it], bodies=()) == 2
-    assert first_frame_reported([Box(400, 300, 30, 30)], bodies=()) == 2
-    assert first_frame_reported([Box(400, 300, 30, 30)]) == 2   # off it (and it alone)
-    assert first_frame_reported([]) == 2                         # the landmark face alone
-
-
 def test_the_body_stage_is_given_each_face_from_its_first_frame():
-    """faces_seen: every face track, born or not yet, so the body stage's search
-    around faces (`search_regions`) can find a newcomer too small for its whole-image
-    search on the face's first frame rather than after its birth on the third."""
+    """faces_seen: every face track, born or not yet, so the body stage's search for a
+    new face's person (`new_face_search`) starts on the face's first frame rather than
+    after its birth on the third."""
     from pointing_gesture.detection.pipeline import DetectionPipeline
     from pointing_gesture.tracking import TrackerBank
 
@@ -1168,7 +927,7 @@ def test_the_body_stage_is_given_each_face_from_its_first_frame():
         def __init__(self, found):
             self.found = found
 
-        def detect(self, image, hints=(), hands_known=False, faces_known=False):
+        def detect(self, image, hints=(), hands_known=False):
             return list(self.found)
 
     image = np.zeros((480, 640, 3), np.uint8)
@@ -1319,48 +1078,6 @@ def test_new_face_search_looks_for_a_face_on_nobody_once_at_once():
     assert searches([(0.0, [], 2), (1.0, faces, 3)], False) == [(1, 2), (2, 2)]
 
 
-def test_periodic_search_people_leaves_a_fourth_person_to_their_face_search():
-    """With `body_people_kept` 4 and three people kept, the periodic search
-    (`redetect_period`) runs again only while fewer than `periodic_search_people` are
-    kept (0: `body_people_kept`); a fourth person's new face still starts its own
-    search, and they are read. With 3 kept, the fourth is never searched for."""
-
-    people = [RotatedSquare(x, 240.0, 150.0) for x in (80.0, 240.0, 400.0, 560.0)]
-    faces = [Box(x, 180.0, 30.0, 30.0) for x in (80.0, 240.0, 400.0, 560.0)]
-
-    def searches(steps, kept, periodic):
-        """(person-detector runs so far, the people read or standing in) after each
-        (stamp, faces tracked, people findable) step."""
-        detector = FirstPeople(people)
-        tracker = tracker_without_models(
-            BodyOptions(**NO_PERSON_TILES, hand_check=False, upright=False, body_people=2,
-                        body_people_kept=kept, periodic_search_people=periodic,
-                        new_face_search=True), detector, BodyEverywhere())
-        out = []
-        for stamp, seen, count in steps:
-            detector.findable = count
-            bodies = tracker.update(np.zeros((480, 640, 3), np.uint8), stamp, seen)
-            out.append((detector.runs, sorted(people.index(b.crop) for b in bodies)))
-        return out
-
-    # Three people tracked past redetect_period: a search at 1.05 s only with 4 kept
-    # and the periodic search beside three.
-    three = [(0.0, faces[:3], 3), (0.1, faces[:3], 3), (1.05, faces[:3], 3),
-             (1.15, faces[:3], 3)]
-    assert [runs for runs, _ in searches(three, 4, 0)] == [1, 1, 2, 2]
-    assert [runs for runs, _ in searches(three, 4, 3)] == [1, 1, 1, 1]
-    assert [runs for runs, _ in searches(three, 3, 0)] == [1, 1, 1, 1]
-    # A fourth face arrives at 0.1 s: its search finds them, read in that run (the
-    # others' landmarks of 0.0 s standing in); at 1.15 s, four kept, no search, and
-    # the two unread since 0.2 s too old to stand in.
-    fourth = [(0.0, faces[:3], 3), (0.1, faces, 4), (0.2, faces, 4), (1.15, faces, 4)]
-    assert searches(fourth, 4, 3) == [(1, [0, 1]), (2, [0, 1, 2, 3]), (2, [0, 1, 2, 3]),
-                                      (2, [2, 3])]
-    assert all(3 not in read for _, read in searches(fourth, 3, 0))
-    with pytest.raises(ValueError):
-        BodyOptions(periodic_search_people=-1)
-
-
 def test_read_new_first_reads_the_person_a_search_found_in_that_run():
     """With `read_new_first`, the first person a search finds beside two tracked ones
     is read in that run, with the first tracked one (the other's landmarks of the run
@@ -1377,11 +1094,11 @@ def test_read_new_first_reads_the_person_a_search_found_in_that_run():
             Landmarker.read.append(people.index(crop))
             return body_on(crop)
 
-    def reads(read_new_first, newcomer_alone=False):
+    def reads(read_new_first):
         tracker = tracker_without_models(
             BodyOptions(**NO_PERSON_TILES, hand_check=False, upright=False, body_people=2,
                         body_people_kept=3, new_face_search=True,
-                        read_new_first=read_new_first, newcomer_alone=newcomer_alone),
+                        read_new_first=read_new_first),
             detector, Landmarker())
         out = []
         for stamp, seen, count in [(0.0, [], 2), (0.1, faces, 3), (0.2, faces, 3)]:
@@ -1393,67 +1110,6 @@ def test_read_new_first_reads_the_person_a_search_found_in_that_run():
 
     assert reads(True) == [([0, 1], [0, 1]), ([2, 0], [0, 1, 2]), ([1, 2], [0, 1, 2])]
     assert reads(False) == [([0, 1], [0, 1]), ([0, 1], [0, 1]), ([2, 0], [0, 1, 2])]
-    # `newcomer_alone`: that run reads the newcomer only, both tracked standing in,
-    # read in the next run; the first run's search (nobody tracked yet) reads two.
-    assert reads(True, True) == [([0, 1], [0, 1]), ([2], [0, 1, 2]), ([0, 1], [0, 1, 2])]
-
-
-def test_newcomer_landmarks_are_handed_out_before_the_runs_other_reads():
-    """Given `newcomer`, a run whose first read is of someone not read before hands
-    out that person's landmarks, hand-checked, with the landmarks of the earlier run
-    of those still to be read or waiting (young enough to stand in), before reading
-    the others; the run's result is the same as without it."""
-    people = [RotatedSquare(x, 240.0, 200.0) for x in (100.0, 320.0, 540.0)]
-    faces = [Box(x, 180.0, 30.0, 30.0) for x in (100.0, 320.0, 540.0)]
-    detector = FirstPeople(people)
-    events = []
-
-    class Landmarker:
-        def landmarks(self, image, crop):
-            events.append("read %d" % people.index(crop))
-            return body_on(crop)
-
-    class Check:
-        def presence(self, image, body, arm):
-            events.append("check %d %s" % (people.index(body.crop), arm))
-            return 0.9
-
-    def runs(early):
-        tracker = tracker_without_models(
-            BodyOptions(**NO_PERSON_TILES, upright=False, body_people=2, body_people_kept=3,
-                        new_face_search=True, read_new_first=True),
-            detector, Landmarker())
-        tracker.hand_check = Check()
-        out = []
-        for stamp, seen, count in [(0.0, [], 2), (0.1, faces, 3), (0.2, faces, 3)]:
-            detector.findable = count
-            events.clear()
-
-            def handed_out(bodies):
-                events.append("out %s" % sorted(people.index(b.crop) for b in bodies))
-                assert all(b.hand_presence for b in bodies)   # checked, or earlier
-            bodies = tracker.update(np.zeros((480, 640, 3), np.uint8), stamp, seen, (),
-                                    handed_out if early else None)
-            out.append((list(events), sorted(people.index(b.crop) for b in bodies),
-                        [sorted(b.hand_presence.items()) for b in bodies]))
-        return out
-
-    checks = lambda i: ["check %d left" % i, "check %d right" % i]  # noqa: E731
-    first, arrival, after = runs(True)
-    # Nobody read before: the first person found is handed out alone, then the second.
-    assert first[0] == ["read 0"] + checks(0) + ["out [0]", "read 1"] + checks(1)
-    # The newcomer (2), read first, handed out with both tracked (0 to be read, 1
-    # waiting) as the run before read them; then 0 is read and checked.
-    assert arrival[0] == ["read 2"] + checks(2) + ["out [0, 1, 2]", "read 0"] + checks(0)
-    assert arrival[1] == [0, 1, 2]
-    # Nobody new: nothing handed out.
-    assert after[0] == ["read 1", "read 2"] + checks(1) + checks(2)
-    # The same reads, checks and result without it, in the order the run made them.
-    plain = runs(False)
-    assert [sorted(e) for e, _, _ in plain] == [
-        sorted(e for e in events_ if not e.startswith("out"))
-        for events_, _, _ in (first, arrival, after)]
-    assert [(b, p) for _, b, p in plain] == [(b, p) for _, b, p in (first, arrival, after)]
 
 
 def test_new_face_square_searches_only_the_square_nearest_a_new_face():

@@ -108,36 +108,3 @@ def test_hands_may_be_born_after_fewer_hits_than_faces():
         TrackerOptions(hand_min_hits=-1)
 
 
-@pytest.mark.parametrize("hold", [False, True])
-def test_unborn_face_hold_size_keeps_a_missed_unborn_face_at_its_last_size(hold):
-    # A newcomer's face boxed whole, then half (60 -> 40 px), then missed: its size's
-    # rate from those two boxes shrinks it each missed frame, unless it is held.
-    bank = TrackerBank(TrackerOptions(min_hits=3, unborn_face_hold_size=hold))
-    bank.update([det(FACE, 200, 100, 60)], 0.0)
-    bank.update([det(FACE, 200, 100, 40)], DT)
-    for i in range(2, 5):
-        assert bank.update([], i * DT) == []       # unborn: nothing reported
-    (hint,) = bank.live()
-    assert hint.track_id == 0
-    if hold:
-        assert 35 < hint.box.width < 50
-    else:
-        assert hint.box.width < 25
-
-
-def test_unborn_face_hold_size_leaves_an_unborn_hand_its_size_rate():
-    bank = TrackerBank(TrackerOptions(min_hits=3, unborn_face_hold_size=True))
-    bank.update([det(HAND, 200, 100, 60)], 0.0)
-    bank.update([det(HAND, 200, 100, 40)], DT)
-    for i in range(2, 5):
-        bank.update([], i * DT)
-    (hint,) = bank.live()
-    assert hint.box.width < 25
-
-
-def test_unborn_face_hold_size_leaves_a_born_track_its_size_rate():
-    bank = TrackerBank(TrackerOptions(min_hits=2, unborn_face_hold_size=True))
-    for i in range(8):  # growing 4 px a frame: someone walking closer
-        out = bank.update([det(FACE, 200, 100, 40 + 4 * i)], i * DT)
-    out = bank.update([], 8 * DT)
-    assert out[0].box.width > 40 + 4 * 7 + 2       # predicted on along its growth

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
-from typing import Callable, List, Sequence, Tuple
+from typing import List, Sequence, Tuple
 
 import cv2
 import numpy as np
@@ -21,41 +21,20 @@ class Detector:
     """Finds hands and faces in one BGR image. `hints` are the tracker's predicted
     boxes for this frame, which a backend may use to look closer (crops);
     `hands_known`: every tracked person's hands come from elsewhere this frame (the
-    body stage), so a backend may look for hands less often; `faces_known`: every
-    tracked face too (the body stage's face landmarks), so it may look at them less
-    often."""
-
-    # Whether another stage of the process holds a core at this moment (the detector
-    # node's body stage in a run): a backend may then run its models on fewer threads
-    # rather than wait for a core. Set by whoever runs that stage; never, by default.
-    cores_taken: Callable[[], bool] = staticmethod(lambda: False)
+    body stage), so a backend may look for hands less often."""
 
     def detect(self, image: np.ndarray, hints: Sequence[Detection] = (),
-               hands_known: bool = False, faces_known: bool = False) -> List[Detection]:
+               hands_known: bool = False) -> List[Detection]:
         raise NotImplementedError
-
-    @property
-    def uses_faces_known(self) -> bool:
-        """Whether `faces_known` changes where this backend looks (else the pipeline
-        need not work it out each frame)."""
-        return False
 
     def reset(self) -> None:
         """Forget per-stream state (a new camera stream starts)."""
-
-    def close(self) -> None:
-        """End any thread of the backend's own (a node shutting down)."""
 
     def is_hand(self, detection: Detection) -> bool:
         """A second opinion on a hand of the last frame's detections, asked only where
         it matters (before a hand track is born): True unless the backend has a closer
         look that says no."""
         return True
-
-    def is_sure_hand(self, detection: Detection) -> bool:
-        """Whether that closer look is sure enough of a hand that its track need not
-        wait for more matches: False unless the backend says so."""
-        return False
 
 
 def check_image(image) -> np.ndarray:

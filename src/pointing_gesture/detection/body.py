@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass, replace
-from typing import Callable, Dict, List, Optional, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -46,16 +46,6 @@ class BodyOptions:
     # 270 frames, the same as photographed (README, "Three people in turn"). With two
     # tracked the person detector still looks for a third each `redetect_period`.
     body_people_kept: int = 3
-    # The periodic search (`redetect_period`) looks for newcomers only while fewer than
-    # this many people are kept (0: `body_people_kept`); beyond it, up to
-    # `body_people_kept`, a crop comes from a new face's search (`new_face_search`)
-    # alone. With `body_people_kept` 4 beside three people a whole-image search each
-    # second (on 1280x720 the whole image and its squares) was a likely cost of the
-    # node's latency. 4 kept with 3 was judged and not made the default: through the
-    # nodes newcomers' hands by frame 10 284 -> 311 of 438 for no more of a core, but
-    # a run's p95 over 40 ms on a slow host (README, "A fourth person by their face
-    # alone").
-    periodic_search_people: int = 0
     # Person crops whose centres are nearer than this x the crop's side are one person
     # found twice. It also merges people standing side by side (0.1-0.2 of a side
     # apart); 0.12 read more of them on the tuning photos (test/data/people's
@@ -74,14 +64,6 @@ class BodyOptions:
     # standing in), rather than in the next (README, "The newcomer read in the
     # search's run").
     read_new_first: bool = True
-    # With it, a run whose search a new face started (`new_face_search`) and found
-    # someone beside those tracked reads only that person, those tracked waiting a run
-    # (their landmarks of the run before standing in): a run shorter by a landmark
-    # read and its hand checks, for the node, whose body thread gave a newcomer's
-    # landmarks five to six frames after their image. Off: one pair through the nodes
-    # on a tuning half, no gain beyond the runs' spread (README, "Someone arriving,
-    # through the nodes' topics").
-    newcomer_alone: bool = False
     # A search a new face started (`new_face_search`) while others are read looks
     # only in the person square (`person_tiles_from`) whose centre is nearest each new
     # face, not the whole image and every square: one person-detector run, not four
@@ -93,16 +75,6 @@ class BodyOptions:
     # judged again"): held-out newcomers' hands by frame 6 161 -> 172 of 326
     # in-process, by frame 10 152 -> 186 on the node's clock.
     new_face_square: bool = True
-    # In the node, the body stage hands the detector a newcomer's landmarks (with
-    # their hand checks) as soon as they are read, with the other people's landmarks
-    # of earlier runs standing in, before the run reads the others (update's
-    # `newcomer`): through the nodes a run's landmarks were of use six to seven frames
-    # after its image, a landmark read and two hand checks of it after the
-    # newcomer's. In-process a run is used from the next frame either way. Off:
-    # judged and not kept, through the nodes more newcomers' hands by frame 6 but
-    # fewer faces and hands by frame 10 and more frames dropped over three runs each
-    # (README, "The newcomer's landmarks before the run's other reads").
-    early_newcomer: bool = False
     # With nobody read, an image that differs from the last one searched in vain by at
     # most `still_change` grey levels in every cell of a 1/20-scale thumbnail is not
     # searched again until `redetect_period` has passed: the person detector is
@@ -132,12 +104,6 @@ class BodyOptions:
     # A detected hand farther than this many hand sizes from both wrists and index
     # fingers of the person it lies on is not a hand.
     hand_reach: float = 2.0
-    # A detected hand keeps out (stands for) only the landmark hand nearest it, not
-    # every one whose box it is on: two hands close together (a boy holding a doughnut
-    # in both hands by his face), the palm box of one kept the other's landmark hand
-    # out; False: every one it is on. Judged with hand_shift 0.3 and not made the
-    # default (README, "The hand box toward the fingers").
-    hand_cover_nearest: bool = False
     # A face box where the face model found none, from the nose, eyes and mouth
     # corners (their mean: the drawn box's centre within 0.08 of its size on
     # d435_pointing), side face_size of the body crop (0.083 there, IQR 0.079-0.084).
@@ -148,37 +114,6 @@ class BodyOptions:
     # that slid off its person gives landmarks jumbled at the feet, whose wrists drop
     # the true palm boxes (d435_pointing at 5.5 m on 1280x720: fists 11 -> 13 of 14).
     upright: bool = True
-    # The person detector sees the whole image at 224x224, where a person 4 m or more
-    # from a 1280x720 camera is a few pixels: with `search_regions` > 0, a tracked face
-    # no body is on, and under `search_max_face` of the image's longer side, gets it
-    # run on a square around the face (`search_side` face sizes, centred
-    # `search_below` face sizes below it), that many faces a run in turn, from the
-    # face's first frame (its track not yet born). Off by default: more hands of other
-    # people, but more false hands and faces where it was judged (README, "Benchmark").
-    search_regions: int = 0
-    search_max_face: float = 0.06
-    search_side: float = 9.0
-    search_below: float = 2.5
-    # With `body_from_faces`, a tracked face (born or not) no body is read on gets a
-    # landmark crop of its own, upright, `body_crop_below` face sizes below the face
-    # and `body_crop_side` face sizes wide: where the person detector would put it
-    # (its refined crops on the tuning photos' read bodies: 3.3 and 10.7 median, IQR
-    # 2.9-3.6 and 9.7-11.6). Off by default: it failed held-out guards with both
-    # sides, and again with face_crop_checks (README, "Body crops from faces").
-    # BlazePose's person detector is itself a face detector, at 224x224 over the
-    # whole image: this reads the people whose faces the face model finds but it does
-    # not (tuning photos, truth faces: bodies on 429 of 435 faces against 316), for
-    # one landmark run instead of a search.
-    body_from_faces: bool = False
-    body_crop_below: float = 3.3
-    body_crop_side: float = 10.7
-    # A body read on a face's crop that the person detector has not found too is one
-    # model's guess at a person (a second person's hidden wrists, a jacket's): with
-    # `face_crop_checks`, its wrists give a hand only where the hand model sees one
-    # (an arm that points is not enough), and a palm box on its wrist still needs
-    # the palm check (tuning photos, with body_from_faces: false hands 73 -> 62 in 780
-    # frames, hands 943 -> 934 of 1200; README, "Body crops from faces").
-    face_crop_checks: bool = True
     # With `person_tiles_from` > 0, images whose longer side is at least that many
     # pixels are also searched for people in squares as tall as the image, side by
     # side (1280x720: three, `person_tiles_overlap`), which the person detector sees
@@ -233,10 +168,6 @@ class BodyOptions:
     # frames until the next run, so their later matches are the same reading again,
     # and two models have seen a hand there.
     quick_birth: bool = True
-    # A face model's face box on a body's landmark face (nose and eyes visible) is born
-    # on its first match: two models saw a face there (BlazePose's person detector is
-    # a face detector too). Off: screened (README, "A face two models saw, born at once").
-    quick_face_birth: bool = False
     hand_presence: float = 0.25        # as the palm check's (README)
     # The check's crop, in palm lengths (wrist to BlazePose's knuckles): its side and
     # its centre's distance from the wrist toward the fingers (BodyLandmarks.hand_crop).
@@ -266,16 +197,10 @@ class BodyOptions:
             raise ValueError("interleave_wrists must be 0, 1 or 2 visible wrists")
         if self.body_people_kept < self.body_people:
             raise ValueError("body_people_kept must be at least body_people")
-        if self.periodic_search_people < 0:
-            raise ValueError("periodic_search_people must be >= 0 (0: body_people_kept)")
         if not (0.0 < self.hand_size < 1.0 and 0.0 < self.face_size < 1.0):
             raise ValueError("hand_size and face_size must be in (0, 1)")
         if not 0.0 <= self.hand_centre <= 2.0:
             raise ValueError("hand_centre must be in [0, 2] (0: at the wrist)")
-        if self.search_regions < 0 or not self.search_side > 0:
-            raise ValueError("search_regions must be >= 0 and search_side positive")
-        if not self.body_crop_side > 0 or not math.isfinite(self.body_crop_below):
-            raise ValueError("body_crop_side must be positive and body_crop_below a number")
         if self.still_change < 0:
             raise ValueError("still_change must be 0 (off) or a number of grey levels")
         if self.person_tiles_from < 0:
@@ -310,59 +235,37 @@ class BodyTracker:
         self.hand_check = HandCheck(options, models_dir) if options.hand_check else None
         self.crops: List[RotatedSquare] = []
         self.last_detect: Optional[float] = None
-        self.searches = 0    # face searches so far: whose turn it is
         self.searched_faces: List[Box] = []   # the faces the last person search had
         self.empty_view: Optional[np.ndarray] = None   # thumbnail of a vain search
-        # Of self.crops, those of people only a face's crop has read (face_crop_checks).
-        self.face_crops: List[RotatedSquare] = []
         # The newest landmarks read on each of self.crops read before (the crop is
         # theirs: BodyLandmarks.crop), and their stamp.
         self.read_before: List[Tuple[BodyLandmarks, float]] = []
 
     def reset(self) -> None:
         self.read_before = []
-        self.face_crops = []
         self.crops = []
         self.last_detect = None
-        self.searches = 0
         self.searched_faces = []
         self.empty_view = None
 
     def update(self, image: np.ndarray, stamp: float, faces: Sequence[Box] = (),
-               hands: Sequence[Box] = (),
-               newcomer: Optional[Callable[[List[BodyLandmarks]], None]] = None
-               ) -> List[BodyLandmarks]:
+               hands: Sequence[Box] = ()) -> List[BodyLandmarks]:
         """Landmarks of each person in this image; `faces`: the detector's tracked
         faces, where a person too small for the whole-image search may be; `hands`:
-        its tracked hands, whose wrists the hand check need not look at. Where the
-        run's first read is of someone not read before and others are read after,
-        `newcomer` (if given) is called with that person's landmarks, hand-checked,
-        and the others' of earlier runs young enough to stand in, before those reads."""
+        its tracked hands, whose wrists the hand check need not look at."""
         o = self.options
         crops = list(self.crops)
         due = (self.last_detect is None or stamp - self.last_detect >= o.redetect_period
                or stamp < self.last_detect)
         # Nobody read: a fresh search, unless the image is as the last vain one was.
         view = thumbnail(image) if not crops and o.still_change > 0 else None
-        # A face's crop or search is not the vain search again: a face found after it,
-        # on a still image, is still read.
-        by_faces = o.search_regions or o.body_from_faces
-        if view is not None and not due and self.empty_view is not None and (
-                not by_faces or not faces) and still(view, self.empty_view, o.still_change):
+        if view is not None and not due and self.empty_view is not None and still(
+                view, self.empty_view, o.still_change):
             return []
-        face_crops = list(self.face_crops)
-        if o.body_from_faces:
-            # Before the search's crops: after them, hands found fell back to where
-            # they were without (README, "Body crops from faces").
-            made = [body_crop_of(f, o) for f in faces if not any(on_crop(f, c) for c in crops)]
-            face_crops += made
-            crops = merge_crops(crops, made, o.crop_merge)
-        # The periodic search, only while fewer than `periodic_search_people` are kept.
-        due = due and len(crops) < (o.periodic_search_people or o.body_people_kept)
+        # The periodic search, only while fewer than `body_people_kept` are kept.
+        due = due and len(crops) < o.body_people_kept
         arrivals = self.new_faces(faces, crops) if not due and o.new_face_search else []
-        by_new_face = bool(arrivals)
-        due = due or by_new_face
-        reading = o.body_people   # crops read this run
+        due = due or bool(arrivals)
         if not crops or (due and len(crops) < o.body_people_kept):
             near = arrivals if o.new_face_square and crops else []
             if near:
@@ -371,53 +274,28 @@ class BodyTracker:
                 self.last_detect = stamp
                 found = self.people_in(image, faces=faces, known=crops)
             self.searched_faces = list(faces)
-            face_crops = unconfirmed(face_crops, found, o.crop_merge)
             merged = merge_crops(crops, found, o.crop_merge)
             if o.read_new_first and crops:
                 fresh = merged[len(crops):]
                 merged = fresh[:1] + crops + fresh[1:]
-                if o.newcomer_alone and by_new_face and fresh:
-                    reading = 1
             crops = merged
-        if o.search_regions and len(crops) < o.body_people:
-            small = o.search_max_face * max(image.shape[:2])
-            alone = [f for f in faces if max(f.width, f.height) < small
-                     and not any(on_crop(f, c) for c in crops)]
-            for i in range(min(o.search_regions, len(alone))):
-                face = alone[(self.searches + i) % len(alone)]
-                found = self.people_in(image, search_region(face, o))
-                face_crops = unconfirmed(face_crops, found, o.crop_merge)
-                crops = merge_crops(crops, found, o.crop_merge)
-            self.searches += bool(alone)
         people: List[BodyLandmarks] = []
-        checked = 0   # of people, those whose hands were checked for `newcomer`
-        to_read = crops[:reading]
-        for i, crop in enumerate(to_read):
+        for crop in crops[:o.body_people]:
             body = self.landmarker.landmarks(image, crop)
             if body.score >= o.pose_presence and (not o.upright or upright(body)):
-                body.from_face_crop = any(c is crop for c in face_crops)
                 people.append(body)
-                if (newcomer is not None and i == 0 and len(to_read) > 1
-                        and not any(crop is c for c in self.crops)):
-                    self.check_hands(image, people, hands)
-                    checked = len(people)
-                    newcomer(people + [b for b, t in self.read_before
-                                       if 0 <= stamp - t <= o.body_max_age
-                                       and any(b.crop is c for c in crops[1:])])
         read = merge_crops([], [b.crop for b in people], o.crop_merge)
         # The crops not read this run wait for the next, before those read now; where
         # one was read before, its newest landmarks stand for it while young enough.
-        waiting = merge_crops(read, crops[reading:], o.crop_merge)[len(read):]
-        waiting = waiting[:o.body_people_kept - reading]
+        waiting = merge_crops(read, crops[o.body_people:], o.crop_merge)[len(read):]
+        waiting = waiting[:o.body_people_kept - o.body_people]
         before = [(b, t) for b, t in self.read_before if any(b.crop is c for c in waiting)]
         standing_in = [b for b, t in before if 0 <= stamp - t <= o.body_max_age]
         self.crops = waiting + read
         self.read_before = before + [(b, stamp) for b in people
                                      if any(b.crop is c for c in read)]
-        self.face_crops = [c for c in waiting if any(c is f for f in face_crops)] + [
-            b.crop for b in people if b.from_face_crop]
         self.empty_view = view if not people and not waiting else None
-        self.check_hands(image, people[checked:], hands)
+        self.check_hands(image, people, hands)
         return people + standing_in
 
     def check_hands(self, image: np.ndarray, bodies: Sequence[BodyLandmarks],
@@ -545,34 +423,10 @@ def upright(body: BodyLandmarks) -> bool:
     return bool(body.point("nose")[1] < shoulders < hips)
 
 
-def below_face(face: Box, below: float, side: float) -> Tuple[float, float, float]:
-    """Centre and side of the upright square `below` face sizes under the face's
-    centre and `side` face sizes wide, where an upright person's body is."""
-    size = max(face.width, face.height)
-    return face.cx, face.cy + below * size, side * size
-
-
-def search_region(face: Box, options: BodyOptions) -> Region:
-    """The square around a face where its person's body is looked for."""
-    return Region(*below_face(face, options.search_below, options.search_side))
-
-
-def body_crop_of(face: Box, options: BodyOptions) -> RotatedSquare:
-    """The landmark crop of an upright person whose face this is."""
-    return RotatedSquare(*below_face(face, options.body_crop_below, options.body_crop_side))
-
-
 def on_crop(face: Box, crop: RotatedSquare) -> bool:
     """The face's centre lies within the body crop (the person's own face, or a
     second track of it)."""
     return math.hypot(face.cx - crop.cx, face.cy - crop.cy) <= 0.5 * crop.side
-
-
-def unconfirmed(face_crops: Sequence[RotatedSquare], found: Sequence[RotatedSquare],
-                radius: float) -> List[RotatedSquare]:
-    """The crops from faces on which the person detector has `found` nobody (a person
-    it finds too is no longer only the face crop's guess; `radius` as merge_crops')."""
-    return [c for c in face_crops if len(merge_crops([c], found, radius)) > len(found)]
 
 
 def merge_crops(tracked: Sequence[RotatedSquare], found: Sequence[RotatedSquare],
@@ -607,18 +461,13 @@ class HandCheck:
     def sees(self, image: np.ndarray, body: BodyLandmarks, arm: str) -> bool:
         """The model sees a hand at this arm's wrist (as the body stage's look found,
         else looking now), or the arm points, which a fist the hand model does not know
-        may do (not enough for a body only a face's crop read: `strict`)."""
+        may do."""
         presence = body.hand_presence.get(arm)
         if presence is None:
             presence = self.presence(image, body, arm)
         if presence >= self.options.hand_presence:
             return True
-        return not self.strict(body) and arm_points(body, arm, self.options)
-
-    def strict(self, body: BodyLandmarks) -> bool:
-        """The body is only a face crop's guess, whose hands the hand model must see
-        (`face_crop_checks`)."""
-        return self.options.face_crop_checks and body.from_face_crop
+        return arm_points(body, arm, self.options)
 
 
 def hands_of(bodies: Sequence[BodyLandmarks], options: BodyOptions) -> List[Detection]:
@@ -701,8 +550,7 @@ def with_body_hands(found: Sequence[Detection], bodies: Sequence[BodyLandmarks],
     landmarks' slightly different place: where the palm model finds a hand on some
     frames and not on others, the hand would otherwise jump between the two."""
     out = [d for d in found if d.label != HAND or not off_the_hands(d.box, bodies, options)]
-    return with_missing(out, hands_of(bodies, options), width, height, tracked,
-                        options.hand_cover_nearest)
+    return with_missing(out, hands_of(bodies, options), width, height, tracked)
 
 
 FACE_POINTS = ("nose", "left_eye", "right_eye", "mouth_left", "mouth_right")
@@ -725,40 +573,23 @@ def with_body_faces(found: Sequence[Detection], bodies: Sequence[BodyLandmarks],
 
 
 def with_missing(out: List[Detection], extra: Sequence[Detection], width: float,
-                 height: float, tracked: Sequence[Box], nearest_only: bool = False
-                 ) -> List[Detection]:
+                 height: float, tracked: Sequence[Box]) -> List[Detection]:
     """`out` with each of `extra` (landmark boxes of one label) that lies inside the
-    image and that no box of its label in `out` covers; one on a tracked box of
-    `tracked` takes that box. With `nearest_only`, a box of `out` keeps out, and a
-    tracked box is taken by, only the one of `extra` nearest it (an `extra` already
-    added still keeps out any other on it: both wrists read on one spot give one
-    hand)."""
-    def nearest(box: Box) -> Optional[Detection]:
-        return min(extra, key=lambda e: (e.box.cx - box.cx) ** 2 + (e.box.cy - box.cy) ** 2,
-                   default=None)
-
+    image and that no box of its label in `out` covers (nor an `extra` already added:
+    both wrists read on one spot give one hand); one on a tracked box of `tracked`
+    takes that box."""
     label_boxes: Dict[int, List[Box]] = {}
-    owners: Dict[int, List[Optional[Detection]]] = {}   # the extra each box stands for
     for d in out:
         label_boxes.setdefault(d.label, []).append(d.box)
-        owners.setdefault(d.label, []).append(nearest(d.box) if nearest_only else None)
     for e in extra:
         if not (0 <= e.box.cx < width and 0 <= e.box.cy < height):
             continue
-        original = e
-        e = replace(e, box=next((t for t in tracked if covers(t, e.box) and (
-            not nearest_only or nearest(t) is original)), e.box))
+        e = replace(e, box=next((t for t in tracked if covers(t, e.box)), e.box))
         boxes = label_boxes.setdefault(e.label, [])
-        stands_for = owners.setdefault(e.label, [])
-        # With nearest_only, where the hand is: its own box, not a tracked box it took
-        # (which may reach over a hand beside it).
-        place = original.box if nearest_only else e.box
-        if any(on_one_another(b, place) and (owner is None or owner is original)
-               for b, owner in zip(boxes, stands_for)):
+        if any(on_one_another(b, e.box) for b in boxes):
             continue
         out.append(e)
-        boxes.append(place)
-        stands_for.append(None)
+        boxes.append(e.box)
     return out
 
 

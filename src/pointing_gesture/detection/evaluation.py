@@ -148,9 +148,8 @@ def play_timed(pipeline: DetectionPipeline, images: Iterable[np.ndarray],
                ) -> Iterator[Tuple[List[Detection], list]]:
     """play_sequence's frames with the body stage on NodeTiming's clock: a run due
     (RunSchedule) waits for the one before to be of use, then reads the newest image
-    it was due on; its landmarks (and with `early_newcomer` a newcomer's before the
-    run's other reads) are of use as late as their model calls say, and, as in the
-    node, not once older than `body_max_age`."""
+    it was due on; its landmarks are of use as late as their model calls say, and, as
+    in the node, not once older than `body_max_age`."""
     o = body.options
     schedule = RunSchedule(o.body_rate)
     calls = ModelCalls(body)
@@ -173,15 +172,9 @@ def play_timed(pipeline: DetectionPipeline, images: Iterable[np.ndarray],
                 continue
             run_image, j, run_faces, run_hands = wanted
             wanted, calls.counts = None, {}
-            early: List[Tuple[int, int, list]] = []
-
-            def newcomer(landmarks, i=i, j=j, early=early):
-                early.append((i + timing.frames(calls.counts), j, landmarks))
-
-            result = body.update(run_image, j / 30.0, run_faces, run_hands,
-                                 newcomer if o.early_newcomer else None)
+            result = body.update(run_image, j / 30.0, run_faces, run_hands)
             free_from = i + timing.frames(calls.counts)
-            ready = sorted(ready + early + [(free_from, j, result)], key=lambda r: r[0])
+            ready = sorted(ready + [(free_from, j, result)], key=lambda r: r[0])
     finally:
         calls.stop()
 

@@ -106,9 +106,6 @@ class BodyLandmarks:
     # The hand landmark model's hand-present probability at each wrist the body stage
     # looked at ("left", "right"; see HandCheck); no entry: not looked at.
     hand_presence: Dict[str, float] = field(default_factory=dict)
-    # Read on a crop hung below a face (`body_from_faces`) that the person detector has
-    # not found a person on since.
-    from_face_crop: bool = False
 
     def point(self, name: str) -> np.ndarray:
         return self.points[LANDMARK[name]]

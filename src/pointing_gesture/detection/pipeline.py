@@ -8,8 +8,8 @@ import numpy as np
 from ..boxes import FACE, HAND, Box, Detection
 from ..tracking import TrackerBank, TrackerOptions
 from .base import Detector, ModelError
-from .body import (BodyOptions, HandCheck, arm_points, faces_of, hands_under, on_crop,
-                   on_one_another, with_body_faces, with_body_hands)
+from .body import (BodyOptions, HandCheck, arm_points, hands_under, on_crop, with_body_faces,
+                   with_body_hands)
 from .landmarks import BodyLandmarks
 from .mediapipe import MediapipeDetector, MediapipeOptions
 from .yolo import YoloDetector, YoloOptions
@@ -64,9 +64,7 @@ class DetectionPipeline:
         """This frame's detections: tracked (smoothed, with ids) when tracking.
         `bodies`: the body stage's newest landmarks (of this frame or a recent one),
         whose hands are added where the detector found none."""
-        faces_known = self.detector.uses_faces_known and self.faces_given(bodies)
-        found = self.detector.detect(image, self.hints, hands_known=self.wrists_seen(bodies),
-                                     faces_known=faces_known)
+        found = self.detector.detect(image, self.hints, hands_known=self.wrists_seen(bodies))
         own = list(found)   # the detector's boxes, before the body stage's are added
         if bodies:
             size = image.shape[1], image.shape[0]
@@ -89,33 +87,17 @@ class DetectionPipeline:
                     return True
                 arms = hands_under(d.box, bodies, self.body_options)
                 if any(d is f for f in own):
-                    # A wrist of a face crop's guess does not vouch for the box.
-                    vouched = [(body, arm) for body, arm in arms if self.hand_check is None
-                               or not self.hand_check.strict(body)]
-                    return bool(vouched) or self.detector.is_hand(d)
+                    return bool(arms) or self.detector.is_hand(d)
                 return not arms or self.hand_check is None or any(
                     self.hand_check.sees(image, *arm) for arm in arms)
         quick = None
         o = self.body_options
-        quick_hands = o.quick_birth and self.hand_check is not None
-        landmark_faces = faces_of(bodies, o) if o.quick_face_birth else []
-        quick_palms = vet is not None   # the detector's sure palm boxes: with its vet only
-        if quick_hands or landmark_faces or quick_palms:
-            def quick(d: Detection, matches: int) -> bool:
-                if d.label == FACE:
-                    # The face model's box on a body's landmark face: two models saw
-                    # a face there (a landmark face alone waits for its matches).
-                    return any(d is f for f in own) and any(
-                        on_one_another(d.box, b.box) for b in landmark_faces)
-                if d.label != HAND:
-                    return False
-                if any(d is f for f in own):
-                    # A palm box the palm check is sure of (quick_palm_presence), asked
-                    # on the track's first match only: one look more a palm track at
-                    # most, not one a frame on a box that flickers unborn.
-                    return quick_palms and matches == 1 and self.detector.is_sure_hand(d)
-                return quick_hands and any(self.hand_check.saw(body, arm)
-                                           for body, arm in hands_under(d.box, bodies, o))
+        if o.quick_birth and self.hand_check is not None:
+            def quick(d: Detection) -> bool:
+                # A landmark hand the hand check saw a hand at: two models saw it.
+                return d.label == HAND and not any(d is f for f in own) and any(
+                    self.hand_check.saw(body, arm)
+                    for body, arm in hands_under(d.box, bodies, o))
         if self.tracker is None:
             return [d for d in found if vet is None or vet(d)]
         tracks = self.tracker.update(found, stamp, vet=vet, quick=quick)
@@ -173,20 +155,9 @@ class DetectionPipeline:
         return self.hand_check.presence(image, body, arm) if presence is None else presence
 
     def faces_seen(self) -> List[Box]:
-        """Every tracked face, born or not yet: where the body stage looks for people
-        too small for its whole-image search, from a newcomer's first frame (a face
-        track is born on its third)."""
+        """Every tracked face, born or not yet: the body stage searches for a new one's
+        person from its first frame (a face track is born on its third)."""
         return [h.box for h in self.hints if h.label == FACE]
-
-    def faces_given(self, bodies: Sequence[BodyLandmarks]) -> bool:
-        """With `body_faces`, the bodies give a face box (faces_of: nose and eyes
-        visible) on every tracked face, born or not: where the detector does not look
-        at one this frame, with_body_faces keeps its track where it is."""
-        if not self.body_options.body_faces or not bodies:
-            return False
-        given = [d.box for d in faces_of(bodies, self.body_options)]
-        faces = [h.box for h in self.hints if h.label == FACE]
-        return bool(faces) and all(any(on_one_another(f, g) for g in given) for f in faces)
 
     def wrists_seen(self, bodies: Sequence[BodyLandmarks]) -> bool:
         """The body stage gives every tracked person's hands: some body has

@@ -78,7 +78,7 @@ class YoloDetector(Detector):
         self.input_name = self.session.get_inputs()[0].name
 
     def detect(self, image: np.ndarray, hints: Sequence[Detection] = (),
-               hands_known: bool = False, faces_known: bool = False) -> List[Detection]:
+               hands_known: bool = False) -> List[Detection]:
         o = self.options
         image = check_image(image)
         region = Region.whole(image.shape[1], image.shape[0])

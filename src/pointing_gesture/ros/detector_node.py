@@ -84,8 +84,6 @@ class DetectorNode:
         self.pipeline = DetectionPipeline.from_options(
             detector_options, tracker_options, body_options,
             self.body.tracker.hand_check if self.body is not None else None)
-        if self.body is not None:
-            self.pipeline.detector.cores_taken = self.body.in_run
         self.pub = rospy.Publisher("detections", DetectionArray, queue_size=2)
         self.debug_pub = rospy.Publisher("~debug_image", Image, queue_size=1)
         # Everything above exists before the first callback can run.
@@ -162,7 +160,6 @@ class DetectorNode:
     def shutdown(self):
         self.sub.unregister()
         self.worker.close()
-        self.pipeline.detector.close()
         if self.body is not None:
             self.body.close()
 
@@ -185,10 +182,8 @@ class BodyStage:
         self.result = (None, [])       # (stamp, bodies) of the newest run
         self.schedule = RunSchedule(options.body_rate)
         self.reset_wanted = False
-        self.running = False           # in a run (a core taken: Detector.cores_taken)
-        # The landmarks the detector takes (each run's, and with `early_newcomer` a
-        # newcomer's before the run's other reads), for the pointing node's torso cue
-        # and for rviz users.
+        # The landmarks the detector takes, for the pointing node's torso cue and for
+        # rviz users.
         self.pub = rospy.Publisher("body_landmarks", BodyLandmarksArray, queue_size=2)
         self.worker = LatestWorker(self.read, lambda: None, "body")
 
@@ -212,9 +207,6 @@ class BodyStage:
             return ()
         return bodies
 
-    def in_run(self) -> bool:
-        return self.running
-
     def reset(self) -> None:
         with self.lock:
             self.result = (None, [])
@@ -225,20 +217,15 @@ class BodyStage:
         image, header, faces, hands = item
         stamp = header.stamp.to_sec()
         start = time.perf_counter()
-        self.running = True
         try:
             if self.reset_wanted:
                 self.reset_wanted = False
                 self.tracker.reset()
-            early = (lambda bodies: self.use(bodies, header)) \
-                if self.options.early_newcomer else None
-            bodies = self.tracker.update(image, stamp, faces, hands, early)
+            bodies = self.tracker.update(image, stamp, faces, hands)
         except Exception as why:  # noqa: BLE001 - the detector goes on without it
             self.log.error("body stage skipped a frame:\n%s" % traceback.format_exc())
             self.health.dropped_frame("error: %s" % why)
             return
-        finally:
-            self.running = False
         self.health.processed_frame(time.perf_counter() - start)
         self.use(bodies, header)
 
