@@ -102,7 +102,7 @@ def main() -> int:
                              "~canvas; default: as recorded, 640x480)")
     parser.add_argument("--detector", action="append", default=[], metavar="NAME=VALUE",
                         help="a detector_node parameter set over config/detector.yaml's "
-                             "(an A/B run; e.g. body_from_faces=false)")
+                             "(an A/B run; e.g. palm_check=false)")
     args = parser.parse_args()
     folder = os.path.abspath(os.path.join(args.testdata, args.recording))
     if not os.path.isdir(folder):
