@@ -143,8 +143,9 @@ class CpuMeter:
 def host_reference_ms(models_dir: str, runs: int = 100) -> float:
     """The palm model's median time a run on one thread, on a fixed input, with
     nothing of ours running: how fast the host is now. Its cores are shared with
-    neighbours, and the same chain's times moved 2.5x within minutes (README,
-    "Benchmark"), so a table compares with one measured beside the same reference."""
+    neighbours, and the same chain's times moved 2.5x within minutes
+    (docs/benchmark.md), so a table compares with one measured beside the same
+    reference."""
     from pointing_gesture.detection.base import onnx_session
 
     session = onnx_session(os.path.join(models_dir, "palm_detection_full.onnx"), 1)
@@ -160,4 +161,4 @@ def host_reference_ms(models_dir: str, runs: int = 100) -> float:
 
 def host_reference_line(before: float, after: float) -> str:
     return ("host reference (palm model, one thread, the nodes stopped): %.1f ms before, "
-            "%.1f ms after (README, \"Benchmark\": 9-11 in quiet minutes)" % (before, after))
+            "%.1f ms after (docs/benchmark.md: 9-11 in quiet minutes)" % (before, after))

@@ -4,7 +4,7 @@
        pointing and behaviour nodes with their defaults. -->
   <arg name="folder"/>
   <arg name="body" default="true"/>
-  <!-- Checks that may be turned off for an A/B run (README, "Benchmark"): set after
+  <!-- Checks that may be turned off for an A/B run (docs/benchmark.md): set after
        pointing.launch has loaded config/detector.yaml; the defaults are its own. -->
   <arg name="hand_check" default="true"/>
   <arg name="palm_check" default="true"/>

@@ -90,7 +90,7 @@ pad_value: 114
 track: true
 iou_threshold: 0.2
 min_hits: 3                   # detections before a track is published
-hand_min_hits: 0              # the same for hands; 0: min_hits (2: README)
+hand_min_hits: 0              # the same for hands; 0: min_hits (2: docs/benchmark.md)
 max_misses: 5                 # frames a track is predicted without a detection
 position_noise: 0.05
 size_noise: 0.05

@@ -51,7 +51,7 @@ MODELS = {
     # 21 hand landmarks and a hand-presence score on a palm box's crop.
     "hand_landmark/hand_landmark_lite.tflite": ((0.0, 1.0), "hand, landmarks lite"),
     # The same, larger (10 vs 5 ms a look): an option for the hand check
-    # (`hand_landmark_model`; README, "The full hand model for the hand check").
+    # (`hand_landmark_model`; docs/benchmark.md, "The full hand model for the hand check").
     "hand_landmark/hand_landmark_full.tflite": ((0.0, 1.0), "hand, landmarks full"),
 }
 OPSET = 13

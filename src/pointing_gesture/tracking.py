@@ -26,7 +26,7 @@ class TrackerOptions:
     min_hits: int = 3              # matches before a track is reported (a birth)
     # The same for hand tracks; 0: min_hits. 2 finds a raised hand a frame sooner
     # (tuning photos: hands within 6 frames 39 -> 47 %), but the held-out guard of
-    # `make test` failed with it, false hands 0.17 against 0.15 a frame (README).
+    # `make test` failed with it, false hands 0.17 against 0.15 a frame (docs/benchmark.md).
     hand_min_hits: int = 0
     max_misses: int = 5            # frames a track is predicted without a match (then dies)
     position_noise: float = 0.05   # process noise, fraction of box size per second

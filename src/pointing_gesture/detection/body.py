@@ -43,7 +43,7 @@ class BodyOptions:
     # `body_max_age` old) stand for them, so a third person's hands come from the body
     # stage two runs in three at the cost of two reads a run, not three. 3: three
     # people side by side 588 -> 670 held-out hands of 1030 for one false hand more in
-    # 270 frames, the same as photographed (README, "Three people in turn"). With two
+    # 270 frames, the same as photographed (docs/benchmark.md, "Three people in turn"). With two
     # tracked the person detector still looks for a third each `redetect_period`.
     body_people_kept: int = 3
     # Person crops whose centres are nearer than this x the crop's side are one person
@@ -51,17 +51,17 @@ class BodyOptions:
     # apart); 0.12 read more of them on the tuning photos (test/data/people's
     # footballers and skiers: "others' bodies read, not its own" 44 -> 31, hands 280 ->
     # 288 of 480, false hands 28 -> 36) but not on the held-out ones (hands 953 -> 952
-    # of 1196 over both sets: README, "Person crops merged less").
+    # of 1196 over both sets: docs/benchmark.md, "Person crops merged less").
     crop_merge: float = 0.25
     redetect_period: float = 1.0       # s: look for newcomers this often while tracking
     # A tracked face on no person's crop that the last search did not have (someone
     # the first search missed, or just arrived) starts a search at once, with the
     # faces, so the squares of `person_tiles_from` too, rather than at
-    # `redetect_period`: once per such face (README, "A search for each new face").
+    # `redetect_period`: once per such face (docs/benchmark.md, "A search for each new face").
     new_face_search: bool = True
     # The first person a search finds beside those tracked is read in that same run,
     # before them (one of those tracked waits a run, its landmarks of the run before
-    # standing in), rather than in the next (README, "The newcomer read in the
+    # standing in), rather than in the next (docs/benchmark.md, "The newcomer read in the
     # search's run").
     read_new_first: bool = True
     # A search a new face started (`new_face_search`) while others are read looks
@@ -71,7 +71,7 @@ class BodyOptions:
     # used six frames after their image, so a newcomer's hands came late). Where the
     # image has no squares, the whole image. The periodic search (`redetect_period`)
     # still looks everywhere, its clock not reset by these. Default since 2026-12-24,
-    # judged twice (README, "The newcomer's search in one person square" and "...,
+    # judged twice (docs/benchmark.md, "The newcomer's search in one person square" and "...,
     # judged again"): held-out newcomers' hands by frame 6 161 -> 172 of 326
     # in-process, by frame 10 152 -> 186 on the node's clock.
     new_face_square: bool = True
@@ -88,7 +88,7 @@ class BodyOptions:
     # one; 0, the body read. With a wrist hidden (a seated person's, by the sofa) the
     # palm model runs every frame, and with two people the detector's p95 sits on its
     # target; 1 was judged and not made the default: 13 held-out hands fewer of 1196
-    # against at most 12 (README, "Two people in every frame").
+    # against at most 12 (docs/benchmark.md, "Two people in every frame").
     interleave_wrists: int = 2
     # Hand box side as a fraction of the body crop (0.076 on the d435_pointing man:
     # the hand-drawn boxes, IQR 0.073-0.079).
@@ -97,7 +97,7 @@ class BodyOptions:
     # little finger (2/3: the three landmarks' mean). BlazePose's index and little
     # finger lie at the knuckles, and a hand raised by the face reaches past them: the
     # drawn hands' centres on the tuning photos' read wrists lie at 0.71 (median, IQR
-    # 0.51-1.05) on test/data/people and 1.14 (0.95-1.32) on hagrid (README, "Person
+    # 0.51-1.05) on test/data/people and 1.14 (0.95-1.32) on hagrid (docs/benchmark.md, "Person
     # squares on 640x480, and where the landmark hand's box is centred").
     hand_centre: float = 0.8
     hand_score: float = 0.6            # the score given to a landmark hand (and face)
@@ -120,13 +120,13 @@ class BodyOptions:
     # at twice the whole image's scale (d435_pointing on 1280x720 at 5.5 m: the man
     # found, the raised fist within 6 frames 71 -> 100 %). On by default with
     # `hand_check` (whose look at birth takes away the wrists of the extra people it
-    # finds: README, "Benchmark").
+    # finds: docs/benchmark.md).
     person_tiles_from: int = 1000
     # And images whose longer side is at least `person_tiles_aspect` times the shorter
     # (0: by size only), whatever their size: the squares enlarge the whole image's
     # view by that ratio, and 640x360 is 1280x720 halved, its people as small to the
     # person detector's 224x224 view as on 1280x720 without the squares (16:9: 1.78;
-    # 640x480, 1.33, two overlapping squares, since 2026-12-21: README, "Person
+    # 640x480, 1.33, two overlapping squares, since 2026-12-21: docs/benchmark.md, "Person
     # squares on 640x480").
     person_tiles_aspect: float = 1.3
     # The least overlap of neighbouring squares, a fraction of their side: 0, as few
@@ -135,7 +135,7 @@ class BodyOptions:
     # apart, so anyone up to half a side wide is whole in one (1280x720 and 640x360:
     # three; 640x480: two, as with 0). Each square is a person-detector run. 0.5: three
     # people side by side 670 -> 699 held-out hands of 1030, false hands 95 -> 92, the
-    # photos one to an image as before (README, "A square in the middle").
+    # photos one to an image as before (docs/benchmark.md, "A square in the middle").
     person_tiles_overlap: float = 0.5
     # False: the tiles are searched only while the whole-image search leaves nobody
     # found or a face (`faces` of update, born or not) on nobody's crop: a newcomer
@@ -144,7 +144,7 @@ class BodyOptions:
     # since 2026-12-18 with `quick_birth`, `still_change`, RunSchedule and the
     # detector's `scan_looks`, which together took a raised hand reported within 6
     # frames through the nodes on 1280x720 from 50 and 43 % to 74 and 82 % (hagrid's
-    # tuning photos; held-out 38 -> 46 %, test/data/people's 35 -> 73 %: README).
+    # tuning photos; held-out 38 -> 46 %, test/data/people's 35 -> 73 %: docs/benchmark.md).
     person_tiles_always: bool = False
     # Before a hand track is born on a landmark hand (`hand_check`), the hand landmark
     # model looks at it on a crop from the pose (HandCheck, `hand_crop_side`); if it
@@ -156,11 +156,11 @@ class BodyOptions:
     # shoulder in BlazePose's depth (a fist seen end on, which the hand model rarely
     # knows: d435_pointing's 6.4, resting hands 2.0-3.7). The BlazePose wrists of
     # people the palm model does not see, on gloves, inside jackets, beside hands,
-    # are the most false hands (README).
+    # are the most false hands (docs/benchmark.md).
     hand_check: bool = True
     # "hand_landmark_full" sees more of the hands BlazePose's wrists are on, hanging
     # ones above all, but costs the body stage 10 ms a look against 5, which on two
-    # cores put the image-to-detections p95 over its target (README, "The full hand
+    # cores put the image-to-detections p95 over its target (docs/benchmark.md, "The full hand
     # model for the hand check").
     hand_landmark_model: str = "hand_landmark_lite"
     # A landmark hand the hand check saw a hand at (in the body stage's run) is born
@@ -168,14 +168,14 @@ class BodyOptions:
     # frames until the next run, so their later matches are the same reading again,
     # and two models have seen a hand there.
     quick_birth: bool = True
-    hand_presence: float = 0.25        # as the palm check's (README)
+    hand_presence: float = 0.25        # as the palm check's (docs/benchmark.md)
     # The check's crop, in palm lengths (wrist to BlazePose's knuckles): its side and
     # its centre's distance from the wrist toward the fingers (BodyLandmarks.hand_crop).
     # Holistic's crop from the pose (5.4, 1.2; the defaults before 2026-12-21) is made
     # for its re-crop model: the hand fills a third of it, and the check held back
     # (presence under 0.25, arm not pointing) 202 of the 670 true landmark hands of
     # hagrid's tuning photos (58 of 219 of test/data/people's) against 36 (28) on
-    # 3.5 / 0.7, which let 21 of 204 false ones pass, not 19 (9 of 65, not 8; README).
+    # 3.5 / 0.7, which let 21 of 204 false ones pass, not 19 (9 of 65, not 8; docs/benchmark.md).
     hand_crop_side: float = 3.5
     hand_crop_centre: float = 0.7
     arm_out_angle: float = 30.0
@@ -185,7 +185,7 @@ class BodyOptions:
     # is looked at again at each newer body run: once its arm no longer points and the
     # hand model still sees no hand, nothing vouches for it and its track ends
     # (BlazePose's first read of a person puts a hidden hand's wrist on a straight arm
-    # that later reads bend; README, "Pose-only hands looked at again").
+    # that later reads bend; docs/benchmark.md, "Pose-only hands looked at again").
     pose_recheck: bool = True
 
     def __post_init__(self):
@@ -487,7 +487,7 @@ def hand_box(body: BodyLandmarks, arm: str, options: BodyOptions) -> Detection:
     wrist's visibility."""
     wrist = body.point(arm + "_wrist")
     # The knuckles' midpoint, not the hand check crop's (2 index + pinky) / 3: on the
-    # tuning photos that one placed fewer boxes on the hands (README, fifth session
+    # tuning photos that one placed fewer boxes on the hands (docs/benchmark.md, fifth session
     # of 2026-12-21).
     fingers = (body.point(arm + "_index") + body.point(arm + "_pinky")) / 2.0
     return square_at(body, HAND, wrist + options.hand_centre * (fingers - wrist),

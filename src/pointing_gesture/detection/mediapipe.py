@@ -102,7 +102,7 @@ class MediapipeOptions:
     # quarter of it: the short-range model's selfie scale, 1.7 against 4.3 ms a run);
     # empty: face_model. The scans for newcomers keep face_model. The short-range one
     # was judged and not made the default: held-out false faces over a guard's
-    # ceiling, one d435 pointing side wrong (README, "Two people in every frame").
+    # ceiling, one d435 pointing side wrong (docs/benchmark.md, "Two people in every frame").
     face_crop_model: str = ""
     palm_model: str = "palm_detection_full"  # finds more sideways fists than the lite one
     face_threshold: float = 0.5
@@ -110,7 +110,7 @@ class MediapipeOptions:
     nms_iou: float = 0.3
     # onnxruntime threads for the palm model (`threads` until 2026-12-23, which stays
     # the yolo backend's). One was judged on 2026-12-24 and not kept: less of a core
-    # and a shorter tail under load, but one run over 40 ms (README, "The palm model
+    # and a shorter tail under load, but one run over 40 ms (docs/benchmark.md, "The palm model
     # on one thread").
     palm_threads: int = 2
     # The face model is small: one thread runs it faster than two (3.0 against 3.4 ms).
@@ -129,7 +129,7 @@ class MediapipeOptions:
     # and `scan_looks` - 1 tiles in turn; 0: every tile every frame. Up to 2x2 tiles
     # (896 px wide) the whole scan, as before; at 1280x720 its ten runs took 47 ms
     # on this host's slower phases, over a 30 Hz frame, so the frames after each
-    # were dropped, and most when someone arrived (README, "Through the nodes'
+    # were dropped, and most when someone arrived (docs/benchmark.md, "Through the nodes'
     # topics"); five a frame cover the nine tiles in three frames.
     scan_looks: int = 5
     # The hand crops span from 0.2 past the face's centre line to 4.0 face sizes beside
@@ -139,7 +139,7 @@ class MediapipeOptions:
     # cut off; and the two crops overlap under the chin, where a crop that ends on the
     # centre line shows the palm model half a fist and the chin (d435 frame 00044).
     # Tuning photos of test/data/people and hagrid: hands 832 -> 884 of 1200, within 6
-    # frames 736 -> 798, false hands 102 -> 78 in 780 frames (README "Benchmark").
+    # frames 736 -> 798, false hands 102 -> 78 in 780 frames (docs/benchmark.md).
     face_crop: float = 4.0              # face crop side, in face sizes
     reach_crop: float = 4.2             # hand crop side, in face sizes
     reach: float = 1.9                  # hand crop centre beside the face, in face sizes
@@ -149,7 +149,7 @@ class MediapipeOptions:
     # confirmed (track_id 0) rather than to the smallest confirmed one: a newcomer
     # beside a crowd (test/data/people's skiers) was otherwise looked at only when the
     # scan came back to its tile, and died unborn between. The default since its
-    # second judge (README, "`newcomer_slot`, judged again").
+    # second judge (docs/benchmark.md, "`newcomer_slot`, judged again").
     newcomer_slot: bool = True
     # Model runs per frame while someone is tracked (see MediapipeDetector.looks).
     face_looks: int = 2
@@ -159,7 +159,7 @@ class MediapipeOptions:
     # is then about the larger of the two. Off by default: on d435_pointing's varied
     # stream it took the pipeline from 16.5 / 17.9 ms (median / p95) to 9.7 / 13.6 ms,
     # but on the other people of test/data/people hands fell from 80 to 72 % (faces
-    # 94 -> 93 %; README "Benchmark").
+    # 94 -> 93 %; docs/benchmark.md).
     interleave: bool = False
     # The same, but only while the body stage sees both wrists of every tracked
     # person (its hands stand in for the palm model's on the frames between), so
@@ -173,7 +173,7 @@ class MediapipeOptions:
     # body stage's wrists are checked. A look a birth, so a tracked hand costs nothing
     # (15 looks in 480 frames of d435_pointing's varied stream, 5 ms each). 0.25 rather
     # than mediapipe's 0.5: on the tuning photos hands 50 against 48 %, false hands 0.33
-    # against 0.31 a frame (README).
+    # against 0.31 a frame (docs/benchmark.md).
     palm_check: bool = True
     palm_check_model: str = "hand_landmark_lite"
     palm_presence: float = 0.25
@@ -200,7 +200,8 @@ class MediapipeOptions:
         # And no taller than the image: 640x360's 2x2 tiles were 366 px, two tiles
         # each looked at twice (rows 6 px apart), at 640x480's scale for faces a
         # quarter smaller (1280x720 halved); 3x3 there (256 px; tuning photos at
-        # 640x360: faces 258 -> 274 of 290, README "Scan tiles no taller than the image").
+        # 640x360: faces 258 -> 274 of 290, docs/benchmark.md, "Scan tiles no taller than
+        # the image").
         longest, shortest = max(width, height), min(width, height)
         side = min(self.max_tile, shortest) if shortest > 0 else self.max_tile
         need = (longest / side - self.tile_overlap) / (1.0 - self.tile_overlap)
