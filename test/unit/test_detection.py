@@ -273,20 +273,6 @@ def test_body_interleave_halves_hand_looks_only_while_the_body_stage_has_the_han
     assert counts(True) == [(2, 1)] * 4
 
 
-def scan_after_a_cold_start(detector, face, frames=4):
-    """A 1280x720 cold start's first frame of looks (nobody tracked), then the scan
-    regions of the next `frames` frames beside `face`, the first found."""
-    scans = detector.scan_regions(1280, 720)
-    detector.reset()
-    first = detector.looks(1280, 720, [])[0]
-    detector.frame += 1
-    later = []
-    for _ in range(frames):
-        later += [r for r in detector.looks(1280, 720, [face])[0] if r in scans]
-        detector.frame += 1
-    return first, later
-
-
 def test_scan_tiles_follow_the_image_size():
     from pointing_gesture.detection.mediapipe import MediapipeOptions
 
@@ -487,20 +473,6 @@ def test_three_face_looks_give_two_tracked_faces_and_the_scan_a_look_every_frame
     assert [n for n, _ in looked(faces[:1], face_looks=3)] == [1] * 6
     two = looked(faces)
     assert sorted(n for n, _ in two) == [1, 1, 1, 1, 2, 2]
-
-
-class _ThreadLog(_FixedModel):
-    """A stand-in SSD model that keeps the thread each of its runs ran on."""
-
-    def __init__(self, boxes):
-        super().__init__(boxes)
-        self.threads = []
-
-    def run(self, image, region, threshold):
-        import threading
-
-        self.threads.append(threading.current_thread().name)
-        return super().run(image, region, threshold)
 
 
 class _FixedChecker:

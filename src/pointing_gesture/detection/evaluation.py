@@ -174,7 +174,7 @@ def play_timed(pipeline: DetectionPipeline, images: Iterable[np.ndarray],
             wanted, calls.counts = None, {}
             result = body.update(run_image, j / 30.0, run_faces, run_hands)
             free_from = i + timing.frames(calls.counts)
-            ready = sorted(ready + [(free_from, j, result)], key=lambda r: r[0])
+            ready.append((free_from, j, result))   # runs are one at a time: in order
     finally:
         calls.stop()
 

@@ -13,7 +13,7 @@ import json
 import math
 import os
 from dataclasses import dataclass
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Dict, List, Sequence, Tuple
 
 import numpy as np
 
@@ -248,12 +248,11 @@ class MediapipeDetector(Detector):
         self.pending_streak = 0   # frames in a row spent confirming a new hand
         self.image = None         # the last frame, and its palm boxes (hand box: the
         self.palms: Dict[Box, np.ndarray] = {}   # palm's box and keypoints): is_hand
-        self.presences: Dict[Box, float] = {}    # and the palm check's look at each
 
     def reset(self) -> None:
         self.frame = 0  # the round-robin of crops and scans starts again
         self.pending_streak = 0
-        self.image, self.palms, self.presences = None, {}, {}
+        self.image, self.palms = None, {}
 
     # --- where to look ----------------------------------------------------------------
     def scan_regions(self, width: int, height: int) -> List[Region]:
@@ -369,7 +368,7 @@ class MediapipeDetector(Detector):
         unseen = [f for f, crop in zip(faces, crops) if crop not in face_regions]
         face_boxes = np.concatenate([face_boxes, np.array(
             [[f.box.cx, f.box.cy, f.box.width, f.box.height] for f in unseen]).reshape(-1, 4)])
-        self.image, self.palms, self.presences = image, {}, {}
+        self.image, self.palms = image, {}
         for label, scale in ((FACE, 1.0), (HAND, o.hand_scale)):
             if label not in kept:
                 continue
@@ -400,19 +399,11 @@ class MediapipeDetector(Detector):
     def is_hand(self, detection: Detection) -> bool:
         """With `palm_check`, a palm box of the last frame must have the hand landmark
         model see a hand in it; every other detection is taken as it is."""
-        presence = self.palm_check_presence(detection)
-        return presence is None or presence >= self.options.palm_presence
-
-    def palm_check_presence(self, detection: Detection) -> Optional[float]:
-        """The palm check's hand presence on a palm box of the last frame (one look a
-        box, kept for the frame); None without the check or for any other box."""
         palm = self.palms.get(detection.box) if detection.label == HAND else None
         if self.palm_checker is None or palm is None:
-            return None
-        if detection.box not in self.presences:
-            self.presences[detection.box] = self.palm_checker.landmarks(
-                self.image, palm_crop(palm)).presence
-        return self.presences[detection.box]
+            return True
+        return (self.palm_checker.landmarks(self.image, palm_crop(palm)).presence
+                >= self.options.palm_presence)
 
 
 def _inside_any(x: float, y: float, boxes: np.ndarray) -> bool:
