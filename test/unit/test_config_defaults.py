@@ -56,3 +56,31 @@ def test_detector_yaml():
 
     assert {f.name for f in dataclasses.fields(BodyOptions)} <= set(values)
     check(values, BodyOptions)
+
+
+def readme_parameters(node):
+    """The README's parameter table of a node's section: {name: default}."""
+    import re
+
+    with open(os.path.join(REPO, "README.md")) as f:
+        readme = f.read()
+    start = readme.index("### `%s`" % node)
+    section = readme[start:readme.index("\n### ", start + 4)]
+    table = section[section.index("**Parameters**"):]
+    rows = re.findall(r"^\| `(\w+)` \| `([^`]*)` \|", table, re.MULTILINE)
+    names = [name for name, _ in rows]
+    assert len(names) == len(set(names)), "a parameter listed twice"
+    return {name: yaml.safe_load(default) for name, default in rows}
+
+
+@pytest.mark.parametrize("node", ["detector", "pointing", "behaviour"])
+def test_readme_lists_every_parameter_with_its_default(node):
+    """Each node's README table names every key of its YAML, and no other, with the
+    YAML's default: a parameter added, removed or changed without its documentation
+    fails here."""
+    values = load("%s.yaml" % node)
+    documented = readme_parameters("%s_node" % node)
+    assert set(documented) - set(values) == set(), "documented, not in the YAML"
+    assert set(values) - set(documented) == set(), "in the YAML, not documented"
+    for name, value in values.items():
+        assert documented[name] == value, name
