@@ -14,7 +14,7 @@ from private_ros import launch_file  # noqa: E402
 
 def test_the_launch_file_includes_the_chain_then_sets_each_detector_parameter():
     path = launch_file("$(find pointing_gesture)/launch/pointing.launch",
-                       ["body_from_faces=true", "class_labels=[hand, face]", 'note=a "b" & c'],
+                       ["new_face_square=false", "class_labels=[hand, face]", 'note=a "b" & c'],
                        {"folder": "/data/d435 pointing", "body": "true"}, prefix="test_")
     try:
         assert os.path.basename(path).startswith("test_") and path.endswith(".launch")
@@ -29,7 +29,7 @@ def test_the_launch_file_includes_the_chain_then_sets_each_detector_parameter():
         ("body", "true"), ("folder", "/data/d435 pointing")]
     # After the include, so that they override what it loaded from config/*.yaml.
     assert [(p.tag, p.get("name"), p.get("value")) for p in params] == [
-        ("param", "detector_node/body_from_faces", "true"),
+        ("param", "detector_node/new_face_square", "false"),
         ("param", "detector_node/class_labels", "[hand, face]"),
         ("param", "detector_node/note", 'a "b" & c')]
 
@@ -43,7 +43,7 @@ def test_the_launch_file_without_parameters_is_the_include_alone():
     assert [child.tag for child in root] == ["include"] and list(root[0]) == []
 
 
-@pytest.mark.parametrize("pair", ["body_from_faces", "=true", ""])
+@pytest.mark.parametrize("pair", ["new_face_square", "=false", ""])
 def test_a_parameter_that_is_not_name_equals_value_stops_the_bench(pair):
     with pytest.raises(SystemExit, match="NAME=VALUE"):
         launch_file("/somewhere/system.launch", [pair])
