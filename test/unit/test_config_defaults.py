@@ -3,6 +3,7 @@ without the YAML behaves as documented."""
 import dataclasses
 import math
 import os
+import re
 
 import pytest
 import yaml
@@ -60,8 +61,6 @@ def test_detector_yaml():
 
 def readme_parameters(node):
     """The README's parameter table of a node's section: {name: default}."""
-    import re
-
     with open(os.path.join(REPO, "README.md")) as f:
         readme = f.read()
     start = readme.index("### `%s`" % node)
