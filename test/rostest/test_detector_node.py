@@ -109,6 +109,20 @@ class DetectorNodeTest(unittest.TestCase):
         _, arrays = self.send(self.image, count=4)
         self.assertGreater(len(arrays), 0)
 
+    def test_2b_other_colour_encodings_are_read(self):
+        """8UC3 (what cv2_to_imgmsg(frame) publishes with no encoding) as OpenCV's BGR
+        with a warning, and rgb8 as a RealSense driver publishes it: the same face."""
+        for image, encoding in ((self.image, "8UC3"), (self.image[:, :, ::-1].copy(), "rgb8")):
+            _, arrays = self.send(image, encoding, count=6)
+            self.assertGreater(len(arrays), 0, encoding)
+            if self.real:
+                faces = [d for d in arrays[-1].detections if d.label == Detection.FACE]
+                self.assertEqual(len(faces), 1, encoding)
+                self.assertTrue(250 < faces[0].x < 340, (encoding, faces[0]))
+        with self.lock:
+            text = "\n".join(m.msg for m in self.logs)
+        self.assertIn("encoding 8UC3 names no channel order: read as bgr8", text)
+
     def test_3_debug_image_while_someone_listens(self):
         self.send(self.image, count=4)
         with self.lock:

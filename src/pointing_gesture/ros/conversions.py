@@ -1,9 +1,11 @@
-"""Messages <-> the plain values of the core. No arithmetic on pixels here."""
+"""Messages <-> the plain values of the core. No arithmetic on pixels here beyond
+decoding an image's bytes."""
 from __future__ import annotations
 
 import math
 from typing import List, Tuple
 
+import cv2
 import numpy as np
 from geometry_msgs.msg import Point, PointStamped, TransformStamped, Vector3
 from sensor_msgs.msg import CameraInfo
@@ -20,6 +22,57 @@ _DEPTH_DTYPES = {"16UC1": np.uint16, "mono16": np.uint16, "32FC1": np.float32}
 
 class InputError(ValueError):
     """A message that cannot be used; the text says why, for the log."""
+
+
+# Colour encodings: (dtype, channels, the cv2 conversion to BGR or None). Bayer names
+# are OpenCV's shifted by one, as cv_bridge maps them.
+_COLOUR = {
+    "bgr8": (np.uint8, 3, None), "rgb8": (np.uint8, 3, cv2.COLOR_RGB2BGR),
+    "bgra8": (np.uint8, 4, cv2.COLOR_BGRA2BGR), "rgba8": (np.uint8, 4, cv2.COLOR_RGBA2BGR),
+    "mono8": (np.uint8, 1, cv2.COLOR_GRAY2BGR),
+    "bgr16": (np.uint16, 3, None), "rgb16": (np.uint16, 3, cv2.COLOR_RGB2BGR),
+    "bgra16": (np.uint16, 4, cv2.COLOR_BGRA2BGR), "rgba16": (np.uint16, 4, cv2.COLOR_RGBA2BGR),
+    "mono16": (np.uint16, 1, cv2.COLOR_GRAY2BGR),
+    "yuv422": (np.uint8, 2, cv2.COLOR_YUV2BGR_UYVY),
+    "yuv422_yuy2": (np.uint8, 2, cv2.COLOR_YUV2BGR_YUY2),
+    "bayer_rggb8": (np.uint8, 1, cv2.COLOR_BayerBG2BGR),
+    "bayer_bggr8": (np.uint8, 1, cv2.COLOR_BayerRG2BGR),
+    "bayer_gbrg8": (np.uint8, 1, cv2.COLOR_BayerGR2BGR),
+    "bayer_grbg8": (np.uint8, 1, cv2.COLOR_BayerGB2BGR),
+}
+# Encodings that name only a type carry no channel order: OpenCV's is assumed, which
+# is what cv_bridge's cv2_to_imgmsg(frame) publishes when given no encoding.
+UNNAMED_COLOUR = {"8UC3": "bgr8", "8UC1": "mono8", "8UC4": "bgra8"}
+COLOUR_ENCODINGS = tuple(sorted(set(_COLOUR) | set(UNNAMED_COLOUR)))
+MIN_IMAGE_SIDE = 16
+
+
+def bgr_from_msg(msg) -> np.ndarray:
+    """sensor_msgs/Image of any colour or grey encoding to a contiguous BGR uint8
+    array, rows read by the message's step (cv_bridge's Python side ignores it)."""
+    encoding = UNNAMED_COLOUR.get(msg.encoding, msg.encoding)
+    if encoding in ("16UC1", "32FC1"):
+        raise InputError("image encoding %r is a depth encoding, not supported here: is "
+                         "the colour image remapped onto the depth one?" % msg.encoding)
+    if encoding not in _COLOUR:
+        raise InputError("image encoding %r is not supported (use %s)"
+                         % (msg.encoding, ", ".join(COLOUR_ENCODINGS)))
+    dtype, channels, code = _COLOUR[encoding]
+    dtype = np.dtype(dtype).newbyteorder(">" if msg.is_bigendian else "<")
+    row_bytes = msg.width * channels * dtype.itemsize
+    if (msg.width < MIN_IMAGE_SIDE or msg.height < MIN_IMAGE_SIDE or msg.step < row_bytes
+            or len(msg.data) < msg.step * msg.height):
+        raise InputError("image %dx%d (step %d) with %d bytes is empty, tiny or truncated"
+                         % (msg.width, msg.height, msg.step, len(msg.data)))
+    buffer = np.frombuffer(msg.data, dtype=np.uint8, count=msg.step * msg.height)
+    rows = np.ascontiguousarray(buffer.reshape(msg.height, msg.step)[:, :row_bytes])
+    image = rows.view(dtype).reshape((msg.height, msg.width, channels)[:2 + (channels > 1)])
+    if dtype.itemsize == 2:
+        # 0..65535 onto 0..255, rounded, as cv_bridge scales it
+        image = cv2.convertScaleAbs(image.astype(np.uint16), alpha=255.0 / 65535)
+    if code is not None:
+        image = cv2.cvtColor(image, code)
+    return np.ascontiguousarray(image)
 
 
 def depth_from_msg(msg) -> DepthImage:

@@ -20,15 +20,11 @@ from ..detection.pipeline import BACKENDS, DetectionPipeline
 from ..boxes import FACE, HAND
 from ..latest import LatestWorker
 from ..tracking import TrackerOptions
-from .conversions import bodies_to_msg, detections_to_msg
+from .conversions import UNNAMED_COLOUR, bgr_from_msg, bodies_to_msg, detections_to_msg
 from .health import FrameHealth
 from .throttled_log import ThrottledLog
 from .node import IMAGE_BUFF_SIZE, run
 from .params import ParamError, ParamReader
-
-ENCODINGS = {"bgr8": None, "rgb8": cv2.COLOR_RGB2BGR, "bgra8": cv2.COLOR_BGRA2BGR,
-             "rgba8": cv2.COLOR_RGBA2BGR, "mono8": cv2.COLOR_GRAY2BGR}
-
 
 def default_models_dir() -> str:
     import rospkg
@@ -123,18 +119,13 @@ class DetectorNode:
         try:
             if self.is_stale(msg):
                 return
-            if msg.encoding not in ENCODINGS:
-                raise ValueError("image encoding %r is not supported (use %s)"
-                                 % (msg.encoding, ", ".join(sorted(ENCODINGS))))
-            if msg.width < 16 or msg.height < 16 or len(msg.data) < msg.step * msg.height:
-                raise ValueError("image %dx%d with %d bytes is empty, tiny or truncated"
-                                 % (msg.width, msg.height, len(msg.data)))
-            image = self.bridge.imgmsg_to_cv2(msg, "passthrough")
-            if ENCODINGS[msg.encoding] is not None:
-                image = cv2.cvtColor(image, ENCODINGS[msg.encoding])
+            image = bgr_from_msg(msg)
+            if msg.encoding in UNNAMED_COLOUR:
+                self.log.warn("image encoding %s names no channel order: read as %s "
+                              "(publish bgr8 or rgb8 to say which)"
+                              % (msg.encoding, UNNAMED_COLOUR[msg.encoding]))
             stamp = msg.header.stamp.to_sec()
             self.restart_on_time_jump(stamp)
-            image = np.ascontiguousarray(image)
             bodies = self.body.newest(stamp) if self.body is not None else ()
             detections = self.pipeline.process(image, stamp, bodies)
             if self.body is not None:
