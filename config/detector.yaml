@@ -32,6 +32,7 @@ body_interleave: true         # the same while the body stage sees every tracked
 palm_check: true              # before a hand track is born on a palm box, the hand landmark
 palm_check_model: hand_landmark_lite   # model looks at it: no hand seen (presence under
 palm_presence: 0.25           # palm_presence), no birth yet (knees, pouches, poles)
+quick_palm_presence: 0.0      # a palm box it sees a hand in this surely: born at once (0: off)
 
 # Body stage (BlazePose, models from `make models`): in a thread of its own, it gives
 # the hands the palm model misses (every pointing hand of d435_pointing on the first

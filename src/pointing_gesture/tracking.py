@@ -120,12 +120,13 @@ class TrackerBank:
 
     def update(self, detections: Sequence[Detection], stamp: float,
                vet: Optional[Callable[[Detection], bool]] = None,
-               quick: Optional[Callable[[Detection], bool]] = None) -> List[Detection]:
+               quick: Optional[Callable[[Detection, int], bool]] = None) -> List[Detection]:
         """Feeds one frame's detections (at time `stamp`, seconds); returns the born
         tracks' smoothed boxes with their ids, predicted ones for tracks missed now.
         `vet`: asked of a track's detection of this frame when it is to be born;
-        `quick`: asked of an unborn track's detection of this frame before it has its
-        matches: True lets it be born now (`vet` is still asked)."""
+        `quick`: asked of an unborn track's detection of this frame, with the track's
+        matches so far (1: the detection started it), before it has its matches: True
+        lets it be born now (`vet` is still asked)."""
         dt = 1.0 / 30.0 if self.last_time is None else max(stamp - self.last_time, 1e-3)
         self.last_time = stamp
         for track in self.tracks:
@@ -156,7 +157,7 @@ class TrackerBank:
             # Matched this frame (misses 0): `vet` judges this frame's detection.
             if (track.id == 0 and track.misses == 0
                     and (track.hits >= self.options.hits_to_birth(track.label)
-                         or (quick is not None and quick(track.last)))
+                         or (quick is not None and quick(track.last, track.hits)))
                     and (vet is None or vet(track.last))):
                 track.id = next(self._ids)  # born
             if track.id:

@@ -514,6 +514,34 @@ def test_palm_check_asks_the_hand_landmark_model_of_palm_boxes_only():
         MediapipeOptions(palm_presence=1.5)
 
 
+def test_quick_palm_presence_is_sure_of_a_palm_box_the_check_sees_plainly():
+    """is_sure_hand: with quick_palm_presence, a palm box of the last frame whose
+    palm check presence is at least it (one look a box a frame, shared with
+    is_hand); off (0), or any other box, never sure and no look."""
+    from pointing_gesture.boxes import Box, Detection
+    from pointing_gesture.detection.mediapipe import MediapipeOptions
+
+    face = Detection(FACE, Box(320.0, 150.0, 40.0, 40.0), 0.9, 1)
+    palm = [[420.0, 200.0, 24.0, 24.0, 420.0, 210.0, 0.0, 0.0, 420.0, 190.0]]
+    image = np.zeros((480, 640, 3), np.uint8)
+    for quick, presence, sure in ((0.8, 0.9, True), (0.8, 0.5, False), (0.0, 0.99, False)):
+        detector = bare_detector(MediapipeOptions(body_interleave=False, palm_check=True,
+                                                  quick_palm_presence=quick))
+        detector.face = detector.face_crop = _FixedModel([[320.0, 150.0, 40.0, 40.0]])
+        detector.palm = _FixedModel(palm, columns=10)
+        detector.palm_checker = _FixedChecker(presence)
+        hand, = [d for d in detector.detect(image, [face]) if d.label == HAND]
+        assert detector.is_sure_hand(hand) is sure
+        assert detector.is_hand(hand) is True
+        assert detector.palm_checker.runs == 1
+        assert detector.is_sure_hand(Detection(HAND, Box(100, 100, 30, 30))) is False
+        detector.detect(image, [face])          # a new frame: a new look
+        detector.is_hand(hand)
+        assert detector.palm_checker.runs == 2
+    with pytest.raises(ValueError):
+        MediapipeOptions(quick_palm_presence=1.2)
+
+
 def test_tracker_asks_vet_before_a_birth_and_again_while_it_says_no():
     from pointing_gesture.boxes import Box, Detection
     from pointing_gesture.tracking import TrackerBank, TrackerOptions

@@ -916,6 +916,75 @@ def test_with_quick_birth_a_landmark_hand_the_hand_check_saw_is_born_at_once():
     assert first_frame_reported(None, boxes=[Box(300, 300, 30, 30)]) == 2   # palm box
 
 
+def test_a_palm_box_the_palm_check_is_sure_of_is_born_at_once():
+    """A palm box the detector's closer look is sure of (is_sure_hand:
+    quick_palm_presence) is born on its first match, and still vetted (is_hand);
+    one it is not sure of, or without the body stage (no vet), waits for its third,
+    asked on the track's first match only (a look a palm track, not a frame)."""
+    from pointing_gesture.detection.pipeline import DetectionPipeline
+    from pointing_gesture.tracking import TrackerBank
+
+    class Sure(Boxes):
+        def __init__(self, sure, hand=True):
+            super().__init__([Box(300, 300, 30, 30)], hand=hand)
+            self.sure, self.sure_asked = sure, 0
+
+        def is_sure_hand(self, detection):
+            self.sure_asked += 1
+            return self.sure
+
+    image = np.zeros((480, 640, 3), np.uint8)
+    body = body_at(dict(TORSO))
+
+    def first_frame_reported(detector, body_stage=True):
+        pipeline = DetectionPipeline(detector, TrackerBank(THIRD_FRAME),
+                                     BodyOptions(body=body_stage))
+        for i in range(5):
+            out = pipeline.process(image, i / 30.0, [body])
+            if any(d.label == HAND and d.box.contains(300, 300) for d in out):
+                return i   # the palm box's track (not the body's own left hand)
+        return None
+
+    assert first_frame_reported(Sure(True)) == 0
+    unsure = Sure(False)
+    assert first_frame_reported(unsure) == 2 and unsure.sure_asked == 1
+    assert first_frame_reported(Sure(True, hand=False)) is None   # vetted still
+    assert first_frame_reported(Sure(True), body_stage=False) == 2
+
+
+def test_a_sure_palm_box_on_a_hand_already_reported_waits_and_is_not_looked_at():
+    """The palm model's boxes flicker beside a tracked fist, each new one a track of
+    its own: those on a reported hand (either box on the other's centre) are not asked
+    is_sure_hand and wait for their matches; a sure one off every reported hand is
+    born on its first."""
+    from pointing_gesture.detection.pipeline import DetectionPipeline
+    from pointing_gesture.tracking import TrackerBank
+
+    fist, flicker, other = Box(300, 300, 30, 30), Box(306, 300, 90, 90), Box(500, 60, 30, 30)
+
+    class Flickers(Boxes):
+        def __init__(self):
+            super().__init__([fist])
+            self.sure, self.sure_asked = False, []
+
+        def is_sure_hand(self, detection):
+            self.sure_asked.append(detection.box)
+            return self.sure
+
+    image = np.zeros((480, 640, 3), np.uint8)
+    detector = Flickers()
+    pipeline = DetectionPipeline(detector, TrackerBank(THIRD_FRAME), BodyOptions())
+    for i in range(3):
+        out = pipeline.process(image, i / 30.0, [body_at(dict(TORSO))])
+    assert any(d.label == HAND and d.box.contains(300, 300) for d in out)   # born, 3rd
+    detector.boxes, detector.sure, detector.sure_asked = [fist, flicker, other], True, []
+    out = pipeline.process(image, 3 / 30.0, [body_at(dict(TORSO))])
+    hands = [d.box for d in out if d.label == HAND]
+    assert any(b.contains(500, 60) for b in hands)          # the sure one, off the fist
+    assert not any(b.width > 60 for b in hands)             # the flicker waits
+    assert detector.sure_asked == [other]
+
+
 def test_the_body_stage_is_given_each_face_from_its_first_frame():
     """faces_seen: every face track, born or not yet, so the body stage's search for a
     new face's person (`new_face_search`) starts on the face's first frame rather than

@@ -36,6 +36,11 @@ class Detector:
         look that says no."""
         return True
 
+    def is_sure_hand(self, detection: Detection) -> bool:
+        """Whether that closer look is sure enough of a hand that its track need not
+        wait for more matches: False unless the backend says so."""
+        return False
+
 
 def check_image(image) -> np.ndarray:
     image = np.asarray(image)

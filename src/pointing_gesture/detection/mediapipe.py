@@ -13,7 +13,7 @@ import json
 import math
 import os
 from dataclasses import dataclass
-from typing import Dict, List, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -177,11 +177,20 @@ class MediapipeOptions:
     palm_check: bool = True
     palm_check_model: str = "hand_landmark_lite"
     palm_presence: float = 0.25
+    # A palm box the palm check sees a hand in with at least this presence is born on
+    # its first match, not its `hand_min_hits`th: two models saw a hand there, as
+    # `quick_birth` does for a landmark hand (0: off). Asked once a track, and not of
+    # a box on a hand already reported (the pipeline's `quick`): judged once without
+    # that and not kept, the looks at the palm model's flickers beside the man's
+    # tracked fist cost the frame 4-8 ms at the p95 (docs/benchmark.md, "A palm box
+    # two models saw, born at once").
+    quick_palm_presence: float = 0.0
+
     def __post_init__(self):
         if self.face_looks < 1 or self.hand_looks < 1 or self.max_people < 1:
             raise ValueError("face_looks, hand_looks and max_people must be at least 1")
-        if not 0.0 <= self.palm_presence <= 1.0:
-            raise ValueError("palm_presence must be in [0, 1]")
+        if not (0.0 <= self.palm_presence <= 1.0 and 0.0 <= self.quick_palm_presence <= 1.0):
+            raise ValueError("palm_presence and quick_palm_presence must be in [0, 1]")
         if self.scan_looks < 0 or self.scan_looks == 1:
             raise ValueError("scan_looks must be 0 (the whole scan) or at least 2 (the "
                              "whole frame and a tile)")
@@ -248,11 +257,12 @@ class MediapipeDetector(Detector):
         self.pending_streak = 0   # frames in a row spent confirming a new hand
         self.image = None         # the last frame, and its palm boxes (hand box: the
         self.palms: Dict[Box, np.ndarray] = {}   # palm's box and keypoints): is_hand
+        self.presences: Dict[Box, float] = {}    # and the palm check's look at each
 
     def reset(self) -> None:
         self.frame = 0  # the round-robin of crops and scans starts again
         self.pending_streak = 0
-        self.image, self.palms = None, {}
+        self.image, self.palms, self.presences = None, {}, {}
 
     # --- where to look ----------------------------------------------------------------
     def scan_regions(self, width: int, height: int) -> List[Region]:
@@ -368,7 +378,7 @@ class MediapipeDetector(Detector):
         unseen = [f for f, crop in zip(faces, crops) if crop not in face_regions]
         face_boxes = np.concatenate([face_boxes, np.array(
             [[f.box.cx, f.box.cy, f.box.width, f.box.height] for f in unseen]).reshape(-1, 4)])
-        self.image, self.palms = image, {}
+        self.image, self.palms, self.presences = image, {}, {}
         for label, scale in ((FACE, 1.0), (HAND, o.hand_scale)):
             if label not in kept:
                 continue
@@ -399,11 +409,26 @@ class MediapipeDetector(Detector):
     def is_hand(self, detection: Detection) -> bool:
         """With `palm_check`, a palm box of the last frame must have the hand landmark
         model see a hand in it; every other detection is taken as it is."""
+        presence = self.palm_check_presence(detection)
+        return presence is None or presence >= self.options.palm_presence
+
+    def is_sure_hand(self, detection: Detection) -> bool:
+        """With `quick_palm_presence`, a palm box of the last frame the palm check
+        sees a hand in with at least that presence."""
+        sure = self.options.quick_palm_presence
+        presence = self.palm_check_presence(detection) if sure else None
+        return presence is not None and presence >= sure
+
+    def palm_check_presence(self, detection: Detection) -> Optional[float]:
+        """The palm check's hand presence on a palm box of the last frame (one look a
+        box, kept for the frame); None without the check or for any other box."""
         palm = self.palms.get(detection.box) if detection.label == HAND else None
         if self.palm_checker is None or palm is None:
-            return True
-        return (self.palm_checker.landmarks(self.image, palm_crop(palm)).presence
-                >= self.options.palm_presence)
+            return None
+        if detection.box not in self.presences:
+            self.presences[detection.box] = self.palm_checker.landmarks(
+                self.image, palm_crop(palm)).presence
+        return self.presences[detection.box]
 
 
 def _inside_any(x: float, y: float, boxes: np.ndarray) -> bool:

@@ -8,8 +8,8 @@ import numpy as np
 from ..boxes import FACE, HAND, Box, Detection
 from ..tracking import TrackerBank, TrackerOptions
 from .base import Detector, ModelError
-from .body import (BodyOptions, HandCheck, arm_points, hands_under, on_crop, with_body_faces,
-                   with_body_hands)
+from .body import (BodyOptions, HandCheck, arm_points, hands_under, on_crop, on_one_another,
+                   with_body_faces, with_body_hands)
 from .landmarks import BodyLandmarks
 from .mediapipe import MediapipeDetector, MediapipeOptions
 from .yolo import YoloDetector, YoloOptions
@@ -92,12 +92,26 @@ class DetectionPipeline:
                     self.hand_check.sees(image, *arm) for arm in arms)
         quick = None
         o = self.body_options
-        if o.quick_birth and self.hand_check is not None:
-            def quick(d: Detection) -> bool:
+        quick_hands = o.quick_birth and self.hand_check is not None
+        quick_palms = vet is not None   # the detector's sure palm boxes: with its vet only
+        if quick_hands or quick_palms:
+            reported = [t.last.box for t in self.tracker.tracks
+                        if t.id and t.label == HAND] if self.tracker is not None else []
+
+            def quick(d: Detection, matches: int) -> bool:
+                if d.label != HAND:
+                    return False
+                if any(d is f for f in own):
+                    # A palm box the palm check is sure of (quick_palm_presence), asked
+                    # on the track's first match only, and not on a hand already
+                    # reported: the palm model's boxes flicker beside a tracked fist,
+                    # and a look at each new one cost the frame 4-8 ms at the p95.
+                    return (quick_palms and matches == 1
+                            and not any(on_one_another(d.box, b) for b in reported)
+                            and self.detector.is_sure_hand(d))
                 # A landmark hand the hand check saw a hand at: two models saw it.
-                return d.label == HAND and not any(d is f for f in own) and any(
-                    self.hand_check.saw(body, arm)
-                    for body, arm in hands_under(d.box, bodies, o))
+                return quick_hands and any(self.hand_check.saw(body, arm)
+                                           for body, arm in hands_under(d.box, bodies, o))
         if self.tracker is None:
             return [d for d in found if vet is None or vet(d)]
         tracks = self.tracker.update(found, stamp, vet=vet, quick=quick)
