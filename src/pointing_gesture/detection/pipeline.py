@@ -95,8 +95,12 @@ class DetectionPipeline:
         quick_hands = o.quick_birth and self.hand_check is not None
         quick_palms = vet is not None   # the detector's sure palm boxes: with its vet only
         if quick_hands or quick_palms:
-            reported = [t.last.box for t in self.tracker.tracks
-                        if t.id and t.label == HAND] if self.tracker is not None else []
+            born = [t for t in self.tracker.tracks if t.id] if self.tracker is not None else []
+            reported = [t.last.box for t in born if t.label == HAND]
+            # Two hands reported for every face: a new palm box is likelier one of
+            # them again (a fist moving faster than its track) than a third hand.
+            faces = max(sum(t.label == FACE for t in born), sum(d.label == FACE for d in found))
+            palm_looks = quick_palms and len(reported) < 2 * faces
 
             def quick(d: Detection, matches: int) -> bool:
                 if d.label != HAND:
@@ -104,9 +108,9 @@ class DetectionPipeline:
                 if any(d is f for f in own):
                     # A palm box the palm check is sure of (quick_palm_presence), asked
                     # on the track's first match only, and not on a hand already
-                    # reported: the palm model's boxes flicker beside a tracked fist,
-                    # and a look at each new one cost the frame 4-8 ms at the p95.
-                    return (quick_palms and matches == 1
+                    # reported: on the man's recordings the palm model's boxes jumped
+                    # off their tracks, and a look at each cost the frame 4-8 ms (p95).
+                    return (palm_looks and matches == 1
                             and not any(on_one_another(d.box, b) for b in reported)
                             and self.detector.is_sure_hand(d))
                 # A landmark hand the hand check saw a hand at: two models saw it.
