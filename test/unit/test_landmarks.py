@@ -952,36 +952,51 @@ def test_a_palm_box_the_palm_check_is_sure_of_is_born_at_once():
     assert first_frame_reported(Sure(True), body_stage=False) == 2
 
 
-def test_a_sure_palm_box_on_a_hand_already_reported_waits_and_is_not_looked_at():
-    """The palm model's boxes flicker beside a tracked fist, each new one a track of
-    its own: those on a reported hand (either box on the other's centre) are not asked
-    is_sure_hand and wait for their matches; a sure one off every reported hand is
-    born on its first."""
+def test_a_sure_palm_box_on_a_reported_hand_or_beside_two_waits_unlooked_at():
+    """quick_palm_presence's limits: a new palm box on a reported hand (either box on
+    the other's centre: the palm model's box jumping off its track), or any new one
+    while two hands are reported for every face, is not asked is_sure_hand and waits
+    for its matches; a sure one off them, with a face's hand to spare, is born on its
+    first."""
     from pointing_gesture.detection.pipeline import DetectionPipeline
     from pointing_gesture.tracking import TrackerBank
 
-    fist, flicker, other = Box(300, 300, 30, 30), Box(306, 300, 90, 90), Box(500, 60, 30, 30)
+    face = Box(100, 20, 30, 30)
+    fist, jumped, other = Box(300, 300, 30, 30), Box(306, 300, 90, 90), Box(500, 60, 30, 30)
+    third = Box(560, 400, 30, 30)
 
-    class Flickers(Boxes):
+    class Jumps(Boxes):
         def __init__(self):
             super().__init__([fist])
             self.sure, self.sure_asked = False, []
+
+        def detect(self, image, hints=(), hands_known=False):
+            return [Detection(FACE, face, 0.9)] + super().detect(image, hints, hands_known)
 
         def is_sure_hand(self, detection):
             self.sure_asked.append(detection.box)
             return self.sure
 
     image = np.zeros((480, 640, 3), np.uint8)
-    detector = Flickers()
+    detector = Jumps()
+    # The body stage on (the palm boxes' vet) with no body read: no landmark hands.
     pipeline = DetectionPipeline(detector, TrackerBank(THIRD_FRAME), BodyOptions())
+
+    def hands_at(frame):
+        out = pipeline.process(image, frame / 30.0, [])
+        return [d.box for d in out if d.label == HAND]
+
     for i in range(3):
-        out = pipeline.process(image, i / 30.0, [body_at(dict(TORSO))])
-    assert any(d.label == HAND and d.box.contains(300, 300) for d in out)   # born, 3rd
-    detector.boxes, detector.sure, detector.sure_asked = [fist, flicker, other], True, []
-    out = pipeline.process(image, 3 / 30.0, [body_at(dict(TORSO))])
-    hands = [d.box for d in out if d.label == HAND]
-    assert any(b.contains(500, 60) for b in hands)          # the sure one, off the fist
-    assert not any(b.width > 60 for b in hands)             # the flicker waits
+        hands = hands_at(i)
+    assert len(hands) == 1 and hands[0].contains(300, 300)      # the fist, on its third
+    detector.boxes, detector.sure, detector.sure_asked = [fist, jumped, other], True, []
+    hands = hands_at(3)
+    assert any(b.contains(500, 60) for b in hands)              # sure, off the fist: born
+    assert not any(b.width > 60 for b in hands)                 # the jumped box waits
+    assert detector.sure_asked == [other]
+    detector.boxes = [fist, other, third]                       # two hands for one face
+    hands = hands_at(4)
+    assert not any(b.contains(560, 400) for b in hands)
     assert detector.sure_asked == [other]
 
 
