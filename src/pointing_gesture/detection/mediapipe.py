@@ -179,11 +179,12 @@ class MediapipeOptions:
     palm_presence: float = 0.25
     # A palm box the palm check sees a hand in with at least this presence is born on
     # its first match, not its `hand_min_hits`th: two models saw a hand there, as
-    # `quick_birth` does for a landmark hand (0: off). Asked once a track, and not of
-    # a box on a hand already reported (the pipeline's `quick`): judged once without
-    # that and not kept, the looks at the palm model's flickers beside the man's
-    # tracked fist cost the frame 4-8 ms at the p95 (docs/benchmark.md, "A palm box
-    # two models saw, born at once").
+    # `quick_birth` does for a landmark hand (0: off). Asked once a track, not of a box
+    # on a hand already reported nor while every face has two (the pipeline's `quick`).
+    # 0.9 judged twice, not kept: without those limits the looks cost the frame 4-8 ms
+    # at the p95 on the man's recordings; with them, held-out hands within 6 frames
+    # three side by side 651 -> 683 of 1030, but false hands 93 -> 98 in 270 frames
+    # (docs/benchmark.md, "A palm box two models saw, born at once", "..., judged again").
     quick_palm_presence: float = 0.0
 
     def __post_init__(self):
