@@ -4,6 +4,7 @@ threads: 2                    # onnxruntime threads of the yolo backend's model
 palm_threads: 2               # and of the palm model
 face_threads: 1               # and for the face model (small: one thread is faster)
 max_age: 0.25                 # seconds: older images are dropped, not processed
+image_transport: raw          # raw | compressed (JPEG/PNG on <image topic>/compressed)
 
 # mediapipe backend (models converted by `make models` into models_dir)
 models_dir: ""                # empty: <package>/.models

@@ -13,6 +13,7 @@
   <arg name="detector_backend" default="mediapipe"/>
   <arg name="body" default="true"/>              <!-- false: no BlazePose body stage -->
   <arg name="detector_host" default="localhost"/> <!-- run the detector on another machine -->
+  <arg name="image_transport" default="raw"/>    <!-- compressed: read rgb_image/compressed -->
   <arg name="detector_env" default="$(optenv ROS_ENV_LOADER /opt/ros/noetic/env.sh)"/>
   <arg name="ground" default="tf"/>
   <arg name="ground_frame" default="base_footprint"/>
@@ -30,6 +31,7 @@
     <rosparam command="load" file="$(find pointing_gesture)/config/detector.yaml"/>
     <param name="backend" value="$(arg detector_backend)"/>
     <param name="body" value="$(arg body)"/>
+    <param name="image_transport" value="$(arg image_transport)"/>
     <remap from="rgb/image_rect_color" to="$(arg rgb_image)"/>
     <remap from="detections" to="$(arg detections)"/>
     <remap from="body_landmarks" to="$(arg body_landmarks)"/>

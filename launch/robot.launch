@@ -14,6 +14,7 @@
   <arg name="move_base" default="false"/>
   <arg name="move_base_params" default=""/>     <!-- a YAML file with move_base's costmaps and planners -->
   <arg name="detector_host" default="localhost"/>
+  <arg name="image_transport" default="raw"/>    <!-- compressed: the detector reads rgb_image/compressed -->
   <arg name="detector_env" default="$(optenv ROS_ENV_LOADER /opt/ros/noetic/env.sh)"/>
   <arg name="robot_host" default="localhost"/>
   <arg name="outlier_rejection" default="cobb"/>
@@ -61,6 +62,7 @@
     <arg name="outlier_rejection" value="$(arg outlier_rejection)"/>
     <arg name="detector_host" value="$(arg detector_host)"/>
     <arg name="detector_env" value="$(arg detector_env)"/>
+    <arg name="image_transport" value="$(arg image_transport)"/>
   </include>
 
   <node pkg="pointing_gesture" type="behaviour_node" name="behaviour_node" output="screen"

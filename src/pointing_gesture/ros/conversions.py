@@ -99,6 +99,22 @@ def depth_from_msg(msg) -> DepthImage:
         raise InputError(str(why)) from why
 
 
+def bgr_from_compressed(msg) -> np.ndarray:
+    """sensor_msgs/CompressedImage (image_transport's `compressed`: JPEG or PNG of any
+    colour or grey encoding) to a contiguous BGR uint8 array."""
+    if "compressedDepth" in msg.format:
+        raise InputError("compressed image format %r is a depth image's, not supported "
+                         "here: is the colour image remapped onto the depth one?" % msg.format)
+    image = cv2.imdecode(np.frombuffer(msg.data, np.uint8), cv2.IMREAD_COLOR) \
+        if len(msg.data) else None
+    if image is None:
+        raise InputError("compressed image (format %r, %d bytes) could not be decoded"
+                         % (msg.format, len(msg.data)))
+    if image.shape[0] < MIN_IMAGE_SIDE or image.shape[1] < MIN_IMAGE_SIDE:
+        raise InputError("compressed image %dx%d is tiny" % (image.shape[1], image.shape[0]))
+    return np.ascontiguousarray(image)
+
+
 def camera_from_msg(msg) -> PinholeCamera:
     try:
         return PinholeCamera.from_matrices(msg.K, msg.P, msg.width, msg.height)

@@ -10,7 +10,7 @@ import cv2
 import numpy as np
 import rospy
 from cv_bridge import CvBridge, CvBridgeError
-from sensor_msgs.msg import Image
+from sensor_msgs.msg import CompressedImage, Image
 
 from pointing_gesture.msg import BodyLandmarksArray, DetectionArray
 
@@ -20,7 +20,8 @@ from ..detection.pipeline import BACKENDS, DetectionPipeline
 from ..boxes import FACE, HAND
 from ..latest import LatestWorker
 from ..tracking import TrackerOptions
-from .conversions import UNNAMED_COLOUR, bgr_from_msg, bodies_to_msg, detections_to_msg
+from .conversions import (UNNAMED_COLOUR, bgr_from_compressed, bgr_from_msg, bodies_to_msg,
+                          detections_to_msg)
 from .health import FrameHealth
 from .throttled_log import ThrottledLog
 from .node import IMAGE_BUFF_SIZE, run
@@ -69,6 +70,7 @@ class DetectorNode:
         self.max_age = reader.get("max_age", 0.25)
         if not self.max_age > 0:
             raise ParamError("max_age", "must be positive, not %r" % self.max_age)
+        transport = reader.choice("image_transport", "raw", ["compressed", "raw"])
         body_options = reader.options(BodyOptions)
         reader.warn_unused("detector_node")
         self.bridge = CvBridge()
@@ -84,16 +86,23 @@ class DetectorNode:
         self.debug_pub = rospy.Publisher("~debug_image", Image, queue_size=1)
         # Everything above exists before the first callback can run.
         self.worker = LatestWorker(self.process, self.health.replaced_frame, "detector")
-        self.sub = rospy.Subscriber("rgb/image_rect_color", Image, self.on_image, queue_size=1,
+        # image_transport's naming: the compressed stream is the (remapped) base topic
+        # with /compressed after it, which a remap of the base alone does not reach.
+        topic = rospy.resolve_name("rgb/image_rect_color")
+        if transport == "compressed":
+            topic, msg_type, self.decode = topic + "/compressed", CompressedImage, \
+                bgr_from_compressed
+        else:
+            msg_type, self.decode = Image, bgr_from_msg
+        self.sub = rospy.Subscriber(topic, msg_type, self.on_image, queue_size=1,
                                     buff_size=IMAGE_BUFF_SIZE)
         rospy.on_shutdown(self.shutdown)
-        rospy.loginfo("detector_node: %s backend, listening on %s", backend,
-                      rospy.resolve_name("rgb/image_rect_color"))
+        rospy.loginfo("detector_node: %s backend, listening on %s", backend, topic)
 
-    def on_image(self, msg: Image):
+    def on_image(self, msg):
         self.worker.offer(msg)
 
-    def is_stale(self, msg: Image) -> bool:
+    def is_stale(self, msg) -> bool:
         now = rospy.get_rostime()
         age = (now - msg.header.stamp).to_sec()
         if now.is_zero() or msg.header.stamp.is_zero() or age <= self.max_age:
@@ -114,13 +123,13 @@ class DetectorNode:
                 self.body.reset()
         self.last_stamp = stamp
 
-    def process(self, msg: Image):
+    def process(self, msg):
         start = time.perf_counter()
         try:
             if self.is_stale(msg):
                 return
-            image = bgr_from_msg(msg)
-            if msg.encoding in UNNAMED_COLOUR:
+            image = self.decode(msg)
+            if getattr(msg, "encoding", "") in UNNAMED_COLOUR:
                 self.log.warn("image encoding %s names no channel order: read as %s "
                               "(publish bgr8 or rgb8 to say which)"
                               % (msg.encoding, UNNAMED_COLOUR[msg.encoding]))
