@@ -3,59 +3,31 @@
 remapped image topic + /compressed, answers them with their header, and logs and
 survives data it cannot decode."""
 import os
-import threading
 import unittest
 
 import cv2
 import numpy as np
 import rospy
 import rostest
-from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import CompressedImage
 
-from pointing_gesture.msg import Detection, DetectionArray
+from detector_topics import DetectorTopics
+from pointing_gesture.msg import Detection
 
 
-class DetectorCompressedTest(unittest.TestCase):
+class DetectorCompressedTest(DetectorTopics, unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_detector_compressed")
-        cls.lock = threading.Lock()
-        cls.arrays, cls.logs = [], []
-        cls.pub = rospy.Publisher("camera/color/image_raw/compressed", CompressedImage,
-                                  queue_size=1)
-        rospy.Subscriber("detections", DetectionArray, cls.keep(cls.arrays))
-        rospy.Subscriber("/rosout", Log, cls.keep(cls.logs))
         path = rospy.get_param("~image")
         cls.real = os.path.isfile(path)
         image = cv2.imread(path) if cls.real else np.full((480, 640, 3), 128, np.uint8)
         cls.jpeg = cv2.imencode(".jpg", image)[1].tobytes()
-        deadline = rospy.Time.now() + rospy.Duration(30)
-        while cls.pub.get_num_connections() == 0 and rospy.Time.now() < deadline:
-            rospy.sleep(0.1)
-        rospy.sleep(0.5)
-
-    @classmethod
-    def keep(cls, store):
-        def append(msg):
-            with cls.lock:
-                store.append(msg)
-        return append
+        cls.connect("camera/color/image_raw/compressed", CompressedImage)
 
     def send(self, data, count):
-        with self.lock:
-            del self.arrays[:]
-        stamps = []
-        for _ in range(count):
-            msg = CompressedImage(format="rgb8; jpeg compressed bgr8", data=data)
-            msg.header.stamp = rospy.Time.now()
-            msg.header.frame_id = "camera_color_optical_frame"
-            stamps.append(msg.header.stamp)
-            self.pub.publish(msg)
-            rospy.sleep(0.25)
-        rospy.sleep(1.0)
-        with self.lock:
-            return stamps, list(self.arrays)
+        return self.send_frames(
+            lambda: CompressedImage(format="rgb8; jpeg compressed bgr8", data=data), count)
 
     def test_1_jpeg_frames_are_answered_with_their_header(self):
         stamps, arrays = self.send(self.jpeg, 8)
@@ -71,9 +43,7 @@ class DetectorCompressedTest(unittest.TestCase):
     def test_2_undecodable_data_is_logged_and_survived(self):
         _, arrays = self.send(b"\xff\xd8 not a jpeg", 3)
         self.assertEqual(arrays, [])
-        with self.lock:
-            text = "\n".join(m.msg for m in self.logs)
-        self.assertIn("could not be decoded", text)
+        self.assertIn("could not be decoded", self.log_text())
         _, arrays = self.send(self.jpeg, 4)
         self.assertGreater(len(arrays), 0)
 

@@ -2,7 +2,6 @@
 """rostest: detector_node publishes tracked detections, with the image's header, for
 images on its input topic; bad images get a log line and do not stop it."""
 import os
-import threading
 import unittest
 
 import cv2
@@ -10,56 +9,29 @@ import numpy as np
 import rospy
 import rostest
 from cv_bridge import CvBridge
-from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import Image
 
-from pointing_gesture.msg import BodyLandmarks, BodyLandmarksArray, Detection, DetectionArray
+from detector_topics import DetectorTopics
+from pointing_gesture.msg import BodyLandmarks, BodyLandmarksArray, Detection
 
 
-class DetectorNodeTest(unittest.TestCase):
+class DetectorNodeTest(DetectorTopics, unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_detector_node")
         cls.bridge = CvBridge()
-        cls.lock = threading.Lock()
-        cls.arrays, cls.debug, cls.logs, cls.bodies = [], [], [], []
-        cls.pub = rospy.Publisher("rgb/image_rect_color", Image, queue_size=1)
-        rospy.Subscriber("detections", DetectionArray, cls.keep(cls.arrays))
-        rospy.Subscriber("detector_node/debug_image", Image, cls.keep(cls.debug))
-        rospy.Subscriber("body_landmarks", BodyLandmarksArray, cls.keep(cls.bodies))
-        rospy.Subscriber("/rosout", Log, cls.keep(cls.logs))
         path = rospy.get_param("~image")
         cls.real = os.path.isfile(path)
         if cls.real:  # a real D435 frame with a face in it
             cls.image = cv2.imread(path)
         else:  # ../shared is absent: any picture will do for the plumbing
             cls.image = np.full((480, 640, 3), 128, np.uint8)
-        deadline = rospy.Time.now() + rospy.Duration(30)
-        while cls.pub.get_num_connections() == 0 and rospy.Time.now() < deadline:
-            rospy.sleep(0.1)
-        rospy.sleep(0.5)
-
-    @classmethod
-    def keep(cls, store):
-        def append(msg):
-            with cls.lock:
-                store.append(msg)
-        return append
+        cls.connect("rgb/image_rect_color", Image,
+                    debug=("detector_node/debug_image", Image),
+                    bodies=("body_landmarks", BodyLandmarksArray))
 
     def send(self, image, encoding="bgr8", count=8, age=0.0):
-        with self.lock:
-            del self.arrays[:]
-        stamps = []
-        for _ in range(count):
-            msg = self.bridge.cv2_to_imgmsg(image, encoding)
-            msg.header.stamp = rospy.Time.now() - rospy.Duration(age)
-            msg.header.frame_id = "camera_color_optical_frame"
-            stamps.append(msg.header.stamp)
-            self.pub.publish(msg)
-            rospy.sleep(0.25)
-        rospy.sleep(1.0)
-        with self.lock:
-            return stamps, list(self.arrays)
+        return self.send_frames(lambda: self.bridge.cv2_to_imgmsg(image, encoding), count, age)
 
     def test_1_detections_with_the_image_header(self):
         stamps, arrays = self.send(self.image)
@@ -102,8 +74,7 @@ class DetectorNodeTest(unittest.TestCase):
         self.assertEqual(arrays, [])
         _, arrays = self.send(np.zeros((4, 4, 3), np.uint8), count=2)
         self.assertEqual(arrays, [])
-        with self.lock:
-            text = "\n".join(m.msg for m in self.logs)
+        text = self.log_text()
         self.assertIn("not supported", text)
         self.assertIn("tiny", text)
         _, arrays = self.send(self.image, count=4)
@@ -119,8 +90,7 @@ class DetectorNodeTest(unittest.TestCase):
                 faces = [d for d in arrays[-1].detections if d.label == Detection.FACE]
                 self.assertEqual(len(faces), 1, encoding)
                 self.assertTrue(250 < faces[0].x < 340, (encoding, faces[0]))
-        with self.lock:
-            text = "\n".join(m.msg for m in self.logs)
+        text = self.log_text()
         self.assertIn("encoding 8UC3 names no channel order: read as bgr8", text)
 
     def test_3_debug_image_while_someone_listens(self):

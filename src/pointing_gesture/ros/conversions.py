@@ -69,7 +69,7 @@ def bgr_from_msg(msg) -> np.ndarray:
     image = rows.view(dtype).reshape((msg.height, msg.width, channels)[:2 + (channels > 1)])
     if dtype.itemsize == 2:
         # 0..65535 onto 0..255, rounded, as cv_bridge scales it
-        image = cv2.convertScaleAbs(image.astype(np.uint16), alpha=255.0 / 65535)
+        image = cv2.convertScaleAbs(image.astype(np.uint16, copy=False), alpha=255.0 / 65535)
     if code is not None:
         image = cv2.cvtColor(image, code)
     return np.ascontiguousarray(image)

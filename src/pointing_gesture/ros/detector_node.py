@@ -9,7 +9,7 @@ import traceback
 import cv2
 import numpy as np
 import rospy
-from cv_bridge import CvBridge, CvBridgeError
+from cv_bridge import CvBridge
 from sensor_msgs.msg import CompressedImage, Image
 
 from pointing_gesture.msg import BodyLandmarksArray, DetectionArray
@@ -26,6 +26,7 @@ from .health import FrameHealth
 from .throttled_log import ThrottledLog
 from .node import IMAGE_BUFF_SIZE, run
 from .params import ParamError, ParamReader
+
 
 def default_models_dir() -> str:
     import rospkg
@@ -142,7 +143,7 @@ class DetectorNode:
                 # before the next frame instead of taking a core from the palm model.
                 self.body.offer(image, msg.header, self.pipeline.faces_seen(),
                                 [d.box for d in detections if d.label == HAND])
-        except (ValueError, CvBridgeError, TypeError) as why:
+        except (ValueError, TypeError) as why:
             self.log.error("frame skipped: %s" % why)
             self.health.dropped_frame(str(why))
             return
