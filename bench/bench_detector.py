@@ -34,7 +34,7 @@ import cv2  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    ARRIVAL_FRAMES, ARRIVE_FRAME, CANVASES, LOOKS, MISSES, NEAR,
+    ARRIVAL_FRAMES, ARRIVE_FRAME, CANVASES, LARGEST_ENLARGEMENT, LOOKS, MISSES, NEAR,
     PEOPLE_DISTANCES, PEOPLE_SETS, SEATED_DISTANCE, SIDE_BY_SIDE, SPLITS, ArrivalRecall,
     NodeTiming, PeopleRecall, arrival_cells, arrival_counts, arrival_header, evaluate,
     evaluate_arrival, evaluate_people, evaluate_side_by_side, height_table, load_people,
@@ -92,7 +92,8 @@ def main() -> int:
                              "run), both pipelines; default: the frames as recorded")
     parser.add_argument("--people-only", action="store_true",
                         help="only the tables of other people (test/data/people, "
-                             "test/data/hagrid, test/data/hagrid_samples)")
+                             "test/data/hagrid, test/data/hagrid_samples, "
+                             "test/data/hagrid_example)")
     parser.add_argument("--people-set", choices=sorted(PEOPLE_SETS), action="append",
                         help="of the other people, only this set (default: all)")
     parser.add_argument("--split", choices=SPLITS, action="append",
@@ -269,6 +270,11 @@ def composite_people(people_set: str, split: str):
     makes (0, said so, where too few photos)."""
     people = load_people(os.path.join(REPO, "test", "data", people_set), split)
     images = len(people) // SIDE_BY_SIDE
+    if people_set in LARGEST_ENLARGEMENT:
+        print("\ntest/data/%s is placed one photo at a time, each only where enlarged at "
+              "most %gx (evaluation.LARGEST_ENLARGEMENT): not side by side"
+              % (people_set, LARGEST_ENLARGEMENT[people_set]))
+        return people, 0
     if not images:
         print("\ntest/data/%s has too few %s photos to set %d side by side"
               % (people_set, split, SIDE_BY_SIDE))
@@ -370,28 +376,32 @@ def people_table(detector, body, people_set: str, split: str,
     if not people:
         print("\ntest/data/%s has no %s photos" % (people_set, split))
         return
-    print("\n%s, %s (test/data/%s: %d photos, %d faces), each placed mirrored and not, "
-          "a 0.5 s stream; hands = every visible hand\n"
+    largest = LARGEST_ENLARGEMENT.get(people_set)
+    print("\n%s, %s (test/data/%s: %d photos, %d faces), each placed mirrored and not%s, "
+          "a 0.5 s stream; hands = every visible hand; streams: photos placed in the "
+          "cell, times two\n"
           % (PEOPLE_SETS[people_set], split, people_set, len(people),
-             sum(len(b["faces"]) for _, b in people.values())))
+             sum(len(b["faces"]) for _, b in people.values()),
+             "" if largest is None else " where enlarged at most %gx" % largest))
     print("| canvas | distance | stages | face recall | faces within 10 frames | hand recall "
-          "| hands within 6 frames | false hands / frame | false faces / frame |")
-    print("|---|---:|---|---:|---:|---:|---:|---:|---:|")
+          "| hands within 6 frames | false hands / frame | false faces / frame | streams |")
+    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|")
     totals = {}
 
     def print_row(canvas, distance, stages, r):
         row = r.row()
-        print("| %s | %s | %s | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.2f | %.2f |" % (
+        print("| %s | %s | %s | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.2f | %.2f | %d |" % (
             canvas, distance, stages, 100 * row["face_recall"], 100 * row["face_within_10"],
             100 * row["hand_recall"], 100 * row["hand_within_6"],
-            row["false_hands_per_frame"], row["false_faces_per_frame"]))
+            row["false_hands_per_frame"], row["false_faces_per_frame"], r.frames))
 
     by_canvas = {}   # the default stages' totals on each canvas, as photographed
     for canvas in canvases:
         for distance in PEOPLE_DISTANCES:
             for stages, tracker in (("face + palm + body (default)", body),
                                     ("face + palm", None))[:1 if default_only else 2]:
-                r = evaluate_people(detector, tracker, people, canvas, distance)
+                r = evaluate_people(detector, tracker, people, canvas, distance,
+                                    largest_enlargement=largest)
                 totals.setdefault(stages, PeopleRecall()).add(r)
                 if tracker is body:
                     by_canvas.setdefault(canvas, PeopleRecall()).add(r)
@@ -418,7 +428,8 @@ def people_table(detector, body, people_set: str, split: str,
             else:
                 r = PeopleRecall()
                 for distance in PEOPLE_DISTANCES:
-                    r.add(evaluate_people(detector, body, people, canvas, distance, look=look))
+                    r.add(evaluate_people(detector, body, people, canvas, distance, look=look,
+                                          largest_enlargement=largest))
             total.add(r)
             print_row(canvas, look, "default", r)
         print_row("all", look, "default", total)

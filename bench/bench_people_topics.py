@@ -47,11 +47,11 @@ import numpy as np  # noqa: E402
 from private_ros import (CpuMeter, LaunchFailed, host_reference_line,  # noqa: E402
                          host_reference_ms, launch_file, launched)
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    ARRIVAL_FRAMES, ARRIVE_FRAME, CANVASES, PEOPLE_DISTANCES, PEOPLE_SETS,
-    SIDE_BY_SIDE, SPLITS, ArrivalRecall, PeopleRecall, acquisition_table, arrival_cells,
-    arrival_counts, arrival_header, arrival_streams, evaluate_arrival, evaluate_people,
-    evaluate_side_by_side, first_found, height_table, load_people, place, score_arrival,
-    score_stream, side_by_side, side_by_side_groups)
+    ARRIVAL_FRAMES, ARRIVE_FRAME, CANVASES, LARGEST_ENLARGEMENT, PEOPLE_DISTANCES,
+    PEOPLE_SETS, SIDE_BY_SIDE, SPLITS, ArrivalRecall, PeopleRecall, acquisition_table,
+    arrival_cells, arrival_counts, arrival_header, arrival_streams, evaluate_arrival,
+    evaluate_people, evaluate_side_by_side, first_found, height_table, load_people, place,
+    placeable, score_arrival, score_stream, side_by_side, side_by_side_groups)
 from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
@@ -144,15 +144,20 @@ def newcomer_read(body_runs: List[Tuple[int, int, int]], frame_stamps: List[int]
                  if run[2] > before), None)
 
 
-def streams(people, canvases, together: bool = False
+def streams(people, canvases, together: bool = False,
+            largest_enlargement: Optional[float] = None
             ) -> List[Tuple[str, float, np.ndarray, dict]]:
     """(canvas, distance, image, truth) of each stream, in the order
-    evaluation.evaluate_people (`together`: evaluate_side_by_side) plays them."""
+    evaluation.evaluate_people (`together`: evaluate_side_by_side) plays them; a photo
+    enlarged more than `largest_enlargement` to stand at a distance is not played there."""
     items = side_by_side_groups(people) if together else list(people.values())
     out = []
     for canvas in canvases:
         for distance in PEOPLE_DISTANCES:
             for item in items:
+                if not together and not placeable(item[1], canvas, distance,
+                                                  largest_enlargement):
+                    continue
                 for mirror in (False, True):
                     if together:
                         image, truth = side_by_side(item, canvas, distance, mirror)
@@ -303,11 +308,15 @@ def in_process_stages():
             BodyTracker(BodyOptions(), models))
 
 
-def in_process(people, canvases, together: bool = False
+def in_process(people, canvases, together: bool = False,
+               largest_enlargement: Optional[float] = None
                ) -> Dict[Tuple[str, float], PeopleRecall]:
     detector, body = in_process_stages()
-    evaluate = evaluate_side_by_side if together else evaluate_people
-    return {(c, d): evaluate(detector, body, people, c, d)
+    if together:
+        return {(c, d): evaluate_side_by_side(detector, body, people, c, d)
+                for c in canvases for d in PEOPLE_DISTANCES}
+    return {(c, d): evaluate_people(detector, body, people, c, d,
+                                    largest_enlargement=largest_enlargement)
             for c in canvases for d in PEOPLE_DISTANCES}
 
 
@@ -430,7 +439,8 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--people-set", default="people",
                         choices=sorted(PEOPLE_SETS),
-                        help="test/data/<set> (hagrid_samples: tuning photos only)")
+                        help="test/data/<set> (hagrid_samples: tuning photos only; "
+                             "hagrid_example: held-out, for reporting only)")
     parser.add_argument("--split", default="held-out", choices=SPLITS)
     parser.add_argument("--canvas", action="append", choices=sorted(CANVASES),
                         help="canvases to play (default: all three)")
@@ -456,9 +466,15 @@ def main() -> int:
     if not people:
         print("test/data/%s has no %s photos" % (args.people_set, args.split))
         return 1
+    largest = LARGEST_ENLARGEMENT.get(args.people_set)
+    if largest is not None and (args.arrival or args.side_by_side):
+        print("test/data/%s is placed one photo at a time, each only where enlarged at "
+              "most %gx (evaluation.LARGEST_ENLARGEMENT): not side by side"
+              % (args.people_set, largest))
+        return 1
     if args.arrival:
         return arrival_through_nodes(args, people, canvases)
-    played = streams(people, canvases, args.side_by_side)
+    played = streams(people, canvases, args.side_by_side, largest)
     if not played:
         print("test/data/%s has too few %s photos to set %d side by side"
               % (args.people_set, args.split, SIDE_BY_SIDE))
@@ -484,7 +500,7 @@ def main() -> int:
         outputs[-1] = newest
         topics.setdefault((canvas, distance), PeopleRecall()).add(score_stream(truth, outputs))
     reference = {} if args.no_in_process else in_process(people, canvases,
-                                                          args.side_by_side)
+                                                          args.side_by_side, largest)
 
     print("\n%s, %s (test/data/%s: %d photos%s), through the nodes' topics (pointing.launch, "
           "%s) on %d CPU(s); %d streams, %d frames answered, %d not (dropped)%s\n"
@@ -496,8 +512,8 @@ def main() -> int:
              "" if args.no_in_process else "; in brackets: in-process, the same streams"))
     print("| canvas | distance | face recall | faces within 10 frames | hand recall "
           "| hands within 6 frames "
-          "| false hands / frame | false faces / frame |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+          "| false hands / frame | false faces / frame | streams |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
 
     def cells(r: PeopleRecall, ref) -> str:
         row, base = r.row(), ref.row() if ref is not None else None
@@ -517,12 +533,15 @@ def main() -> int:
     for canvas in canvases:
         for distance in PEOPLE_DISTANCES:
             key = (canvas, distance)
-            totals.add(topics[key])
+            topics.setdefault(key, PeopleRecall())   # a cell no photo could be placed in
             if key in reference:
                 ref_totals.add(reference[key])
-            print("| %s | %.1f m | %s |" % (canvas, distance,
-                                            cells(topics[key], reference.get(key))))
-    print("| all | | %s |" % cells(totals, ref_totals if reference else None))
+            totals.add(topics[key])
+            print("| %s | %.1f m | %s | %d |" % (canvas, distance,
+                                                 cells(topics[key], reference.get(key)),
+                                                 topics[key].frames))
+    print("| all | | %s | %d |" % (cells(totals, ref_totals if reference else None),
+                                   totals.frames))
     print("\nimage to /detections %.0f / %.0f ms median / p95 (warm-up included); a body "
           "stage run's /body_landmarks %.0f / %.0f ms after its image (%d runs): the "
           "detector uses a run from the first frame after it is out"

@@ -19,15 +19,17 @@ from pointing_gesture.detection.base import Detector  # noqa: E402
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, LOOKS, MISSES, PEOPLE_DISTANCES, PeopleRecall, acquisition_table, degrade,
-    evaluate_people, evaluate_side_by_side, false_boxes, first_found, hand_height,
-    load_people, place, resting_before, score_stream, side_by_side, why_missed, within)
+    CANVASES, LARGEST_ENLARGEMENT, LOOKS, MISSES, PEOPLE_DISTANCES, PeopleRecall,
+    acquisition_table, degrade, evaluate_people, evaluate_side_by_side, false_boxes,
+    first_found, hand_height, load_people, place, placeable, placement_scale,
+    resting_before, score_stream, side_by_side, why_missed, within)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 
 MODELS = os.path.join(REPO, ".models")
 PEOPLE = os.path.join(REPO, "test", "data", "people")
 HAGRID = os.path.join(REPO, "test", "data", "hagrid")
 HAGRID_SAMPLES = os.path.join(REPO, "test", "data", "hagrid_samples")
+HAGRID_EXAMPLE = os.path.join(REPO, "test", "data", "hagrid_example")
 # The first three held-out photos, on which the floors below were measured.
 FIRST = ("arms_out_beach.jpg", "seated_street.jpg", "three_people.jpg")
 
@@ -92,6 +94,83 @@ def test_the_28_photos_of_the_hagrid_collage_are_cut_out_with_their_boxes_all_tu
     lower = [n for n, (_, b) in people.items() for hand in b["hands"]
              if hand_height(hand, b["faces"]) == "lower"]
     assert sorted(lower) == ["r0c0", "r1c1", "r2c2", "r3c5"]
+
+
+def test_the_44_small_photos_of_the_hagrid_example_are_its_squares_all_held_out():
+    people = load_people(HAGRID_EXAMPLE)
+    assert len(people) == 44 and set(load_people(HAGRID_EXAMPLE, "held-out")) == set(people)
+    assert load_people(HAGRID_EXAMPLE, "tuning") == {}
+    collage = cv2.imread(os.path.join(HAGRID_EXAMPLE, "example.jpeg"))
+    assert collage.shape == (640, 1280, 3)   # 10 x 5 photos of 128 px, no lines between
+    image, _ = people["r2c3"]
+    assert np.array_equal(image, collage[256:384, 384:512])
+    # The six left out (no face to place by) are the labels' closing comments.
+    with open(os.path.join(HAGRID_EXAMPLE, "labels.yaml")) as f:
+        left_out = [line.split(":")[0][2:] for line in f if line.startswith("# r")]
+    assert len(left_out) == 6 and not set(left_out) & set(people)
+    assert set(left_out) | set(people) == {"r%dc%d" % (r, c) for r in range(5)
+                                           for c in range(10)}
+    for name, (image, boxes) in people.items():
+        assert image.shape == (128, 128, 3), name
+        assert len(boxes["faces"]) == 1, name
+        for box in boxes["faces"] + boxes["hands"] + boxes["ignore"]:
+            assert 0 <= box.cx - box.width / 2 and box.cx + box.width / 2 <= 128, name
+            assert 0 <= box.cy - box.height / 2 and box.cy + box.height / 2 <= 128, name
+    assert sum(len(b["hands"]) for _, b in people.values()) == 48
+
+
+def test_small_photos_are_placed_only_where_enlarged_no_more_than_their_limit():
+    people = load_people(HAGRID_EXAMPLE)
+    largest = LARGEST_ENLARGEMENT["hagrid_example"]
+    # r0c4's face is 12 px: at 640x480 a 0.21 m face is 23 px at 5.5 m, 86 px at 1.5 m.
+    boxes = people["r0c4"][1]
+    assert placement_scale(boxes, "640x480", 5.5) == pytest.approx(615 * 0.21 / 5.5 / 12)
+    assert placeable(boxes, "640x480", 5.5, largest)
+    assert not placeable(boxes, "640x480", 1.5, largest)
+    assert placeable(boxes, "640x480", 1.5, None)
+    # The photos evaluate_people shows are the placeable ones, each mirrored and not.
+    for canvas, distance in (("640x480", 1.5), ("1280x720", 3.5), ("640x360", 5.5)):
+        detector = Seen()
+        r = evaluate_people(detector, None, people, canvas, distance, frames=1,
+                            largest_enlargement=largest)
+        fits = [n for n, (_, b) in people.items() if placeable(b, canvas, distance, largest)]
+        assert r.frames == 2 * len(fits) == len(detector.images), (canvas, distance)
+        assert 0 < len(fits) < len(people) or distance == 5.5
+        assert r.faces == 2 * len(fits)   # one face a photo, mirrored and not
+    # The other sets are placed everywhere, and cannot be set side by side with this one.
+    assert set(LARGEST_ENLARGEMENT) == {"hagrid_example"}
+
+
+def test_the_benches_place_the_small_photos_one_at_a_time_where_they_fit(monkeypatch,
+                                                                          capsys):
+    import sys
+    sys.path.insert(0, os.path.join(REPO, "bench"))
+    import bench_detector
+    import bench_people_topics
+
+    people = load_people(HAGRID_EXAMPLE)
+    largest = LARGEST_ENLARGEMENT["hagrid_example"]
+    played = bench_people_topics.streams(people, ["640x480"], False, largest)
+    assert len(played) == 2 * sum(placeable(b, "640x480", d, largest)
+                                  for _, b in people.values() for d in PEOPLE_DISTANCES)
+    asked = []
+
+    def fake_evaluate(detector, body, people, canvas, distance, frames=15,
+                      look="as photographed", largest_enlargement=None):
+        asked.append(largest_enlargement)
+        return PeopleRecall(faces=1, faces_found=1, frames=2)
+
+    monkeypatch.setattr(bench_detector, "evaluate_people", fake_evaluate)
+    bench_detector.people_table(None, object(), "hagrid_example", "held-out", ["640x480"],
+                                default_only=True)
+    assert asked == [largest] * len(PEOPLE_DISTANCES)
+    out = capsys.readouterr().out
+    assert "where enlarged at most 2x" in out
+    assert "| 640x480 | 5.5 m | face + palm + body (default) | 100 % |" in out
+    assert out.count(" | 2 |\n") == len(PEOPLE_DISTANCES)   # the streams column
+    # Not set side by side: the composites would enlarge each photo to its distance.
+    assert bench_detector.composite_people("hagrid_example", "held-out")[1] == 0
+    assert "not side by side" in capsys.readouterr().out
 
 
 def test_a_region_outside_its_image_is_refused(tmp_path):
@@ -257,7 +336,8 @@ def test_the_bench_people_table_plays_only_the_canvases_and_stages_asked(monkeyp
     played = []
 
     def fake_evaluate(detector, body, people, canvas, distance, frames=15,
-                      look="as photographed"):
+                      look="as photographed", largest_enlargement=None):
+        assert largest_enlargement is None   # these sets are placed at every distance
         played.append((canvas, look, body is None))
         return PeopleRecall(faces=1, faces_found=1, hands=2, hands_found=1, frames=1)
 

@@ -455,14 +455,29 @@ def acquisition_table(rows: Sequence[Tuple[str, PeopleRecall]],
     return lines
 
 
+def placement_scale(boxes: Dict[str, List[Box]], canvas: str, distance: float) -> float:
+    """How much `place` scales a photo: its faces (their median height) to the height
+    of a FACE_HEIGHT face at `distance` on `canvas`."""
+    focal = CANVASES[canvas][2]
+    return focal * FACE_HEIGHT / distance / float(np.median([b.height for b in boxes["faces"]]))
+
+
+def placeable(boxes: Dict[str, List[Box]], canvas: str, distance: float,
+              largest_enlargement: Optional[float]) -> bool:
+    """Whether a photo stands at `distance` on `canvas` enlarged no more than
+    `largest_enlargement` (None: no limit)."""
+    return (largest_enlargement is None
+            or placement_scale(boxes, canvas, distance) <= largest_enlargement)
+
+
 def place(image: np.ndarray, boxes: Dict[str, List[Box]], canvas: str, distance: float,
           mirror: bool):
     """The image scaled so its faces are as large as at `distance` on `canvas`, the
     people centred on it (cropped where they do not fit, black around), mirrored if
     asked; and its boxes moved the same way (those whose centre leaves the canvas
     dropped)."""
-    width, height, focal = CANVASES[canvas]
-    scale = focal * FACE_HEIGHT / distance / float(np.median([b.height for b in boxes["faces"]]))
+    width, height, _ = CANVASES[canvas]
+    scale = placement_scale(boxes, canvas, distance)
     everything = boxes["faces"] + boxes["hands"]
     cx = (min(b.cx - b.width / 2 for b in everything)
           + max(b.cx + b.width / 2 for b in everything)) / 2.0
@@ -705,7 +720,13 @@ SPLITS = ("tuning", "held-out")
 PEOPLE_SETS = {"people": "other people, places and poses, none pointing",
                "hagrid": "forty people in their rooms, each a hand raised by the face",
                "hagrid_samples": "twenty-eight more people in their rooms, tuning only, "
-                                 "for hands hanging at the side"}
+                                 "for hands hanging at the side",
+               "hagrid_example": "forty-four more people in their rooms, small photos, "
+                                 "held-out only, for reporting (never to judge)"}
+# The most a set's photo may be enlarged to stand at a distance (placement_scale): a
+# 128 px photo of someone far back is not a near person, enlarged 11x. A set not named
+# here is placed at every distance.
+LARGEST_ENLARGEMENT = {"hagrid_example": 2.0}
 
 
 def load_people(folder: str, split: Optional[str] = None):
@@ -741,14 +762,18 @@ def load_people(folder: str, split: Optional[str] = None):
 
 
 def evaluate_people(detector: Detector, body: Optional[BodyTracker], people, canvas: str,
-                    distance: float, frames: int = 15, look: str = "as photographed"
-                    ) -> PeopleRecall:
+                    distance: float, frames: int = 15, look: str = "as photographed",
+                    largest_enlargement: Optional[float] = None) -> PeopleRecall:
     """Face and hand recall and false hands on the labelled photos, each mirrored and
     not, placed on `canvas` at `distance` (and made to `look` so), each a
     `frames`-frame stream from a cold start: recall after it, and within FACE_WITHIN /
-    HAND_WITHIN frames of its start."""
+    HAND_WITHIN frames of its start. With `largest_enlargement`, a photo that would be
+    enlarged more to stand there is left out (the result's `frames` counts the
+    streams played)."""
     total = PeopleRecall()
     for index, (image, boxes) in enumerate(people.values()):
+        if not placeable(boxes, canvas, distance, largest_enlargement):
+            continue
         for mirror in (False, True):
             placed, truth = place(image, boxes, canvas, distance, mirror)
             placed = degrade(placed, look, CANVASES[canvas][2], seed=2 * index + mirror)
