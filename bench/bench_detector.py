@@ -417,8 +417,8 @@ def people_table(detector, body, people_set: str, split: str,
           "exposure), default stages, each canvas over 1.5-5.5 m: augmentation, not more "
           "people\n" % (people_set, split))
     print("| canvas | look | stages | face recall | faces within 10 frames | hand recall "
-          "| hands within 6 frames | false hands / frame | false faces / frame |")
-    print("|---|---|---|---:|---:|---:|---:|---:|---:|")
+          "| hands within 6 frames | false hands / frame | false faces / frame | streams |")
+    print("|---|---|---|---:|---:|---:|---:|---:|---:|---:|")
     look_totals = {}
     for look in LOOKS[:1] if default_only else LOOKS:
         total = look_totals[look] = PeopleRecall()
