@@ -38,7 +38,7 @@ from pointing_gesture.detection.evaluation import (  # noqa: E402
     PEOPLE_DISTANCES, PEOPLE_SETS, SEATED_DISTANCE, SIDE_BY_SIDE, SPLITS, ArrivalRecall,
     NodeTiming, PeopleRecall, arrival_cells, arrival_counts, arrival_header, evaluate,
     evaluate_arrival, evaluate_people, evaluate_side_by_side, height_table, load_people,
-    shrink)
+    not_side_by_side, shrink)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
 from pointing_gesture.threads import limit_library_threads  # noqa: E402
@@ -270,10 +270,9 @@ def composite_people(people_set: str, split: str):
     makes (0, said so, where too few photos)."""
     people = load_people(os.path.join(REPO, "test", "data", people_set), split)
     images = len(people) // SIDE_BY_SIDE
-    if people_set in LARGEST_ENLARGEMENT:
-        print("\ntest/data/%s is placed one photo at a time, each only where enlarged at "
-              "most %gx (evaluation.LARGEST_ENLARGEMENT): not side by side"
-              % (people_set, LARGEST_ENLARGEMENT[people_set]))
+    refused = not_side_by_side(people_set)
+    if refused:
+        print("\n" + refused)
         return people, 0
     if not images:
         print("\ntest/data/%s has too few %s photos to set %d side by side"

@@ -50,8 +50,9 @@ from pointing_gesture.detection.evaluation import (  # noqa: E402
     ARRIVAL_FRAMES, ARRIVE_FRAME, CANVASES, LARGEST_ENLARGEMENT, PEOPLE_DISTANCES,
     PEOPLE_SETS, SIDE_BY_SIDE, SPLITS, ArrivalRecall, PeopleRecall, acquisition_table,
     arrival_cells, arrival_counts, arrival_header, arrival_streams, evaluate_arrival,
-    evaluate_people, evaluate_side_by_side, first_found, height_table, load_people, place,
-    placeable, score_arrival, score_stream, side_by_side, side_by_side_groups)
+    evaluate_people, evaluate_side_by_side, first_found, height_table, load_people,
+    not_side_by_side, place, placeable, score_arrival, score_stream, side_by_side,
+    side_by_side_groups)
 from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
@@ -467,10 +468,9 @@ def main() -> int:
         print("test/data/%s has no %s photos" % (args.people_set, args.split))
         return 1
     largest = LARGEST_ENLARGEMENT.get(args.people_set)
-    if largest is not None and (args.arrival or args.side_by_side):
-        print("test/data/%s is placed one photo at a time, each only where enlarged at "
-              "most %gx (evaluation.LARGEST_ENLARGEMENT): not side by side"
-              % (args.people_set, largest))
+    refused = not_side_by_side(args.people_set)
+    if refused and (args.arrival or args.side_by_side):
+        print(refused)
         return 1
     if args.arrival:
         return arrival_through_nodes(args, people, canvases)

@@ -21,8 +21,8 @@ from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
     CANVASES, LARGEST_ENLARGEMENT, LOOKS, MISSES, PEOPLE_DISTANCES, PeopleRecall,
     acquisition_table, degrade, evaluate_people, evaluate_side_by_side, false_boxes,
-    first_found, hand_height, load_people, place, placeable, placement_scale,
-    resting_before, score_stream, side_by_side, why_missed, within)
+    first_found, hand_height, load_people, not_side_by_side, place, placeable,
+    placement_scale, resting_before, score_stream, side_by_side, why_missed, within)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 
 MODELS = os.path.join(REPO, ".models")
@@ -137,8 +137,10 @@ def test_small_photos_are_placed_only_where_enlarged_no_more_than_their_limit():
         assert r.frames == 2 * len(fits) == len(detector.images), (canvas, distance)
         assert 0 < len(fits) < len(people) or distance == 5.5
         assert r.faces == 2 * len(fits)   # one face a photo, mirrored and not
-    # The other sets are placed everywhere, and cannot be set side by side with this one.
+    # The other sets are placed everywhere and set side by side; this one is not.
     assert set(LARGEST_ENLARGEMENT) == {"hagrid_example"}
+    assert not_side_by_side("people") is None and not_side_by_side("hagrid") is None
+    assert "at most 2x" in not_side_by_side("hagrid_example")
 
 
 def test_the_benches_place_the_small_photos_one_at_a_time_where_they_fit(monkeypatch,
@@ -171,6 +173,11 @@ def test_the_benches_place_the_small_photos_one_at_a_time_where_they_fit(monkeyp
     # Not set side by side: the composites would enlarge each photo to its distance.
     assert bench_detector.composite_people("hagrid_example", "held-out")[1] == 0
     assert "not side by side" in capsys.readouterr().out
+    for asked in ("--side-by-side", "--arrival"):   # refused before any node starts
+        monkeypatch.setattr(sys, "argv", ["bench_people_topics.py", "--people-set",
+                                          "hagrid_example", asked])
+        assert bench_people_topics.main() == 1
+        assert "not side by side" in capsys.readouterr().out
 
 
 def test_a_region_outside_its_image_is_refused(tmp_path):

@@ -729,6 +729,16 @@ PEOPLE_SETS = {"people": "other people, places and poses, none pointing",
 LARGEST_ENLARGEMENT = {"hagrid_example": 2.0}
 
 
+def not_side_by_side(people_set: str) -> Optional[str]:
+    """Why test/data/<people_set> is not set side by side (a composite would enlarge
+    each photo to its distance, past the set's limit), or None where it may be."""
+    if people_set not in LARGEST_ENLARGEMENT:
+        return None
+    return ("test/data/%s is placed one photo at a time, each only where enlarged at "
+            "most %gx (evaluation.LARGEST_ENLARGEMENT): not side by side"
+            % (people_set, LARGEST_ENLARGEMENT[people_set]))
+
+
 def load_people(folder: str, split: Optional[str] = None):
     """(image, {"faces", "hands", "ignore": [Box]}) per labelled photo of `folder`, of
     one `split` (tuning or held-out) or all of them. An entry is the image file of its
