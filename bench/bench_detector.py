@@ -35,10 +35,10 @@ from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
     ARRIVAL_FRAMES, ARRIVE_FRAME, CANVASES, LARGEST_ENLARGEMENT, LOOKS, MISSES, NEAR,
-    PEOPLE_DISTANCES, PEOPLE_SETS, SEATED_DISTANCE, SIDE_BY_SIDE, SPLITS, ArrivalRecall,
-    NodeTiming, PeopleRecall, arrival_cells, arrival_counts, arrival_header, evaluate,
-    evaluate_arrival, evaluate_people, evaluate_side_by_side, height_table, load_people,
-    not_side_by_side, shrink)
+    PEOPLE_DISTANCES, PEOPLE_SETS, REPORT_ONLY, SEATED_DISTANCE, SIDE_BY_SIDE, SPLITS,
+    ArrivalRecall, NodeTiming, PeopleRecall, arrival_cells, arrival_counts, arrival_header,
+    evaluate, evaluate_arrival, evaluate_people, evaluate_side_by_side, height_table,
+    load_people, not_side_by_side, shrink)
 from pointing_gesture.detection.mediapipe import MediapipeDetector, MediapipeOptions  # noqa: E402
 from pointing_gesture.detection.pipeline import DetectionPipeline  # noqa: E402
 from pointing_gesture.threads import limit_library_threads  # noqa: E402
@@ -135,12 +135,21 @@ def main() -> int:
                      "them with --people-only --arrival")
     if any(n < 1 for n in args.arrive_frame or ()):
         parser.error("--arrive-frame must be at least 1 (a frame before the newcomer)")
+    people_sets = args.people_set or list(PEOPLE_SETS)
+    if args.body or args.detector:   # an A/B run: the report-only sets are not for it
+        asked = [s for s in people_sets if s in REPORT_ONLY]
+        if args.people_set and asked:
+            parser.error("test/data/%s is report only (evaluation.REPORT_ONLY): run it with "
+                         "the defaults, without --body or --detector" % asked[0])
+        if asked:
+            print("left out, as options other than the defaults are set: %s (report only, "
+                  "evaluation.REPORT_ONLY)" % ", ".join("test/data/" + s for s in asked))
+        people_sets = [s for s in people_sets if s not in REPORT_ONLY]
     body_options = BodyOptions(**overrides(args.body, BodyOptions, "--body"))
     detector_options = overrides(args.detector, MediapipeOptions, "--detector")
     limit_library_threads()  # as the nodes do
     detector = MediapipeDetector(MediapipeOptions(models_dir=args.models, **detector_options))
     splits = args.split or list(SPLITS)
-    people_sets = args.people_set or list(PEOPLE_SETS)
     if args.people_only:
         for people_set in people_sets:
             for split in splits:

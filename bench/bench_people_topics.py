@@ -48,11 +48,11 @@ from private_ros import (CpuMeter, LaunchFailed, host_reference_line,  # noqa: E
                          host_reference_ms, launch_file, launched)
 from pointing_gesture.detection.evaluation import (  # noqa: E402
     ARRIVAL_FRAMES, ARRIVE_FRAME, CANVASES, LARGEST_ENLARGEMENT, PEOPLE_DISTANCES,
-    PEOPLE_SETS, SIDE_BY_SIDE, SPLITS, ArrivalRecall, PeopleRecall, acquisition_table,
-    arrival_cells, arrival_counts, arrival_header, arrival_streams, evaluate_arrival,
-    evaluate_people, evaluate_side_by_side, first_found, height_table, load_people,
-    not_side_by_side, place, placeable, score_arrival, score_stream, side_by_side,
-    side_by_side_groups)
+    PEOPLE_SETS, REPORT_ONLY, SIDE_BY_SIDE, SPLITS, ArrivalRecall, PeopleRecall,
+    acquisition_table, arrival_cells, arrival_counts, arrival_header, arrival_streams,
+    evaluate_arrival, evaluate_people, evaluate_side_by_side, first_found, height_table,
+    load_people, not_side_by_side, place, placeable, score_arrival, score_stream,
+    side_by_side, side_by_side_groups)
 from pointing_gesture.boxes import FACE, HAND  # noqa: E402
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
@@ -462,6 +462,9 @@ def main() -> int:
                         help="with --arrival: write each stream's first-found frames "
                              "(JSON lines, in the streams' order) to PATH")
     args = parser.parse_args()
+    if args.detector and args.people_set in REPORT_ONLY:
+        parser.error("test/data/%s is report only (evaluation.REPORT_ONLY): run it with the "
+                     "defaults, without --detector" % args.people_set)
     canvases = args.canvas or list(CANVASES)
     people = load_people(os.path.join(REPO, "test", "data", args.people_set), args.split)
     if not people:

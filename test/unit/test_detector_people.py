@@ -19,7 +19,7 @@ from pointing_gesture.detection.base import Detector  # noqa: E402
 from pointing_gesture.detection.body import BodyOptions, BodyTracker  # noqa: E402
 from pointing_gesture.boxes import FACE, HAND, Box, Detection  # noqa: E402
 from pointing_gesture.detection.evaluation import (  # noqa: E402
-    CANVASES, LARGEST_ENLARGEMENT, LOOKS, MISSES, PEOPLE_DISTANCES, PeopleRecall,
+    CANVASES, LARGEST_ENLARGEMENT, LOOKS, MISSES, PEOPLE_DISTANCES, REPORT_ONLY, PeopleRecall,
     acquisition_table, degrade, evaluate_people, evaluate_side_by_side, false_boxes,
     first_found, hand_height, load_people, not_side_by_side, place, placeable,
     placement_scale, resting_before, score_stream, side_by_side, why_missed, within)
@@ -178,6 +178,46 @@ def test_the_benches_place_the_small_photos_one_at_a_time_where_they_fit(monkeyp
                                           "hagrid_example", asked])
         assert bench_people_topics.main() == 1
         assert "not side by side" in capsys.readouterr().out
+
+
+def test_the_report_only_set_is_refused_to_a_run_with_options_not_the_defaults(
+        monkeypatch, capsys):
+    """hagrid_example reports the defaults and never judges a choice: an A/B run
+    (--detector, --body) is refused it by name and leaves it out of all sets."""
+    import sys
+    sys.path.insert(0, os.path.join(REPO, "bench"))
+    import bench_detector
+    import bench_people_topics
+
+    assert "hagrid_example" in REPORT_ONLY
+    for argv in (["bench_people_topics.py", "--people-set", "hagrid_example",
+                  "--detector", "palm_check=false"],):
+        monkeypatch.setattr(sys, "argv", argv)
+        with pytest.raises(SystemExit):
+            bench_people_topics.main()
+        assert "report only" in capsys.readouterr().err
+    for option in (["--detector", "palm_check=false"], ["--body", "hand_check=false"]):
+        monkeypatch.setattr(sys, "argv", ["bench_detector.py", "--people-only",
+                                          "--people-set", "hagrid_example"] + option)
+        with pytest.raises(SystemExit):
+            bench_detector.main()
+        assert "report only" in capsys.readouterr().err
+    # Every set asked, with an option: the report-only one left out, and said so.
+    tables = []
+    monkeypatch.setattr(bench_detector, "people_table",
+                        lambda detector, body, people_set, *a: tables.append(people_set))
+    monkeypatch.setattr(bench_detector, "MediapipeDetector", lambda options: None)
+    monkeypatch.setattr(bench_detector, "BodyTracker", lambda options, models: None)
+    monkeypatch.setattr(sys, "argv", ["bench_detector.py", "--people-only", "--split",
+                                      "held-out", "--detector", "palm_check=false"])
+    assert bench_detector.main() == 0
+    assert "hagrid_example" not in tables and set(tables) == {"people", "hagrid",
+                                                                "hagrid_samples"}
+    assert "left out" in capsys.readouterr().out
+    monkeypatch.setattr(sys, "argv", ["bench_detector.py", "--people-only", "--split",
+                                      "held-out"])
+    tables.clear()
+    assert bench_detector.main() == 0 and "hagrid_example" in tables   # the defaults
 
 
 def test_a_region_outside_its_image_is_refused(tmp_path):

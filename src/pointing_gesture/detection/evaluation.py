@@ -727,6 +727,9 @@ PEOPLE_SETS = {"people": "other people, places and poses, none pointing",
 # 128 px photo of someone far back is not a near person, enlarged 11x. A set not named
 # here is placed at every distance.
 LARGEST_ENLARGEMENT = {"hagrid_example": 2.0}
+# Sets run with the defaults only, to report them: never to judge a choice, so the
+# benches refuse them with an option other than its default.
+REPORT_ONLY = ("hagrid_example",)
 
 
 def not_side_by_side(people_set: str) -> Optional[str]:
