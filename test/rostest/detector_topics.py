@@ -6,7 +6,7 @@ import threading
 import rospy
 from rosgraph_msgs.msg import Log
 
-from pointing_gesture.msg import DetectionArray
+from pointing_gesture.msg import Detection, DetectionArray
 
 OPTICAL = "camera_color_optical_frame"
 
@@ -53,6 +53,21 @@ class DetectorTopics:
         rospy.sleep(1.0)
         with self.lock:
             return stamps, list(self.arrays)
+
+    def assert_answered(self, stamps, arrays, real):
+        """Detections came back, each with the header of a frame sent; on the real
+        frame (`real`), the last of them has the man's one face, high in the middle.
+        Returns that face (None for a synthetic frame)."""
+        self.assertGreater(len(arrays), 0)
+        for a in arrays:
+            self.assertIn(a.header.stamp, stamps)
+            self.assertEqual(a.header.frame_id, OPTICAL)
+        if not real:
+            return None
+        faces = [d for d in arrays[-1].detections if d.label == Detection.FACE]
+        self.assertEqual(len(faces), 1)
+        self.assertTrue(250 < faces[0].x < 340 and faces[0].y < 60, faces[0])
+        return faces[0]
 
     def log_text(self):
         with self.lock:

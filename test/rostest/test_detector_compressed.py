@@ -12,7 +12,6 @@ import rostest
 from sensor_msgs.msg import CompressedImage
 
 from detector_topics import DetectorTopics
-from pointing_gesture.msg import Detection
 
 
 class DetectorCompressedTest(DetectorTopics, unittest.TestCase):
@@ -30,15 +29,7 @@ class DetectorCompressedTest(DetectorTopics, unittest.TestCase):
             lambda: CompressedImage(format="rgb8; jpeg compressed bgr8", data=data), count)
 
     def test_1_jpeg_frames_are_answered_with_their_header(self):
-        stamps, arrays = self.send(self.jpeg, 8)
-        self.assertGreater(len(arrays), 0)
-        for a in arrays:
-            self.assertIn(a.header.stamp, stamps)
-            self.assertEqual(a.header.frame_id, "camera_color_optical_frame")
-        if self.real:
-            faces = [d for d in arrays[-1].detections if d.label == Detection.FACE]
-            self.assertEqual(len(faces), 1)
-            self.assertTrue(250 < faces[0].x < 340 and faces[0].y < 60, faces[0])
+        self.assert_answered(*self.send(self.jpeg, 8), self.real)
 
     def test_2_undecodable_data_is_logged_and_survived(self):
         _, arrays = self.send(b"\xff\xd8 not a jpeg", 3)

@@ -34,16 +34,9 @@ class DetectorNodeTest(DetectorTopics, unittest.TestCase):
         return self.send_frames(lambda: self.bridge.cv2_to_imgmsg(image, encoding), count, age)
 
     def test_1_detections_with_the_image_header(self):
-        stamps, arrays = self.send(self.image)
-        self.assertGreater(len(arrays), 0)
-        for a in arrays:
-            self.assertIn(a.header.stamp, stamps)
-            self.assertEqual(a.header.frame_id, "camera_color_optical_frame")
+        face = self.assert_answered(*self.send(self.image), self.real)
         if self.real:
-            faces = [d for d in arrays[-1].detections if d.label == Detection.FACE]
-            self.assertEqual(len(faces), 1)
-            self.assertGreater(faces[0].track_id, 0)
-            self.assertTrue(250 < faces[0].x < 340 and faces[0].y < 60, faces[0])
+            self.assertGreater(face.track_id, 0)
 
     def test_1b_body_landmarks_at_the_body_rate(self):
         """The body stage: landmarks with the header of an image they were read from,
